@@ -1,0 +1,71 @@
+import { readFileSync } from 'node:fs';
+import { expect, type Page } from '@playwright/test';
+import { PNG } from 'pngjs';
+
+/** Opens the studio and waits until it has drawn and gone quiet; collects console errors. */
+export async function openStudio(page: Page, path = '/'): Promise<{ errors: string[] }> {
+  const errors: string[] = [];
+  page.on('console', (message) => {
+    if (message.type() === 'error') errors.push(message.text());
+  });
+  page.on('pageerror', (error) => errors.push(error.message));
+  await page.goto(path);
+  await page.waitForFunction(() => window.__hair !== undefined);
+  await page.evaluate(() => window.__hair!.ready);
+  await idle(page);
+  return { errors };
+}
+
+/** Waits for every pending frame, worker job and upload. */
+export async function idle(page: Page): Promise<void> {
+  await page.evaluate(() => window.__hair!.whenIdle());
+}
+
+export async function studioState(page: Page) {
+  const state = await page.evaluate(() => window.__hair!.state());
+  expect(state, 'the studio has started').not.toBeNull();
+  return state!;
+}
+
+/** Hides the panels floating over the canvas, so that pictures show the 3D view alone. */
+export const VIEW_ONLY_CSS = new URL('./view-only.css', import.meta.url).pathname;
+const VIEW_ONLY = readFileSync(VIEW_ONLY_CSS, 'utf8');
+
+/** The 3D view as the user sees it, decoded. */
+export async function canvasPixels(page: Page): Promise<PNG> {
+  const shot = await page.locator('#viewport canvas').screenshot({ style: VIEW_ONLY });
+  return PNG.sync.read(shot);
+}
+
+/** Mean colour (0–255) of a rectangle given in fractions of the image. */
+export function meanColour(png: PNG, x0: number, y0: number, x1: number, y1: number): [number, number, number] {
+  const sum = [0, 0, 0];
+  let n = 0;
+  for (let y = Math.floor(y0 * png.height); y < Math.ceil(y1 * png.height); y++) {
+    for (let x = Math.floor(x0 * png.width); x < Math.ceil(x1 * png.width); x++) {
+      const o = (y * png.width + x) * 4;
+      sum[0] += png.data[o]!;
+      sum[1] += png.data[o + 1]!;
+      sum[2] += png.data[o + 2]!;
+      n++;
+    }
+  }
+  return [sum[0]! / n, sum[1]! / n, sum[2]! / n];
+}
+
+/** Fraction of pixels that differ by more than `tolerance` in any channel. */
+export function differingFraction(a: PNG, b: PNG, tolerance = 8): number {
+  expect(a.width).toBe(b.width);
+  expect(a.height).toBe(b.height);
+  let differ = 0;
+  for (let i = 0; i < a.data.length; i += 4) {
+    if (
+      Math.abs(a.data[i]! - b.data[i]!) > tolerance ||
+      Math.abs(a.data[i + 1]! - b.data[i + 1]!) > tolerance ||
+      Math.abs(a.data[i + 2]! - b.data[i + 2]!) > tolerance
+    ) {
+      differ++;
+    }
+  }
+  return differ / (a.width * a.height);
+}

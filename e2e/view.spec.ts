@@ -1,0 +1,90 @@
+import { expect, test } from '@playwright/test';
+import { canvasPixels, differingFraction, idle, meanColour, openStudio, studioState } from './studio';
+
+test('the head from the front', async ({ page }) => {
+  await openStudio(page);
+  await expect(page.locator('#viewport canvas')).toHaveScreenshot('head-front.png');
+});
+
+test('the head from the side', async ({ page }) => {
+  await openStudio(page);
+  await page.getByRole('button', { name: /Side/ }).click();
+  await idle(page);
+  const { camera } = await studioState(page);
+  expect(camera.position[0]).toBeGreaterThan(0.5);
+  await expect(page.locator('#viewport canvas')).toHaveScreenshot('head-side.png');
+});
+
+test('an orbit drag turns the view', async ({ page }) => {
+  await openStudio(page);
+  const before = await studioState(page);
+  const pixelsBefore = await canvasPixels(page);
+  const box = (await page.locator('#viewport canvas').boundingBox())!;
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width / 2 + 120, box.y + box.height / 2, { steps: 6 });
+  await page.mouse.up();
+  await idle(page);
+  const after = await studioState(page);
+  // Dragging right swings the camera round to the head's right (−x) side.
+  expect(after.camera.position[0]).toBeLessThan(before.camera.position[0] - 0.1);
+  const distance = (p: number[]) => Math.hypot(p[0]! - after.camera.target[0], p[1]! - after.camera.target[1], p[2]! - after.camera.target[2]);
+  expect(distance(after.camera.position)).toBeCloseTo(distance(before.camera.position), 3);
+  expect(differingFraction(pixelsBefore, await canvasPixels(page))).toBeGreaterThan(0.05);
+});
+
+test('the orbit cannot lose the head', async ({ page }) => {
+  await openStudio(page);
+  const canvas = page.locator('#viewport canvas');
+  const box = (await canvas.boundingBox())!;
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  for (let i = 0; i < 30; i++) await page.mouse.wheel(0, 400);
+  await idle(page);
+  const far = await studioState(page);
+  const distance = (s: typeof far) =>
+    Math.hypot(...s.camera.position.map((p, i) => p - s.camera.target[i]!) as [number, number, number]);
+  expect(distance(far)).toBeLessThanOrEqual(1.4 + 1e-6);
+  for (let i = 0; i < 60; i++) await page.mouse.wheel(0, -400);
+  await idle(page);
+  expect(distance(await studioState(page))).toBeGreaterThanOrEqual(0.2 - 1e-6);
+});
+
+test('the scalp toggle tints the triangles hair grows on', async ({ page }) => {
+  await openStudio(page);
+  const crown = (png: Awaited<ReturnType<typeof canvasPixels>>) => meanColour(png, 0.46, 0.16, 0.54, 0.2);
+  const chin = (png: Awaited<ReturnType<typeof canvasPixels>>) => meanColour(png, 0.47, 0.8, 0.53, 0.83);
+  const before = await canvasPixels(page);
+  await page.keyboard.press('t');
+  await idle(page);
+  expect((await studioState(page)).scalpTint).toBe(true);
+  await expect(page.getByRole('button', { name: /Scalp/ })).toHaveAttribute('aria-pressed', 'true');
+  const after = await canvasPixels(page);
+  // The crown turns brown (red well above blue, darker); the chin stays skin.
+  const [r0, , b0] = crown(before);
+  const [r1, , b1] = crown(after);
+  expect(r1 - b1).toBeGreaterThan(r0 - b0 + 20);
+  expect(r1).toBeLessThan(r0);
+  const chinBefore = chin(before);
+  const chinAfter = chin(after);
+  for (let c = 0; c < 3; c++) expect(Math.abs(chinAfter[c]! - chinBefore[c]!)).toBeLessThan(2);
+  await page.getByRole('button', { name: /Scalp/ }).click();
+  await idle(page);
+  expect(differingFraction(before, await canvasPixels(page), 1)).toBe(0);
+});
+
+test('follows the window size and caps the pixel ratio at 2', async ({ browser }) => {
+  const context = await browser.newContext({ viewport: { width: 300, height: 200 }, deviceScaleFactor: 3 });
+  const page = await context.newPage();
+  await openStudio(page);
+  const size = () =>
+    page.evaluate(() => {
+      const canvas = document.querySelector('#viewport canvas') as HTMLCanvasElement;
+      return { width: canvas.width, height: canvas.height, cssWidth: canvas.clientWidth, cssHeight: canvas.clientHeight };
+    });
+  expect(await size()).toEqual({ width: 600, height: 400, cssWidth: 300, cssHeight: 200 });
+  await page.setViewportSize({ width: 360, height: 240 });
+  await expect.poll(size).toEqual({ width: 720, height: 480, cssWidth: 360, cssHeight: 240 });
+  await idle(page);
+  expect(await page.evaluate(() => window.__hair!.glError())).toBe(0);
+  await context.close();
+});

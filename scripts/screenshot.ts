@@ -1,0 +1,44 @@
+/**
+ * Renders the studio to PNG files: `npm run screenshot` writes the README's
+ * picture (docs/screenshot.png). Extra arguments: `--out DIR` writes one
+ * picture per named view there instead, `--size WxH` sets the viewport.
+ */
+import { mkdirSync } from 'node:fs';
+import { join } from 'node:path';
+import { chromium } from '@playwright/test';
+import { preview } from 'vite';
+import { CHROMIUM_ARGS, chromiumExecutable } from './chromium';
+
+const args = process.argv.slice(2);
+const option = (name: string): string | undefined => {
+  const i = args.indexOf(name);
+  return i >= 0 ? args[i + 1] : undefined;
+};
+const [width, height] = (option('--size') ?? '960x600').split('x').map(Number) as [number, number];
+const outDir = option('--out');
+const tint = args.includes('--scalp');
+
+const server = await preview({ preview: { port: 4317, strictPort: true }, build: { outDir: option('--dist') ?? 'dist-test' } });
+const browser = await chromium.launch({ executablePath: chromiumExecutable(), args: [...CHROMIUM_ARGS] });
+try {
+  const page = await browser.newPage({ viewport: { width, height }, deviceScaleFactor: 1 });
+  page.on('console', (m) => console.log('[page]', m.type(), m.text()));
+  await page.goto('http://127.0.0.1:4317/');
+  await page.waitForFunction(() => window.__hair !== undefined);
+  await page.evaluate(() => window.__hair!.ready);
+  if (outDir) {
+    mkdirSync(outDir, { recursive: true });
+    for (const view of ['front', 'side', 'back', 'top'] as const) {
+      await page.evaluate(([v, t]) => { window.__hair!.setView(v); window.__hair!.setScalpTint(t); }, [view, tint] as const);
+      await page.evaluate(() => window.__hair!.whenIdle());
+      await page.screenshot({ path: join(outDir, `${view}${tint ? '-scalp' : ''}.png`) });
+    }
+  } else {
+    mkdirSync('docs', { recursive: true });
+    await page.evaluate(() => window.__hair!.whenIdle());
+    await page.screenshot({ path: 'docs/screenshot.png' });
+  }
+} finally {
+  await browser.close();
+  server.httpServer.close();
+}

@@ -1,0 +1,38 @@
+import type { IdleTracker } from '../app/IdleTracker';
+
+/**
+ * Renders on demand: a request schedules one animation frame, however many
+ * requests arrive before it; nothing runs while nothing changes.
+ */
+export class FrameScheduler {
+  private endPending: (() => void) | null = null;
+  private framesDrawn = 0;
+
+  constructor(
+    private readonly draw: () => void,
+    private readonly idle: IdleTracker,
+  ) {}
+
+  /** Asks for a frame; cheap to call from every event handler. */
+  request(): void {
+    if (this.endPending) return;
+    this.endPending = this.idle.begin();
+    requestAnimationFrame(this.tick);
+  }
+
+  /** Frames drawn since start: lets tests see that an idle studio draws nothing. */
+  get frames(): number {
+    return this.framesDrawn;
+  }
+
+  private readonly tick = (): void => {
+    const end = this.endPending;
+    this.endPending = null;
+    try {
+      this.draw();
+      this.framesDrawn++;
+    } finally {
+      end?.();
+    }
+  };
+}

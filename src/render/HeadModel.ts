@@ -1,0 +1,69 @@
+import { BufferAttribute, BufferGeometry, Color, Mesh, MeshStandardMaterial } from 'three';
+import type { HeadMesh } from '../geometry/head/HeadMesh';
+
+const SKIN = new Color('#d9c2ad');
+const SCALP_TINT = new Color('#8b5a3a');
+
+/**
+ * The head as the renderer draws it. Triangles are unshared (three vertices
+ * each) so every triangle can carry its own colour: the scalp tint now, and
+ * selection and wisp ownership later, without colour bleeding across borders.
+ */
+export class HeadModel {
+  readonly mesh: Mesh<BufferGeometry, MeshStandardMaterial>;
+  private readonly colors: BufferAttribute;
+  private scalpTinted = false;
+
+  constructor(private readonly head: HeadMesh) {
+    const triangles = head.indices.length / 3;
+    const positions = new Float32Array(triangles * 9);
+    const normals = new Float32Array(triangles * 9);
+    for (let corner = 0; corner < triangles * 3; corner++) {
+      const v = head.indices[corner]!;
+      positions[corner * 3] = head.positions[v * 3]!;
+      positions[corner * 3 + 1] = head.positions[v * 3 + 1]!;
+      positions[corner * 3 + 2] = head.positions[v * 3 + 2]!;
+      normals[corner * 3] = head.normals[v * 3]!;
+      normals[corner * 3 + 1] = head.normals[v * 3 + 1]!;
+      normals[corner * 3 + 2] = head.normals[v * 3 + 2]!;
+    }
+    const geometry = new BufferGeometry();
+    geometry.setAttribute('position', new BufferAttribute(positions, 3));
+    geometry.setAttribute('normal', new BufferAttribute(normals, 3));
+    this.colors = new BufferAttribute(new Uint8Array(triangles * 9), 3, true);
+    geometry.setAttribute('color', this.colors);
+    geometry.computeBoundingSphere();
+    const material = new MeshStandardMaterial({ vertexColors: true, roughness: 0.62, metalness: 0 });
+    this.mesh = new Mesh(geometry, material);
+    this.mesh.name = 'head';
+    this.paint();
+  }
+
+  get showsScalp(): boolean {
+    return this.scalpTinted;
+  }
+
+  /** Tints the triangles hair grows on, or paints the whole head as skin. */
+  setScalpTint(on: boolean): void {
+    if (on === this.scalpTinted) return;
+    this.scalpTinted = on;
+    this.paint();
+  }
+
+  dispose(): void {
+    this.mesh.geometry.dispose();
+    this.mesh.material.dispose();
+  }
+
+  private paint(): void {
+    const rgb = this.colors.array as Uint8Array;
+    const { scalpMask } = this.head;
+    const skin = [SKIN.r, SKIN.g, SKIN.b].map((c) => Math.round(c * 255));
+    const tint = [SCALP_TINT.r, SCALP_TINT.g, SCALP_TINT.b].map((c) => Math.round(c * 255));
+    for (let t = 0; t < scalpMask.length; t++) {
+      const color = this.scalpTinted && scalpMask[t] ? tint : skin;
+      for (let corner = 0; corner < 3; corner++) rgb.set(color, t * 9 + corner * 3);
+    }
+    this.colors.needsUpdate = true;
+  }
+}

@@ -1,0 +1,97 @@
+import { Color, NeutralToneMapping, PerspectiveCamera, Scene, SRGBColorSpace, Vector2, WebGLRenderer } from 'three';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import type { IdleTracker } from '../app/IdleTracker';
+import { CAMERA_VIEWS, ORBIT_TARGET, type CameraViewName } from './cameraViews';
+import { FrameScheduler } from './FrameScheduler';
+
+const MAX_PIXEL_RATIO = 2;
+const BACKGROUND = new Color('#2a2c31');
+const scratchSize = new Vector2();
+
+/**
+ * The canvas, its renderer, camera and orbit controls. It draws only when
+ * asked: after a camera move, a resize or a scene change.
+ */
+export class Viewport {
+  readonly renderer: WebGLRenderer;
+  readonly scene = new Scene();
+  readonly camera = new PerspectiveCamera(30, 1, 0.01, 10);
+  readonly controls: OrbitControls;
+  readonly frames: FrameScheduler;
+  private readonly resizeObserver: ResizeObserver;
+
+  constructor(
+    private readonly container: HTMLElement,
+    idle: IdleTracker,
+  ) {
+    this.renderer = new WebGLRenderer({ antialias: true, powerPreference: 'high-performance' });
+    this.renderer.outputColorSpace = SRGBColorSpace;
+    this.renderer.toneMapping = NeutralToneMapping;
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO));
+    this.renderer.domElement.tabIndex = 0;
+    this.renderer.domElement.setAttribute('aria-label', 'Head and hair view; drag to orbit, wheel to zoom');
+    container.appendChild(this.renderer.domElement);
+    this.scene.background = BACKGROUND;
+
+    this.frames = new FrameScheduler(() => this.renderer.render(this.scene, this.camera), idle);
+
+    this.controls = new OrbitControls(this.camera, this.renderer.domElement);
+    this.controls.target.set(...ORBIT_TARGET);
+    this.controls.cursor.set(...ORBIT_TARGET);
+    // Keep the head in view: no flipping over the poles, no zooming inside
+    // the head or out to a speck, panning only a hand's width off centre.
+    this.controls.minDistance = 0.2;
+    this.controls.maxDistance = 1.4;
+    this.controls.minPolarAngle = 0.05;
+    this.controls.maxPolarAngle = Math.PI * 0.8;
+    this.controls.maxTargetRadius = 0.12;
+    this.controls.enableDamping = false; // damping needs a frame loop; we draw on demand
+    this.controls.addEventListener('change', () => this.frames.request());
+    this.setView('front');
+
+    this.resizeObserver = new ResizeObserver(() => this.resize());
+    this.resizeObserver.observe(container);
+    window.addEventListener('resize', this.onWindowResize);
+    this.resize();
+  }
+
+  /** Puts the camera at a named view around the orbit target. */
+  setView(name: CameraViewName): void {
+    const offset = CAMERA_VIEWS[name];
+    this.controls.target.set(...ORBIT_TARGET);
+    this.camera.position.set(ORBIT_TARGET[0] + offset[0], ORBIT_TARGET[1] + offset[1], ORBIT_TARGET[2] + offset[2]);
+    this.camera.up.set(0, 1, 0);
+    this.controls.update();
+    this.frames.request();
+  }
+
+  cameraState(): { position: [number, number, number]; target: [number, number, number] } {
+    const p = this.camera.position;
+    const t = this.controls.target;
+    return { position: [p.x, p.y, p.z], target: [t.x, t.y, t.z] };
+  }
+
+  dispose(): void {
+    this.resizeObserver.disconnect();
+    window.removeEventListener('resize', this.onWindowResize);
+    this.controls.dispose();
+    this.renderer.dispose();
+    this.renderer.domElement.remove();
+  }
+
+  // Device pixel ratio changes (moving the window to another screen, zoom) arrive as window resizes.
+  private readonly onWindowResize = (): void => this.resize();
+
+  private resize(): void {
+    const width = Math.max(1, this.container.clientWidth);
+    const height = Math.max(1, this.container.clientHeight);
+    const ratio = Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO);
+    const size = this.renderer.getSize(scratchSize);
+    if (size.x === width && size.y === height && this.renderer.getPixelRatio() === ratio) return;
+    this.renderer.setPixelRatio(ratio);
+    this.renderer.setSize(width, height, false);
+    this.camera.aspect = width / height;
+    this.camera.updateProjectionMatrix();
+    this.frames.request();
+  }
+}
