@@ -6,7 +6,7 @@
 import { mkdirSync } from 'node:fs';
 import { join } from 'node:path';
 import { chromium } from '@playwright/test';
-import { preview } from 'vite';
+import { build, preview } from 'vite';
 import { CHROMIUM_ARGS, chromiumExecutable } from './chromium';
 
 const args = process.argv.slice(2);
@@ -18,7 +18,8 @@ const [width, height] = (option('--size') ?? '960x600').split('x').map(Number) a
 const outDir = option('--out');
 const tint = args.includes('--scalp');
 
-const server = await preview({ preview: { port: 4317, strictPort: true }, build: { outDir: option('--dist') ?? 'dist-test' } });
+await build({ mode: 'test', logLevel: 'warn', build: { outDir: 'dist-shot' } });
+const server = await preview({ mode: 'test', preview: { port: 4317, strictPort: true }, build: { outDir: 'dist-shot' } });
 const browser = await chromium.launch({ executablePath: chromiumExecutable(), args: [...CHROMIUM_ARGS] });
 try {
   const page = await browser.newPage({ viewport: { width, height }, deviceScaleFactor: 1 });

@@ -1,4 +1,5 @@
 import type { CameraViewName } from '../render/cameraViews';
+import { buildMannequinHead } from '../geometry/head/mannequin';
 import type { Studio, StudioState } from './Studio';
 
 /**
@@ -18,6 +19,13 @@ export interface StudioTestHandle {
   glError(): number;
   setView(name: CameraViewName): void;
   setScalpTint(on: boolean): void;
+  /** Benchmarks run inside the page (`npm run bench`): times in ms. */
+  readonly bench: {
+    /** Builds the mannequin `runs` times; each build's duration. */
+    headBuild(runs: number): number[];
+    /** performance.now() at the end of the first frame, or null before it. */
+    firstFrameAt(): number | null;
+  };
 }
 
 declare global {
@@ -44,5 +52,14 @@ export function installTestHandle(ready: Promise<void>, studio: () => Studio | n
     glError: () => need().viewport.renderer.getContext().getError(),
     setView: (name) => need().setView(name),
     setScalpTint: (on) => need().setScalpTint(on),
+    bench: {
+      headBuild: (runs) =>
+        Array.from({ length: runs }, () => {
+          const start = performance.now();
+          buildMannequinHead();
+          return performance.now() - start;
+        }),
+      firstFrameAt: () => studio()?.viewport.frames.firstFrameAt ?? null,
+    },
   };
 }

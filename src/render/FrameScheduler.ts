@@ -7,6 +7,7 @@ import type { IdleTracker } from '../app/IdleTracker';
 export class FrameScheduler {
   private endPending: (() => void) | null = null;
   private framesDrawn = 0;
+  private firstFrameEnd: number | null = null;
 
   constructor(
     private readonly draw: () => void,
@@ -25,12 +26,18 @@ export class FrameScheduler {
     return this.framesDrawn;
   }
 
+  /** performance.now() when the first frame was drawn: how long the studio took to show something. */
+  get firstFrameAt(): number | null {
+    return this.firstFrameEnd;
+  }
+
   private readonly tick = (): void => {
     const end = this.endPending;
     this.endPending = null;
     try {
       this.draw();
       this.framesDrawn++;
+      this.firstFrameEnd ??= performance.now();
     } finally {
       end?.();
     }

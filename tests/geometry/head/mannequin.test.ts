@@ -93,7 +93,7 @@ describe('the mannequin head', () => {
     let volume = 0;
     let disagreeing = 0;
     for (let t = 0; t < triangles(); t++) {
-      const [a, b, c] = [head.indices[t * 3]!, head.indices[t * 3 + 1]!, head.indices[t * 3 + 2]!].map(vertex) as [
+      const [a, b, c] = [head.indices[t * 3]!, head.indices[t * 3 + 1]!, head.indices[t * 3 + 2]!].map(vertex) as unknown as [
         number[],
         number[],
         number[],
