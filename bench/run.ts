@@ -2,6 +2,10 @@
  * `npm run bench`: every speed and memory figure the issues name, measured
  * in one run (compare rows of the same run, never across machines), printed
  * as a table and written to bench-results.json.
+ *
+ * It runs as a Vite SSR bundle (see package.json), not through tsx: tsx's
+ * loader makes this numeric code run about 2.5 times slower than the same
+ * code bundled, which is what the browser and the worker run.
  */
 import { writeFileSync } from 'node:fs';
 import { cpus } from 'node:os';

@@ -1,10 +1,13 @@
 import { expect, test } from '@playwright/test';
+import { MANNEQUIN_FINGERPRINT } from '../src/geometry/head/mannequin';
 import { openStudio, studioState } from './studio';
 
 test('boots on the mannequin with no console or WebGL errors', async ({ page }) => {
   const { errors } = await openStudio(page);
   const state = await studioState(page);
   expect(state.head.key).toBe('mannequin-1');
+  // The browser builds the very mesh Node builds: styles index its triangles.
+  expect(state.head.fingerprint).toBe(MANNEQUIN_FINGERPRINT);
   expect(state.frames).toBeGreaterThan(0);
   expect(await page.evaluate(() => window.__hair!.glError())).toBe(0);
   await expect(page.getByTestId('status')).toContainText('triangles');

@@ -1,3 +1,4 @@
+import { headFingerprint } from '../geometry/head/headFingerprint';
 import { headKey, type HeadMesh } from '../geometry/head/HeadMesh';
 import { HeadModel } from '../render/HeadModel';
 import type { CameraViewName } from '../render/cameraViews';
@@ -17,6 +18,8 @@ export interface StudioElements {
 export interface StudioState {
   readonly head: {
     readonly key: string;
+    /** headFingerprint(): equal wherever the same head version is built. */
+    readonly fingerprint: string;
     readonly vertices: number;
     readonly triangles: number;
     readonly scalpTriangles: number;
@@ -82,6 +85,7 @@ export class Studio {
     return {
       head: {
         key: headKey(this.head),
+        fingerprint: headFingerprint(this.head),
         vertices: this.head.positions.length / 3,
         triangles: this.head.indices.length / 3,
         scalpTriangles: this.head.scalpTriangles.length,

@@ -1,4 +1,5 @@
-import { computeTriangleTopology } from '../mesh/triangleTopology';
+import { hilbertPermutation } from '../mesh/hilbertOrder';
+import { computeTriangleTopology, triangleCentroids } from '../mesh/triangleTopology';
 import type { HeadMesh } from './HeadMesh';
 import { mannequinSdf } from './mannequinSdf';
 import { collapseShortEdges } from './collapseShortEdges';
@@ -9,9 +10,15 @@ import { symmetricSurfaceNets } from './symmetricSurfaceNets';
 export const MANNEQUIN_ID = 'mannequin';
 /** Bump when anything below changes the mesh: styles index its triangles. */
 export const MANNEQUIN_VERSION = 1;
+/**
+ * headFingerprint() of this version. A change to the sculpt, the mesher or
+ * the scalp that alters it needs a new MANNEQUIN_VERSION (and a migration
+ * for styles made on the old one), never just a new fingerprint.
+ */
+export const MANNEQUIN_FINGERPRINT = '78ccf63d';
 
 /** Meshing resolution: 2.9 mm cells give about 50k triangles, 2–3 per cm² of scalp. */
-const CELL = 0.0029;
+const CELL = 0.0031;
 const GRID = { halfWidthX: 0.1, minY: -0.14, maxY: 0.135, minZ: -0.125, maxZ: 0.135, cell: CELL };
 const RELAX = { iterations: 4, step: 0.8 };
 /** Edges shorter than this are slivers left along grid-plane crossings (see collapseShortEdges). */
@@ -52,11 +59,13 @@ export function buildMannequinHead(): HeadMesh {
     // area, so evenly sized triangles matter more than short edges here.
     const alongAC = Math.min(triangleArea(positions, a, b, c), triangleArea(positions, a, c, d));
     const alongBD = Math.min(triangleArea(positions, a, b, d), triangleArea(positions, b, c, d));
-    if (alongAC >= alongBD) {
-      split.set([a, b, c, a, c, d], o);
-    } else {
-      split.set([a, b, d, b, c, d], o);
-    }
+    const acSplit = alongAC >= alongBD;
+    split[o] = a;
+    split[o + 1] = b;
+    split[o + 2] = acSplit ? c : d;
+    split[o + 3] = acSplit ? a : b;
+    split[o + 4] = c;
+    split[o + 5] = d;
   }
   for (let t = 0; t < half; t++) {
     const o = (half + t) * 3;
@@ -68,7 +77,7 @@ export function buildMannequinHead(): HeadMesh {
   const mesh = collapseShortEdges({ positions, indices: split, vertexMirror: net.vertexMirror }, MIN_EDGE, (p) =>
     projectOntoSurface(mannequinSdf, p),
   );
-  const { indices, vertexMirror } = mesh;
+  const { vertexMirror } = mesh;
 
   // Normals from the field's gradient: smoother than face averages.
   const vertexCount = mesh.positions.length / 3;
@@ -83,25 +92,47 @@ export function buildMannequinHead(): HeadMesh {
     const ny = gradient[1]! / length;
     const nz = gradient[2]! / length;
     const renorm = 1 / Math.hypot(nx, ny, nz);
-    normals.set([nx * renorm, ny * renorm, nz * renorm], v * 3);
-    if (mirror !== v) normals.set([-nx * renorm, ny * renorm, nz * renorm], mirror * 3);
+    normals[v * 3] = nx * renorm;
+    normals[v * 3 + 1] = ny * renorm;
+    normals[v * 3 + 2] = nz * renorm;
+    if (mirror !== v) {
+      normals[mirror * 3] = -nx * renorm;
+      normals[mirror * 3 + 1] = ny * renorm;
+      normals[mirror * 3 + 2] = nz * renorm;
+    }
   }
 
   const positions32 = Float32Array.from(mesh.positions);
-  const topology = computeTriangleTopology(positions32, indices);
 
-  const triangles = indices.length / 3;
+  // Mirror pairs and scalp membership, in the mesher's numbering (t ↔ t + half).
+  const meshed = mesh.indices;
+  const triangles = meshed.length / 3;
+  const halfTriangles = triangles / 2;
+  const meshedScalp = new Uint8Array(triangles);
+  const meshedCentroids = triangleCentroids(positions32, meshed);
+  for (let t = 0; t < halfTriangles; t++) {
+    const scalp = isScalpPoint(meshedCentroids[t * 3]!, meshedCentroids[t * 3 + 1]!, meshedCentroids[t * 3 + 2]!) ? 1 : 0;
+    meshedScalp[t] = scalp;
+    meshedScalp[t + halfTriangles] = scalp;
+  }
+
+  // Renumber triangles along a Hilbert curve: a compact patch of scalp is
+  // then a few runs of consecutive indices (small wisp lists in styles).
+  const order = hilbertPermutation(meshedCentroids);
+  const newIndexOf = new Uint32Array(triangles);
+  for (let t = 0; t < triangles; t++) newIndexOf[order[t]!] = t;
+  const indices = new Uint32Array(triangles * 3);
   const mirror = new Int32Array(triangles);
   const scalpMask = new Uint8Array(triangles);
-  const { centroids } = topology;
-  const halfTriangles = triangles / 2;
-  for (let t = 0; t < halfTriangles; t++) {
-    mirror[t] = t + halfTriangles;
-    mirror[t + halfTriangles] = t;
-    const scalp = isScalpPoint(centroids[t * 3]!, centroids[t * 3 + 1]!, centroids[t * 3 + 2]!) ? 1 : 0;
-    scalpMask[t] = scalp;
-    scalpMask[t + halfTriangles] = scalp;
+  for (let t = 0; t < triangles; t++) {
+    const old = order[t]!;
+    indices[t * 3] = meshed[old * 3]!;
+    indices[t * 3 + 1] = meshed[old * 3 + 1]!;
+    indices[t * 3 + 2] = meshed[old * 3 + 2]!;
+    mirror[t] = newIndexOf[old < halfTriangles ? old + halfTriangles : old - halfTriangles]!;
+    scalpMask[t] = meshedScalp[old]!;
   }
+  const topology = computeTriangleTopology(positions32, indices);
   const scalpTriangles: number[] = [];
   for (let t = 0; t < triangles; t++) if (scalpMask[t]) scalpTriangles.push(t);
 

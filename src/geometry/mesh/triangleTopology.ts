@@ -18,10 +18,23 @@ function edgeKey(a: number, b: number): number {
   return a < b ? a * 67108864 + b : b * 67108864 + a;
 }
 
+/** Centroid xyz of every triangle. */
+export function triangleCentroids(positions: ArrayLike<number>, indices: ArrayLike<number>): Float64Array {
+  const triangleCount = indices.length / 3;
+  const centroids = new Float64Array(triangleCount * 3);
+  for (let t = 0; t < triangleCount; t++) {
+    const a = indices[t * 3]! * 3;
+    const b = indices[t * 3 + 1]! * 3;
+    const c = indices[t * 3 + 2]! * 3;
+    for (let k = 0; k < 3; k++) centroids[t * 3 + k] = (positions[a + k]! + positions[b + k]! + positions[c + k]!) / 3;
+  }
+  return centroids;
+}
+
 export function computeTriangleTopology(positions: ArrayLike<number>, indices: ArrayLike<number>): TriangleTopology {
   const triangleCount = indices.length / 3;
   const areas = new Float64Array(triangleCount);
-  const centroids = new Float64Array(triangleCount * 3);
+  const centroids = triangleCentroids(positions, indices);
   for (let t = 0; t < triangleCount; t++) {
     const a = indices[t * 3]! * 3;
     const b = indices[t * 3 + 1]! * 3;
@@ -36,9 +49,6 @@ export function computeTriangleTopology(positions: ArrayLike<number>, indices: A
     const ny = abz * acx - abx * acz;
     const nz = abx * acy - aby * acx;
     areas[t] = 0.5 * Math.sqrt(nx * nx + ny * ny + nz * nz);
-    centroids[t * 3] = (positions[a]! + positions[b]! + positions[c]!) / 3;
-    centroids[t * 3 + 1] = (positions[a + 1]! + positions[b + 1]! + positions[c + 1]!) / 3;
-    centroids[t * 3 + 2] = (positions[a + 2]! + positions[b + 2]! + positions[c + 2]!) / 3;
   }
 
   const adjacency = findEdgeNeighbours(indices, triangleCount);

@@ -1,6 +1,7 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import { headKey, type HeadMesh } from '../../../src/geometry/head/HeadMesh';
-import { buildMannequinHead, MANNEQUIN_VERSION } from '../../../src/geometry/head/mannequin';
+import { headFingerprint } from '../../../src/geometry/head/headFingerprint';
+import { buildMannequinHead, MANNEQUIN_FINGERPRINT, MANNEQUIN_VERSION } from '../../../src/geometry/head/mannequin';
 import { mannequinSdf } from '../../../src/geometry/head/mannequinSdf';
 import { checkManifold } from '../../../src/geometry/mesh/triangleTopology';
 
@@ -33,9 +34,11 @@ function nearestTriangle(p: [number, number, number]): number {
 }
 
 describe('the mannequin head', () => {
-  it('is named mannequin-1', () => {
+  it('is named mannequin-1 and is the mesh that name stands for', () => {
     expect(headKey(head)).toBe('mannequin-1');
     expect(MANNEQUIN_VERSION).toBe(1);
+    // Styles made on mannequin-1 index these exact triangles.
+    expect(headFingerprint(head)).toBe(MANNEQUIN_FINGERPRINT);
   });
 
   it('is a closed, consistently wound 2-manifold of genus 0', () => {
@@ -203,6 +206,25 @@ describe('the mannequin head', () => {
         expect(corners).toContain(b);
       }
     }
+  });
+
+  it('numbers triangles so that a compact patch of scalp is a few index runs', () => {
+    const start = head.scalpTriangles[Math.floor(head.scalpTriangles.length / 2)]!;
+    const patch = new Set([start]);
+    const queue = [start];
+    while (patch.size < 250 && queue.length) {
+      const t = queue.shift()!;
+      for (let e = 0; e < 3; e++) {
+        const n = head.topology.adjacency[t * 3 + e]!;
+        if (head.scalpMask[n] && !patch.has(n)) {
+          patch.add(n);
+          queue.push(n);
+        }
+      }
+    }
+    const sorted = [...patch].sort((a, b) => a - b);
+    const runs = sorted.filter((t, i) => i === 0 || t !== sorted[i - 1]! + 1).length;
+    expect(runs).toBeLessThan(50);
   });
 
   it('is deterministic: two builds number every triangle the same way', () => {
