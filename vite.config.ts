@@ -20,5 +20,8 @@ export default defineConfig({
   test: {
     include: ['tests/**/*.test.ts'],
     environment: 'node',
+    // Geometry tests build the mannequin and sample 100k roots: seconds, not milliseconds.
+    testTimeout: 60_000,
+    hookTimeout: 60_000,
   },
 });

@@ -1,7 +1,8 @@
 /**
  * Renders the studio to PNG files: `npm run screenshot` writes the README's
  * picture (docs/screenshot.png). Extra arguments: `--out DIR` writes one
- * picture per named view there instead, `--size WxH` sets the viewport.
+ * picture per named view there instead, `--size WxH` sets the viewport,
+ * `--style ID` opens a built-in style (or `empty`), `--scalp` tints the scalp.
  */
 import { mkdirSync } from 'node:fs';
 import { join } from 'node:path';
@@ -17,6 +18,7 @@ const option = (name: string): string | undefined => {
 const [width, height] = (option('--size') ?? '960x600').split('x').map(Number) as [number, number];
 const outDir = option('--out');
 const tint = args.includes('--scalp');
+const style = option('--style');
 
 await build({ mode: 'test', logLevel: 'warn', build: { outDir: 'dist-shot' } });
 const server = await preview({ mode: 'test', preview: { port: 4317, strictPort: true }, build: { outDir: 'dist-shot' } });
@@ -24,7 +26,7 @@ const browser = await chromium.launch({ executablePath: chromiumExecutable(), ar
 try {
   const page = await browser.newPage({ viewport: { width, height }, deviceScaleFactor: 1 });
   page.on('console', (m) => console.log('[page]', m.type(), m.text()));
-  await page.goto('http://127.0.0.1:4317/');
+  await page.goto(`http://127.0.0.1:4317/${style ? `?style=${encodeURIComponent(style)}` : ''}`);
   await page.waitForFunction(() => window.__hair !== undefined);
   await page.evaluate(() => window.__hair!.ready);
   if (outDir) {

@@ -1,12 +1,17 @@
 import { headFingerprint } from '../geometry/head/headFingerprint';
 import { headKey, type HeadMesh } from '../geometry/head/HeadMesh';
+import type { HairStyle } from '../model/HairStyle';
+import type { PresetEntry } from '../io/presets';
+import { HairLines } from '../render/HairLines';
 import { HeadModel } from '../render/HeadModel';
 import type { CameraViewName } from '../render/cameraViews';
 import { createStudioLights } from '../render/studioLights';
 import { Viewport } from '../render/Viewport';
 import { StatusBar } from '../ui/StatusBar';
 import { Toolbar } from '../ui/Toolbar';
+import { HairClient } from '../worker/HairClient';
 import { IdleTracker } from './IdleTracker';
+import { StyleStore } from './StyleStore';
 
 export interface StudioElements {
   readonly viewport: HTMLElement;
@@ -24,29 +29,65 @@ export interface StudioState {
     readonly triangles: number;
     readonly scalpTriangles: number;
   };
+  readonly style: { readonly name: string; readonly wisps: number };
+  readonly hair: { readonly wisps: number; readonly strands: number; readonly points: number; readonly inWorker: boolean };
   readonly scalpTint: boolean;
   readonly camera: { position: [number, number, number]; target: [number, number, number] };
   readonly frames: number;
 }
 
-/** The studio: a head in a viewport, and the commands that act on what is shown. */
+/** What the studio needs from outside to switch styles. */
+export interface StudioOptions {
+  readonly presets: readonly PresetEntry[];
+  /** Opens a built-in style by id (the studio shows it when it arrives). */
+  readonly openPreset: (id: string) => void;
+}
+
+/** The studio: a head with hair in a viewport, and the commands that act on what is shown. */
 export class Studio {
   readonly idle = new IdleTracker();
   readonly viewport: Viewport;
+  readonly store: StyleStore;
+  readonly hairClient: HairClient;
   private readonly headModel: HeadModel;
+  readonly hairLines = new HairLines();
   private readonly toolbar: Toolbar;
   private readonly status: StatusBar;
+  private presetId = '';
 
   constructor(
     elements: StudioElements,
     readonly head: HeadMesh,
+    style: HairStyle,
+    private readonly options: StudioOptions,
   ) {
     this.viewport = new Viewport(elements.viewport, this.idle);
     this.viewport.scene.add(createStudioLights());
     this.headModel = new HeadModel(head);
     this.viewport.scene.add(this.headModel.mesh);
+    this.viewport.scene.add(this.hairLines.group);
+
+    this.store = new StyleStore(style);
+    this.hairClient = new HairClient(head, this.idle, (wispId, strands) => {
+      this.hairLines.setWisp(wispId, strands);
+      this.showStatus();
+      this.viewport.frames.request();
+    });
 
     this.toolbar = new Toolbar(elements.toolbar, 'Hair Studio', [
+      {
+        kind: 'choice',
+        id: 'style',
+        label: 'Style',
+        title: 'Open a built-in style',
+        options: () => [
+          ...(this.presetId === '' ? [{ value: '', label: this.store.current.name || 'Untitled' }] : []),
+          ...this.options.presets.map((p) => ({ value: p.id, label: p.name })),
+        ],
+        value: () => this.presetId,
+        choose: (id) => this.options.openPreset(id),
+      },
+      'separator',
       {
         id: 'scalp',
         label: 'Scalp',
@@ -54,6 +95,14 @@ export class Studio {
         key: 't',
         run: () => this.setScalpTint(!this.headModel.showsScalp),
         pressed: () => this.headModel.showsScalp,
+      },
+      {
+        id: 'hair',
+        label: 'Hair',
+        title: 'Show or hide the hair',
+        key: 'h',
+        run: () => this.setHairVisible(!this.hairLines.group.visible),
+        pressed: () => this.hairLines.group.visible,
       },
       'separator',
       { id: 'view-front', label: 'Front', title: 'View the head from the front', key: '1', run: () => this.setView('front') },
@@ -63,16 +112,25 @@ export class Studio {
     ]);
 
     this.status = new StatusBar(elements.status);
-    const scalpArea = Array.from(head.scalpTriangles).reduce((sum, t) => sum + head.topology.areas[t]!, 0);
-    this.status.show(
-      `Mannequin · ${(head.indices.length / 3).toLocaleString('en')} triangles · ` +
-        `scalp ${head.scalpTriangles.length.toLocaleString('en')} triangles, ${Math.round(scalpArea * 1e4)} cm²`,
-    );
-    this.viewport.frames.request();
+    this.store.subscribe((next) => this.showStyle(next));
+    this.showStyle(style);
+  }
+
+  /** Replaces the whole style (opening a preset or a file). `presetId` names a built-in one. */
+  openStyle(style: HairStyle, presetId = ''): void {
+    this.presetId = presetId;
+    this.store.set(style);
+    this.toolbar.refresh();
   }
 
   setScalpTint(on: boolean): void {
     this.headModel.setScalpTint(on);
+    this.toolbar.refresh();
+    this.viewport.frames.request();
+  }
+
+  setHairVisible(on: boolean): void {
+    this.hairLines.group.visible = on;
     this.toolbar.refresh();
     this.viewport.frames.request();
   }
@@ -82,6 +140,7 @@ export class Studio {
   }
 
   state(): StudioState {
+    const counts = this.hairLines.counts();
     return {
       head: {
         key: headKey(this.head),
@@ -90,9 +149,29 @@ export class Studio {
         triangles: this.head.indices.length / 3,
         scalpTriangles: this.head.scalpTriangles.length,
       },
+      style: { name: this.store.current.name, wisps: this.store.current.wisps.length },
+      hair: { ...counts, inWorker: this.hairClient.inWorker },
       scalpTint: this.headModel.showsScalp,
       camera: this.viewport.cameraState(),
       frames: this.viewport.frames.frames,
     };
+  }
+
+  private showStyle(style: HairStyle): void {
+    this.hairLines.setColour(style.hair.colour);
+    this.hairClient.update(style);
+    this.showStatus();
+    this.viewport.frames.request();
+  }
+
+  private showStatus(): void {
+    const { head } = this;
+    const counts = this.hairLines.counts();
+    const segments = counts.points - counts.strands;
+    const style = this.store.current;
+    this.status.show(
+      `${style.name || 'Untitled'} · ${style.wisps.length} wisps · ${counts.strands.toLocaleString('en')} strands, ` +
+        `${segments.toLocaleString('en')} segments · mannequin, ${(head.indices.length / 3).toLocaleString('en')} triangles`,
+    );
   }
 }

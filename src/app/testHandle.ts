@@ -1,5 +1,8 @@
 import type { CameraViewName } from '../render/cameraViews';
 import { buildMannequinHead } from '../geometry/head/mannequin';
+import { HairGenerator } from '../model/HairGenerator';
+import type { HairParams, HairStyle } from '../model/HairStyle';
+import { validateStyle } from '../model/validateStyle';
 import type { Studio, StudioState } from './Studio';
 
 /**
@@ -19,6 +22,16 @@ export interface StudioTestHandle {
   glError(): number;
   setView(name: CameraViewName): void;
   setScalpTint(on: boolean): void;
+  /** The current style document. */
+  style(): HairStyle;
+  /** Opens a style document (validated as a file would be); returns the validator's message on failure. */
+  openStyle(doc: unknown): string | null;
+  /** Changes global hair parameters of the current style. */
+  setHair(params: Partial<HairParams>): void;
+  /** The positions the renderer holds for a wisp (as received from the worker), or null. */
+  wispPositions(wispId: string): number[] | null;
+  /** The same wisp generated on this thread by the same model code. */
+  wispPositionsOnMainThread(wispId: string): number[];
   /** Benchmarks run inside the page (`npm run bench`): times in ms. */
   readonly bench: {
     /** Builds the mannequin `runs` times; each build's duration. */
@@ -44,6 +57,7 @@ export function installTestHandle(ready: Promise<void>, studio: () => Studio | n
     if (!s) throw new Error(bootError() ?? 'the studio has not started');
     return s;
   };
+  let mainThread: HairGenerator | null = null;
   window.__hair = {
     ready,
     whenIdle: () => studio()?.idle.whenIdle() ?? Promise.resolve(),
@@ -52,6 +66,31 @@ export function installTestHandle(ready: Promise<void>, studio: () => Studio | n
     glError: () => need().viewport.renderer.getContext().getError(),
     setView: (name) => need().setView(name),
     setScalpTint: (on) => need().setScalpTint(on),
+    style: () => need().store.current,
+    openStyle: (doc) => {
+      const s = need();
+      const result = validateStyle(doc, s.head);
+      if (!result.ok) return result.error.message;
+      s.openStyle(result.style);
+      return null;
+    },
+    setHair: (params) => {
+      const s = need();
+      s.store.set({ ...s.store.current, hair: { ...s.store.current.hair, ...params } });
+    },
+    wispPositions: (wispId) => {
+      const positions = need().hairLines.wispPositions(wispId);
+      return positions ? Array.from(positions) : null;
+    },
+    wispPositionsOnMainThread: (wispId) => {
+      const s = need();
+      const style = s.store.current;
+      const wisp = style.wisps.find((w) => w.id === wispId);
+      if (!wisp) throw new Error(`no wisp ${wispId}`);
+      mainThread ??= new HairGenerator(s.head);
+      mainThread.setRootSettings({ density: style.density, densityScale: style.hair.densityScale, seed: style.hair.seed });
+      return Array.from(mainThread.generateWisp(wisp, style.hair).positions);
+    },
     bench: {
       headBuild: (runs) =>
         Array.from({ length: runs }, () => {

@@ -11,7 +11,18 @@ export interface ToolbarCommand {
   readonly pressed?: () => boolean;
 }
 
-export type ToolbarItem = ToolbarCommand | 'separator';
+/** A drop-down choice, e.g. which built-in style to open. */
+export interface ToolbarChoice {
+  readonly kind: 'choice';
+  readonly id: string;
+  readonly label: string;
+  readonly title: string;
+  readonly options: () => ReadonlyArray<{ readonly value: string; readonly label: string }>;
+  readonly value: () => string;
+  readonly choose: (value: string) => void;
+}
+
+export type ToolbarItem = ToolbarCommand | ToolbarChoice | 'separator';
 
 /**
  * Buttons along the top of the studio and their keyboard shortcuts. Holds no
@@ -19,6 +30,7 @@ export type ToolbarItem = ToolbarCommand | 'separator';
  */
 export class Toolbar {
   private readonly buttons = new Map<string, { button: HTMLButtonElement; command: ToolbarCommand }>();
+  private readonly choices = new Map<string, { select: HTMLSelectElement; choice: ToolbarChoice }>();
 
   constructor(
     private readonly root: HTMLElement,
@@ -34,6 +46,10 @@ export class Toolbar {
         const separator = document.createElement('span');
         separator.className = 'separator';
         root.appendChild(separator);
+        continue;
+      }
+      if ('kind' in item) {
+        this.addChoice(item);
         continue;
       }
       const button = document.createElement('button');
@@ -57,11 +73,46 @@ export class Toolbar {
     this.refresh();
   }
 
-  /** Brings toggle states up to date with the app. */
+  /** Brings toggle states and choices up to date with the app. */
   refresh(): void {
     for (const { button, command } of this.buttons.values()) {
       if (command.pressed) button.setAttribute('aria-pressed', String(command.pressed()));
     }
+    for (const { select, choice } of this.choices.values()) {
+      const options = choice.options();
+      const same =
+        select.options.length === options.length &&
+        options.every((o, i) => select.options[i]!.value === o.value && select.options[i]!.text === o.label);
+      if (!same) {
+        select.replaceChildren(
+          ...options.map((o) => {
+            const option = document.createElement('option');
+            option.value = o.value;
+            option.textContent = o.label;
+            return option;
+          }),
+        );
+      }
+      select.value = choice.value();
+    }
+  }
+
+  private addChoice(choice: ToolbarChoice): void {
+    const label = document.createElement('label');
+    label.className = 'choice';
+    label.title = choice.title;
+    const text = document.createElement('span');
+    text.textContent = choice.label;
+    const select = document.createElement('select');
+    select.dataset.choice = choice.id;
+    select.setAttribute('aria-label', choice.label);
+    select.addEventListener('change', () => {
+      choice.choose(select.value);
+      this.refresh();
+    });
+    label.append(text, select);
+    this.root.appendChild(label);
+    this.choices.set(choice.id, { select, choice });
   }
 
   dispose(): void {

@@ -1,4 +1,5 @@
 import type { TriangleTopology } from '../mesh/triangleTopology';
+import type { DistanceGrid } from './DistanceGrid';
 
 /**
  * A head that hair grows on. Styles refer to its triangles by index, so a
@@ -23,6 +24,8 @@ export interface HeadMesh {
   readonly scalpTriangles: Uint32Array;
   /** Per triangle, its mirror image across x = 0, or −1 where the head has none. */
   readonly mirror: Int32Array;
+  /** Signed distance to the skin, for keeping hair and control points outside. */
+  readonly distance: DistanceGrid;
 }
 
 /** The name a style records for the head it was made on, e.g. "mannequin-1". */

@@ -1,5 +1,6 @@
 import { hilbertPermutation } from '../mesh/hilbertOrder';
 import { computeTriangleTopology, triangleCentroids } from '../mesh/triangleTopology';
+import { distanceGridFromSamples } from './DistanceGrid';
 import type { HeadMesh } from './HeadMesh';
 import { mannequinSdf } from './mannequinSdf';
 import { collapseShortEdges } from './collapseShortEdges';
@@ -146,5 +147,6 @@ export function buildMannequinHead(): HeadMesh {
     scalpMask,
     scalpTriangles: Uint32Array.from(scalpTriangles),
     mirror,
+    distance: distanceGridFromSamples(net.samples),
   };
 }

@@ -38,6 +38,16 @@ export interface SymmetricQuadMesh {
   vertexMirror: Int32Array;
   /** Quads [0, n/2) lie right of the plane; quad q + n/2 is the mirror of quad q. */
   quadCount: number;
+  /** The field as sampled on the grid (exact near the surface, coarse far from it). */
+  samples: SampledField;
+}
+
+/** A scalar field sampled on a regular grid: value (i, j, k) at origin + (i, j, k)·cell, x fastest. */
+export interface SampledField {
+  readonly origin: readonly [number, number, number];
+  readonly cell: number;
+  readonly size: readonly [number, number, number];
+  readonly values: Float64Array;
 }
 
 /** Mesh the zero set of `field` (negative inside) over a grid symmetric about x = 0. */
@@ -187,5 +197,6 @@ export function symmetricSurfaceNets(field: ScalarField, spec: SymmetricGridSpec
     quads[o + 2] = vertexMirror[right[q * 4 + 2]!]!;
     quads[o + 3] = vertexMirror[right[q * 4 + 1]!]!;
   }
-  return { positions: Float64Array.from(positions), quads, vertexMirror, quadCount: half * 2 };
+  const samples: SampledField = { origin: [xOf(0), yOf(0), zOf(0)], cell: h, size: [nx, ny, nz], values };
+  return { positions: Float64Array.from(positions), quads, vertexMirror, quadCount: half * 2, samples };
 }

@@ -1,0 +1,52 @@
+import type { HeadMesh } from '../geometry/head/HeadMesh';
+import type { HairStyle } from '../model/HairStyle';
+import { validateStyle } from '../model/validateStyle';
+
+/** A built-in style, as listed in public/styles/index.json. */
+export interface PresetEntry {
+  readonly id: string;
+  readonly name: string;
+  readonly file: string;
+}
+
+/** Built-in styles are our own files, but still read with a size limit and validated. */
+const MAX_PRESET_BYTES = 8 * 1024 * 1024;
+
+async function fetchText(url: URL): Promise<string> {
+  const response = await fetch(url);
+  if (!response.ok) throw new Error(`${url.pathname} could not be loaded (HTTP ${response.status})`);
+  const length = Number(response.headers.get('content-length') ?? 0);
+  if (length > MAX_PRESET_BYTES) throw new Error(`${url.pathname} is larger than ${MAX_PRESET_BYTES} bytes`);
+  const text = await response.text();
+  if (text.length > MAX_PRESET_BYTES) throw new Error(`${url.pathname} is larger than ${MAX_PRESET_BYTES} bytes`);
+  return text;
+}
+
+function stylesFolder(): URL {
+  return new URL('styles/', document.baseURI);
+}
+
+/** The list of built-in styles. */
+export async function loadPresetIndex(): Promise<PresetEntry[]> {
+  const parsed: unknown = JSON.parse(await fetchText(new URL('index.json', stylesFolder())));
+  if (!Array.isArray(parsed)) throw new Error('styles/index.json is not a list');
+  return parsed.filter(
+    (entry): entry is PresetEntry =>
+      typeof entry === 'object' && entry !== null && typeof entry.id === 'string' && typeof entry.name === 'string' &&
+      typeof entry.file === 'string' && /^[a-z0-9-]+\.json$/.test(entry.file),
+  );
+}
+
+/** Loads and validates one built-in style for `head`. */
+export async function loadPreset(entry: PresetEntry, head: HeadMesh): Promise<HairStyle> {
+  const text = await fetchText(new URL(entry.file, stylesFolder()));
+  let parsed: unknown;
+  try {
+    parsed = JSON.parse(text);
+  } catch (error) {
+    throw new Error(`${entry.file} is not valid JSON: ${error instanceof Error ? error.message : String(error)}`);
+  }
+  const result = validateStyle(parsed, head);
+  if (!result.ok) throw new Error(`${entry.file}: ${result.error.message}`);
+  return result.style;
+}

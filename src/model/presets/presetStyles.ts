@@ -1,0 +1,169 @@
+import { distanceAt } from '../../geometry/head/DistanceGrid';
+import type { HeadMesh } from '../../geometry/head/HeadMesh';
+import { hash32, Random } from '../../geometry/random';
+import { rotationMinimizingFrames } from '../../geometry/spline/rotationMinimizingFrames';
+import { DEFAULT_HAIR, emptyStyle, type HairStyle, type Vec3, type Wisp, type WispId, type WispParams } from '../HairStyle';
+import { partitionScalp } from './partitionScalp';
+import { controlPointsAlong, traceStrandPath } from './traceStrandPath';
+
+/** The built-in styles, made with the app's own model: wisps over the whole scalp, key strands combed by rule. */
+export const PRESETS = {
+  'smooth-medium': { name: 'Smooth medium length', build: smoothMedium },
+  'curly-short': { name: 'Curly short', build: curlyShort },
+} as const;
+
+export type PresetId = keyof typeof PRESETS;
+
+function anchor(head: HeadMesh, triangle: number): { root: Vec3; normal: Vec3 } {
+  const c = head.topology.centroids;
+  const n: [number, number, number] = [0, 0, 0];
+  for (let k = 0; k < 3; k++) {
+    const v = head.indices[triangle * 3 + k]! * 3;
+    n[0] += head.normals[v]!;
+    n[1] += head.normals[v + 1]!;
+    n[2] += head.normals[v + 2]!;
+  }
+  const l = Math.hypot(...n) || 1;
+  return { root: [c[triangle * 3]!, c[triangle * 3 + 1]!, c[triangle * 3 + 2]!], normal: [n[0] / l, n[1] / l, n[2] / l] };
+}
+
+function round(p: Vec3): Vec3 {
+  // Tenth-of-a-millimetre precision keeps preset files small and exact in JSON.
+  const r = (v: number): number => Math.round(v * 1e5) / 1e5;
+  return [r(p[0]), r(p[1]), r(p[2])];
+}
+
+function wispsOf(head: HeadMesh, count: number, keyStrand: (triangle: number, index: number) => Vec3[], params: WispParams): Wisp[] {
+  return partitionScalp(head, count).map((triangles, i) => {
+    const points = keyStrand(triangles[0]!, i);
+    // The root is exactly the anchor centroid; the rest rounded for compact files.
+    const anchorRoot = anchor(head, triangles[0]!).root;
+    return {
+      id: `w${i + 1}` as WispId,
+      triangles,
+      keyStrand: [anchorRoot, ...points.slice(1).map(round)],
+      params,
+    };
+  });
+}
+
+/**
+ * Smooth medium length (the paper's figure 10, right): parted in the
+ * middle, combed down and away from the part over the head, falling to a
+ * hem at the jaw; front hair sweeps back so the face stays clear.
+ */
+function smoothMedium(head: HeadMesh): HairStyle {
+  const params: WispParams = { maxOffset: 0.0025, offsetGrowth: 1.2, lengthVariation: 0.08, distribution: 'linear-offset' };
+  const wisps = wispsOf(
+    head,
+    160,
+    (triangle) => {
+      const { root, normal } = anchor(head, triangle);
+      const side = root[0] >= 0 ? 1 : -1;
+      // Hair in front of the ears sweeps back over them, so the face stays clear.
+      const back = 0.15 + 1.6 * Math.min(1, Math.max(0, (root[2] + 0.02) / 0.09));
+      const path = traceStrandPath(head.distance, root, normal, {
+        length: 0.3,
+        lift: 0.006,
+        hemY: -0.105,
+        comb: (p) => {
+          const onTop = Math.min(1, Math.max(0, (p[1] - 0.01) / 0.08));
+          return [side * (0.25 + 1.1 * onTop), -1, -back];
+        },
+      });
+      return controlPointsAlong(path, 7);
+    },
+    params,
+  );
+  return { ...emptyStyle(head, 'Smooth medium length'), hair: { ...DEFAULT_HAIR, colour: '#5a3a22', pointsPerStrand: 24 }, wisps };
+}
+
+/**
+ * Curly short (the paper's figure 10, left): short hair standing a little
+ * off the head, each wisp wound into a helix of a few turns, the curl's
+ * phase varied from wisp to wisp.
+ */
+function curlyShort(head: HeadMesh): HairStyle {
+  const params: WispParams = { maxOffset: 0.0018, offsetGrowth: 0.8, lengthVariation: 0.2, distribution: 'linear-offset' };
+  const centre: Vec3 = [0, 0.02, -0.01];
+  const radius = 0.0055;
+  const pitch = 0.017;
+  const wisps = wispsOf(
+    head,
+    240,
+    (triangle, index) => {
+      const { root, normal } = anchor(head, triangle);
+      // Shorter over the forehead, so the curls frame the face instead of covering the eyes.
+      const fringe = Math.min(1, Math.max(0, (root[2] - 0.02) / 0.05));
+      const path = traceStrandPath(head.distance, root, normal, {
+        length: 0.065 - 0.025 * fringe,
+        lift: 0.004,
+        stiffness: 40,
+        comb: (p) => {
+          const out = [p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]];
+          return [out[0]!, out[1]! - 0.06, out[2]! - 0.02];
+        },
+      });
+      return curl(head, path, radius, pitch, new Random(hash32(7, index)).next() * 2 * Math.PI);
+    },
+    params,
+  );
+  return { ...emptyStyle(head, 'Curly short'), hair: { ...DEFAULT_HAIR, colour: '#2e1d14', pointsPerStrand: 48 }, wisps };
+}
+
+/** Winds a helix of the given radius and pitch around a path; four control points per turn. */
+function curl(head: HeadMesh, path: readonly Vec3[], radius: number, pitch: number, phase: number): Vec3[] {
+  const count = path.length;
+  const positions = new Float64Array(count * 3);
+  const tangents = new Float64Array(count * 3);
+  path.forEach((p, i) => positions.set(p, i * 3));
+  for (let i = 0; i < count; i++) {
+    const a = path[Math.max(0, i - 1)]!;
+    const b = path[Math.min(count - 1, i + 1)]!;
+    const t = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+    const l = Math.hypot(...(t as [number, number, number])) || 1;
+    tangents.set([t[0]! / l, t[1]! / l, t[2]! / l], i * 3);
+  }
+  const { normals, binormals } = rotationMinimizingFrames(positions, tangents, count);
+  const wound: Vec3[] = [];
+  let travelled = 0;
+  for (let i = 0; i < count; i++) {
+    if (i > 0) {
+      const a = path[i - 1]!;
+      const b = path[i]!;
+      travelled += Math.hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
+    }
+    // The curl opens over the first centimetre so the root stays put.
+    const r = radius * Math.min(1, travelled / 0.01);
+    const angle = phase + (2 * Math.PI * travelled) / pitch;
+    const c = Math.cos(angle) * r;
+    const s = Math.sin(angle) * r;
+    wound.push([
+      path[i]![0] + c * normals[i * 3]! + s * binormals[i * 3]!,
+      path[i]![1] + c * normals[i * 3 + 1]! + s * binormals[i * 3 + 1]!,
+      path[i]![2] + c * normals[i * 3 + 2]! + s * binormals[i * 3 + 2]!,
+    ]);
+  }
+  const turns = travelled / pitch;
+  const points = controlPointsAlong(wound, Math.max(6, Math.round(turns * 4) + 2));
+  // Curls that dip toward the skin are lifted back out of it.
+  return points.map((p, i) => (i === 0 ? p : liftOutOfHead(head, p, 0.003)));
+}
+
+function liftOutOfHead(head: HeadMesh, p: Vec3, clearance: number): Vec3 {
+  const grid = head.distance;
+  let q: Vec3 = p;
+  for (let step = 0; step < 4; step++) {
+    const d = distanceAt(grid, q[0], q[1], q[2]);
+    if (d >= clearance) break;
+    const e = grid.cell * 0.5;
+    const g: Vec3 = [
+      distanceAt(grid, q[0] + e, q[1], q[2]) - distanceAt(grid, q[0] - e, q[1], q[2]),
+      distanceAt(grid, q[0], q[1] + e, q[2]) - distanceAt(grid, q[0], q[1] - e, q[2]),
+      distanceAt(grid, q[0], q[1], q[2] + e) - distanceAt(grid, q[0], q[1], q[2] - e),
+    ];
+    const l = Math.hypot(...g) || 1;
+    q = [q[0] + (g[0] / l) * (clearance - d), q[1] + (g[1] / l) * (clearance - d), q[2] + (g[2] / l) * (clearance - d)];
+  }
+  return q;
+}

@@ -1,0 +1,108 @@
+import { distanceAt, type DistanceGrid } from '../../geometry/head/DistanceGrid';
+import type { Vec3 } from '../HairStyle';
+
+/** How a preset combs its hair: the direction a strand wants to go at a point (need not be unit). */
+export type CombDirection = (point: Vec3, root: Vec3) => Vec3;
+
+export interface TraceOptions {
+  /** Total length of the path, metres. */
+  readonly length: number;
+  /** Height the strand rests at above the skin (the style's volume), metres. */
+  readonly lift: number;
+  readonly comb: CombDirection;
+  /** How quickly the strand turns toward where it wants to go, per metre. */
+  readonly stiffness?: number;
+  /** Stop early once the strand falls below this height (a hem), metres. */
+  readonly hemY?: number;
+}
+
+const STEP = 0.002;
+
+function gradient(grid: DistanceGrid, x: number, y: number, z: number): Vec3 {
+  const e = grid.cell * 0.5;
+  const g: Vec3 = [
+    distanceAt(grid, x + e, y, z) - distanceAt(grid, x - e, y, z),
+    distanceAt(grid, x, y + e, z) - distanceAt(grid, x, y - e, z),
+    distanceAt(grid, x, y, z + e) - distanceAt(grid, x, y, z - e),
+  ];
+  const l = Math.hypot(...g) || 1;
+  return [g[0] / l, g[1] / l, g[2] / l];
+}
+
+/**
+ * Traces where a combed strand lies, as a polyline from its root: it leaves
+ * the scalp along the normal, turns toward the comb direction (kept in the
+ * skin's tangent plane while close to the head), rises to `lift` above the
+ * skin and never sinks below it — the way brushed hair rests on a head —
+ * and falls under gravity once it has left the head.
+ */
+export function traceStrandPath(grid: DistanceGrid, root: Vec3, normal: Vec3, options: TraceOptions): Vec3[] {
+  const stiffness = options.stiffness ?? 60;
+  const path: Vec3[] = [root];
+  let p: Vec3 = root;
+  let d: Vec3 = normal;
+  // Combed hair lies on the head until the head curves away beneath it
+  // (the skin faces downward); from there it hangs free under gravity.
+  let resting = true;
+  const steps = Math.ceil(options.length / STEP);
+  for (let i = 1; i <= steps; i++) {
+    const travelled = i * STEP;
+    const n = gradient(grid, p[0], p[1], p[2]);
+    if (resting && n[1] < -0.2) resting = false;
+    let want: Vec3 = resting ? options.comb(p, root) : [0, -1, 0];
+    // Along the skin, never into it.
+    const into = want[0] * n[0] + want[1] * n[1] + want[2] * n[2];
+    if (resting || into < 0) want = [want[0] - into * n[0], want[1] - into * n[1], want[2] - into * n[2]];
+    const wl = Math.hypot(...want) || 1;
+    want = [want[0] / wl, want[1] / wl, want[2] / wl];
+    // Leave the root along the normal for the first few millimetres.
+    const turn = Math.min(1, stiffness * STEP) * (travelled < 0.006 ? 0.25 : 1);
+    d = [d[0] + turn * (want[0] - d[0]), d[1] + turn * (want[1] - d[1]), d[2] + turn * (want[2] - d[2])];
+    const dl = Math.hypot(...d) || 1;
+    d = [d[0] / dl, d[1] / dl, d[2] / dl];
+    let next: Vec3 = [p[0] + d[0] * STEP, p[1] + d[1] * STEP, p[2] + d[2] * STEP];
+    // Height above the skin: `lift` once clear of the root (reached gradually);
+    // resting hair is held at it, hanging hair only kept from sinking below.
+    const height = Math.min(options.lift, travelled * 0.5);
+    const skin = distanceAt(grid, next[0], next[1], next[2]);
+    if (skin < height || (resting && travelled > 0.006)) {
+      const m = gradient(grid, next[0], next[1], next[2]);
+      const push = height - skin;
+      next = [next[0] + m[0] * push, next[1] + m[1] * push, next[2] + m[2] * push];
+      const inward = d[0] * m[0] + d[1] * m[1] + d[2] * m[2];
+      if (inward < 0 || resting) {
+        d = [d[0] - inward * m[0], d[1] - inward * m[1], d[2] - inward * m[2]];
+        const l = Math.hypot(...d) || 1;
+        d = [d[0] / l, d[1] / l, d[2] / l];
+      }
+    }
+    p = next;
+    path.push(p);
+    if (options.hemY !== undefined && p[1] < options.hemY && travelled > 0.03) break;
+  }
+  return path;
+}
+
+/** `count` points at even arc length along a polyline, ends included: the key strand's control points. */
+export function controlPointsAlong(path: readonly Vec3[], count: number): Vec3[] {
+  const lengths = [0];
+  for (let i = 1; i < path.length; i++) {
+    const a = path[i - 1]!;
+    const b = path[i]!;
+    lengths.push(lengths[i - 1]! + Math.hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]));
+  }
+  const total = lengths[lengths.length - 1]!;
+  const points: Vec3[] = [];
+  let j = 1;
+  for (let k = 0; k < count; k++) {
+    const target = (total * k) / (count - 1);
+    while (j < path.length - 1 && lengths[j]! < target) j++;
+    const a = path[j - 1]!;
+    const b = path[j]!;
+    const span = lengths[j]! - lengths[j - 1]!;
+    const t = span > 0 ? Math.min(1, Math.max(0, (target - lengths[j - 1]!) / span)) : 0;
+    points.push([a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])]);
+  }
+  points[0] = path[0]!;
+  return points;
+}

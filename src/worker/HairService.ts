@@ -1,0 +1,76 @@
+import { HairGenerator } from '../model/HairGenerator';
+import type { WispId } from '../model/HairStyle';
+import type { HairReply, HairRequest } from './protocol';
+
+type Generate = Extract<HairRequest, { type: 'generate' }>;
+
+/**
+ * Answers hair requests: holds the head and generator, queues generate
+ * requests and, when it gets to them, skips every wisp that a later queued
+ * request asks for again (a drag sends many; only the newest shape matters).
+ */
+export class HairService {
+  private generator: HairGenerator | null = null;
+  private readonly queue: Generate[] = [];
+  private scheduled = false;
+
+  constructor(
+    private readonly post: (reply: HairReply, transfer: Transferable[]) => void,
+    private readonly schedule: (run: () => void) => void = (run) => setTimeout(run, 0),
+  ) {}
+
+  handle(request: HairRequest): void {
+    switch (request.type) {
+      case 'head':
+        this.generator = new HairGenerator(request.head);
+        return;
+      case 'roots':
+        this.need().setRootSettings(request.settings);
+        return;
+      case 'generate':
+        this.queue.push(request);
+        if (!this.scheduled) {
+          this.scheduled = true;
+          this.schedule(() => this.drain());
+        }
+        return;
+    }
+  }
+
+  private drain(): void {
+    this.scheduled = false;
+    const pending = this.queue.splice(0);
+    // The newest request for each wisp wins; older ones are answered "done" without work.
+    const newest = new Map<WispId, number>();
+    for (const request of pending) for (const wisp of request.wisps) newest.set(wisp.id, request.requestId);
+    for (const request of pending) {
+      const start = performance.now();
+      try {
+        const generator = this.need();
+        for (const wisp of request.wisps) {
+          if (newest.get(wisp.id) !== request.requestId) continue;
+          const strands = generator.generateWisp(wisp, request.hair);
+          this.post(
+            {
+              type: 'wisp',
+              requestId: request.requestId,
+              wispId: wisp.id,
+              positions: strands.positions,
+              strandCount: strands.strandCount,
+              pointsPerStrand: strands.pointsPerStrand,
+            },
+            [strands.positions.buffer],
+          );
+        }
+        this.post({ type: 'done', requestId: request.requestId, milliseconds: performance.now() - start }, []);
+      } catch (error) {
+        this.post({ type: 'error', requestId: request.requestId, message: error instanceof Error ? error.message : String(error) }, []);
+      }
+    }
+  }
+
+  private need(): HairGenerator {
+    if (!this.generator) throw new Error('the hair service has no head yet');
+    return this.generator;
+  }
+}

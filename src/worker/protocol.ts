@@ -1,0 +1,27 @@
+import type { HeadMesh } from '../geometry/head/HeadMesh';
+import type { HairParams, Wisp, WispId } from '../model/HairStyle';
+import type { RootSettings } from '../model/HairGenerator';
+
+/** Messages to the hair service (the worker, or its main-thread stand-in). */
+export type HairRequest =
+  | { readonly type: 'head'; readonly head: HeadMesh }
+  | { readonly type: 'roots'; readonly settings: RootSettings }
+  | {
+      readonly type: 'generate';
+      readonly requestId: number;
+      readonly hair: Pick<HairParams, 'pointsPerStrand' | 'seed'>;
+      readonly wisps: readonly Wisp[];
+    };
+
+/** Messages back. Positions are transferred, not copied. */
+export type HairReply =
+  | {
+      readonly type: 'wisp';
+      readonly requestId: number;
+      readonly wispId: WispId;
+      readonly positions: Float32Array;
+      readonly strandCount: number;
+      readonly pointsPerStrand: number;
+    }
+  | { readonly type: 'done'; readonly requestId: number; readonly milliseconds: number }
+  | { readonly type: 'error'; readonly requestId: number; readonly message: string };
