@@ -10,6 +10,8 @@
 import { writeFileSync } from 'node:fs';
 import { cpus } from 'node:os';
 import { benchInBrowser } from './browser/studioBench';
+import { buildMannequinHead } from '../src/geometry/head/mannequin';
+import { benchHairGeneration } from './model/hairGeneration';
 import { benchHeadBuild } from './model/headBuild';
 import { printTable, type BenchResults } from './table';
 
@@ -18,9 +20,21 @@ const notes: Record<string, string> = {
   'head.build_ms': 'mannequin build, median of 8 warm builds (Node); goal < 300',
   'head.build_browser_ms': 'mannequin build in Chromium, median of 7',
   'boot.first_frame_ms': 'page load to first frame at 1024x768, median of 3 loads',
+  'model.paper_roots_ms': 'root field for the paper-scale head (sampled once per density map and seed)',
+  'model.paper_strands': 'strands at the paper scale (count)',
+  'model.paper_ms': 'all wisps, 16,215 strands x 23 points, median of 5',
+  'model.roots100k_ms': 'root field for 100k strands (sampled once per density map and seed)',
+  'model.full100k_ms': 'all wisps, 100k strands x 32 points, collision included, median of 5; goal <= 10x floor',
+  'model.full100k_strands': 'strands in the full head (count)',
+  'model.floor100k_ms': 'the floor: new Float32Array of the same output, fill(1), median of 7',
+  'model.bytes_per_point': 'JS memory held per generated point (bytes); goal <= 16',
+  'model.wisp1k_strands': 'strands in the edited wisp (count)',
+  'model.wisp1k_ms': 'one wisp regenerated after a control-point move, median of 40; goal <= 2',
+  'worker.wisp1k_strands': 'strands in the wisp sent through the worker (count)',
+  'worker.wisp1k_roundtrip_ms': 'the same through the real worker in Chromium, transfer included, median of 40; goal <= 5',
 };
 
-const results: BenchResults = { ...benchHeadBuild() };
+const results: BenchResults = { ...benchHeadBuild(), ...benchHairGeneration(buildMannequinHead()) };
 if (!process.argv.includes('--node-only')) Object.assign(results, await benchInBrowser());
 printTable(results, notes);
 writeFileSync('bench-results.json', `${JSON.stringify(results, null, 2)}\n`);

@@ -2,12 +2,12 @@ import { expect, test } from '@playwright/test';
 import { canvasPixels, differingFraction, idle, meanColour, openStudio, studioState } from './studio';
 
 test('the head from the front', async ({ page }) => {
-  await openStudio(page);
+  await openStudio(page, '/?style=empty');
   await expect(page.locator('#viewport canvas')).toHaveScreenshot('head-front.png');
 });
 
 test('the head from the side', async ({ page }) => {
-  await openStudio(page);
+  await openStudio(page, '/?style=empty');
   await page.getByRole('button', { name: /Side/ }).click();
   await idle(page);
   const { camera } = await studioState(page);
@@ -16,7 +16,7 @@ test('the head from the side', async ({ page }) => {
 });
 
 test('an orbit drag turns the view', async ({ page }) => {
-  await openStudio(page);
+  await openStudio(page, '/?style=empty');
   const before = await studioState(page);
   const pixelsBefore = await canvasPixels(page);
   const box = (await page.locator('#viewport canvas').boundingBox())!;
@@ -34,7 +34,7 @@ test('an orbit drag turns the view', async ({ page }) => {
 });
 
 test('the orbit cannot lose the head', async ({ page }) => {
-  await openStudio(page);
+  await openStudio(page, '/?style=empty');
   const canvas = page.locator('#viewport canvas');
   const box = (await canvas.boundingBox())!;
   await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
@@ -50,7 +50,7 @@ test('the orbit cannot lose the head', async ({ page }) => {
 });
 
 test('the scalp toggle tints the triangles hair grows on', async ({ page }) => {
-  await openStudio(page);
+  await openStudio(page, '/?style=empty');
   const crown = (png: Awaited<ReturnType<typeof canvasPixels>>) => meanColour(png, 0.46, 0.16, 0.54, 0.2);
   const chin = (png: Awaited<ReturnType<typeof canvasPixels>>) => meanColour(png, 0.47, 0.8, 0.53, 0.83);
   const before = await canvasPixels(page);
@@ -75,7 +75,7 @@ test('the scalp toggle tints the triangles hair grows on', async ({ page }) => {
 test('follows the window size and caps the pixel ratio at 2', async ({ browser }) => {
   const context = await browser.newContext({ viewport: { width: 300, height: 200 }, deviceScaleFactor: 3 });
   const page = await context.newPage();
-  await openStudio(page);
+  await openStudio(page, '/?style=empty');
   const size = () =>
     page.evaluate(() => {
       const canvas = document.querySelector('#viewport canvas') as HTMLCanvasElement;

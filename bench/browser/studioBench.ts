@@ -25,9 +25,18 @@ export async function benchInBrowser(): Promise<BenchResults> {
       if (load === 0) headBuilds = await page.evaluate(() => window.__hair!.bench.headBuild(7));
       await page.close();
     }
+    // The worker round trip on a bald head, so no rendering competes for the cores.
+    const page = await browser.newPage({ viewport: { width: 1024, height: 768 }, deviceScaleFactor: 1 });
+    await page.goto(`http://127.0.0.1:${PORT}/?style=empty`);
+    await page.waitForFunction(() => window.__hair !== undefined);
+    await page.evaluate(() => window.__hair!.ready);
+    const roundtrip = await page.evaluate(() => window.__hair!.bench.wispRoundtrip(40));
+    await page.close();
     return {
       'boot.first_frame_ms': median(firstFrames),
       'head.build_browser_ms': median(headBuilds),
+      'worker.wisp1k_strands': roundtrip.strands,
+      'worker.wisp1k_roundtrip_ms': median(roundtrip.times),
     };
   } finally {
     await browser.close();

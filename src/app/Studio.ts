@@ -1,6 +1,7 @@
 import { headFingerprint } from '../geometry/head/headFingerprint';
 import { headKey, type HeadMesh } from '../geometry/head/HeadMesh';
-import type { HairStyle } from '../model/HairStyle';
+import type { Distribution, HairStyle } from '../model/HairStyle';
+import { setWispParams } from '../model/ops';
 import type { PresetEntry } from '../io/presets';
 import { HairLines } from '../render/HairLines';
 import { HeadModel } from '../render/HeadModel';
@@ -87,6 +88,21 @@ export class Studio {
         value: () => this.presetId,
         choose: (id) => this.options.openPreset(id),
       },
+      {
+        kind: 'choice',
+        id: 'distribution',
+        label: 'Offsets',
+        title: "How member strands spread around each wisp's key strand: the paper's offsets keep a wisp's shape, Choe & Ko's make curved wisps wavy",
+        options: () => [
+          ...(this.distribution() === 'mixed' ? [{ value: 'mixed', label: 'Mixed' }] : []),
+          { value: 'linear-offset', label: 'Linear (paper)' },
+          { value: 'choe-ko', label: 'Choe & Ko' },
+        ],
+        value: () => this.distribution(),
+        choose: (value) => {
+          if (value === 'linear-offset' || value === 'choe-ko') this.setDistribution(value);
+        },
+      },
       'separator',
       {
         id: 'scalp',
@@ -119,6 +135,20 @@ export class Studio {
   /** Replaces the whole style (opening a preset or a file). `presetId` names a built-in one. */
   openStyle(style: HairStyle, presetId = ''): void {
     this.presetId = presetId;
+    this.store.set(style);
+    this.toolbar.refresh();
+  }
+
+  /** The offset distribution every wisp uses, or 'mixed'. */
+  distribution(): Distribution | 'mixed' {
+    const kinds = new Set(this.store.current.wisps.map((w) => w.params.distribution));
+    return kinds.size === 1 ? [...kinds][0]! : kinds.size === 0 ? 'linear-offset' : 'mixed';
+  }
+
+  /** Sets the offset distribution of every wisp (one new document). */
+  setDistribution(distribution: Distribution): void {
+    let style = this.store.current;
+    for (const wisp of style.wisps) style = setWispParams(style, { wispId: wisp.id, params: { distribution } });
     this.store.set(style);
     this.toolbar.refresh();
   }
@@ -158,6 +188,7 @@ export class Studio {
   }
 
   private showStyle(style: HairStyle): void {
+    this.toolbar.refresh();
     this.hairLines.setColour(style.hair.colour);
     this.hairClient.update(style);
     this.showStatus();

@@ -1,8 +1,9 @@
 import type { CameraViewName } from '../render/cameraViews';
-import { buildMannequinHead } from '../geometry/head/mannequin';
 import { HairGenerator } from '../model/HairGenerator';
 import type { HairParams, HairStyle } from '../model/HairStyle';
+import { setHairParams } from '../model/ops';
 import { validateStyle } from '../model/validateStyle';
+import { benchHeadBuild, benchWispRoundtrip } from './benchInPage';
 import type { Studio, StudioState } from './Studio';
 
 /**
@@ -38,6 +39,8 @@ export interface StudioTestHandle {
     headBuild(runs: number): number[];
     /** performance.now() at the end of the first frame, or null before it. */
     firstFrameAt(): number | null;
+    /** A 1,000-strand wisp regenerated through the real worker after each move: times in ms. */
+    wispRoundtrip(runs: number): Promise<{ times: number[]; strands: number }>;
   };
 }
 
@@ -76,7 +79,7 @@ export function installTestHandle(ready: Promise<void>, studio: () => Studio | n
     },
     setHair: (params) => {
       const s = need();
-      s.store.set({ ...s.store.current, hair: { ...s.store.current.hair, ...params } });
+      s.store.set(setHairParams(s.store.current, { params }));
     },
     wispPositions: (wispId) => {
       const positions = need().hairLines.wispPositions(wispId);
@@ -92,13 +95,9 @@ export function installTestHandle(ready: Promise<void>, studio: () => Studio | n
       return Array.from(mainThread.generateWisp(wisp, style.hair).positions);
     },
     bench: {
-      headBuild: (runs) =>
-        Array.from({ length: runs }, () => {
-          const start = performance.now();
-          buildMannequinHead();
-          return performance.now() - start;
-        }),
+      headBuild: benchHeadBuild,
       firstFrameAt: () => studio()?.viewport.frames.firstFrameAt ?? null,
+      wispRoundtrip: (runs) => benchWispRoundtrip(need().head, runs),
     },
   };
 }

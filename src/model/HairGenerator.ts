@@ -3,6 +3,7 @@ import { sampleRootField, type RootField } from '../geometry/roots/rootField';
 import { generateMembers } from '../geometry/strands/generateMembers';
 import { sampleKeyStrand, type KeyStrandSampling } from '../geometry/strands/sampleKeyStrand';
 import type { DensityMap, HairParams, Wisp, WispId } from './HairStyle';
+import { anchorNormal } from './scalpAnchor';
 
 /** One wisp's generated hair: `strandCount` strands of `pointsPerStrand` points, xyz each. */
 export interface WispStrands {
@@ -19,7 +20,7 @@ export function densityPerSquareMetre(head: HeadMesh, density: DensityMap, densi
   const perTriangle = new Float64Array(head.indices.length / 3);
   const base = (density.default * densityScale) / SQUARE_CM;
   for (const t of head.scalpTriangles) perTriangle[t] = base;
-  for (const [t, value] of density.overrides) if (head.scalpMask[t]) perTriangle[t] = (value * densityScale) / SQUARE_CM;
+  for (const [t, value] of density.overrides) perTriangle[t] = (value * densityScale) / SQUARE_CM;
   return perTriangle;
 }
 
@@ -93,24 +94,10 @@ export class HairGenerator {
       wisp.keyStrand,
       pointsPerStrand,
       wisp.params.offsetGrowth,
-      this.anchorNormal(wisp.triangles[0]!),
+      anchorNormal(this.head, wisp.triangles[0]!),
       this.head.distance,
     );
     this.samplings.set(wisp.keyStrand, { key, sampling });
     return sampling;
-  }
-
-  /** The scalp normal at a triangle's centroid (its vertex normals averaged). */
-  private anchorNormal(triangle: number): [number, number, number] {
-    const { indices, normals } = this.head;
-    const n = [0, 0, 0] as [number, number, number];
-    for (let k = 0; k < 3; k++) {
-      const v = indices[triangle * 3 + k]! * 3;
-      n[0] += normals[v]!;
-      n[1] += normals[v + 1]!;
-      n[2] += normals[v + 2]!;
-    }
-    const length = Math.hypot(...n) || 1;
-    return [n[0] / length, n[1] / length, n[2] / length];
   }
 }

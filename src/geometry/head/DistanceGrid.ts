@@ -8,25 +8,34 @@ import type { SampledField } from './symmetricSurfaceNets';
 export interface DistanceGrid {
   readonly origin: readonly [number, number, number];
   readonly cell: number;
+  /** 1 / cell: lookups multiply rather than divide. */
+  readonly inverseCell: number;
   readonly size: readonly [number, number, number];
   /** Value (i, j, k) at index (k·ny + j)·nx + i. */
   readonly values: Float32Array;
 }
 
-/** Where the grid has no data the head is far: report this much. */
-const OUTSIDE = 1;
 
 export function distanceGridFromSamples(samples: SampledField): DistanceGrid {
-  return { origin: samples.origin, cell: samples.cell, size: samples.size, values: Float32Array.from(samples.values) };
+  return {
+    origin: samples.origin,
+    cell: samples.cell,
+    inverseCell: 1 / samples.cell,
+    size: samples.size,
+    values: Float32Array.from(samples.values),
+  };
 }
 
 /** Signed distance at (x, y, z), trilinear between grid samples. */
 export function distanceAt(grid: DistanceGrid, x: number, y: number, z: number): number {
-  const [nx, ny, nz] = grid.size;
-  const fx = (x - grid.origin[0]) / grid.cell;
-  const fy = (y - grid.origin[1]) / grid.cell;
-  const fz = (z - grid.origin[2]) / grid.cell;
-  if (!(fx >= 0 && fy >= 0 && fz >= 0 && fx < nx - 1 && fy < ny - 1 && fz < nz - 1)) return OUTSIDE;
+  const nx = grid.size[0];
+  const ny = grid.size[1];
+  const nz = grid.size[2];
+  const inverse = grid.inverseCell;
+  const fx = (x - grid.origin[0]) * inverse;
+  const fy = (y - grid.origin[1]) * inverse;
+  const fz = (z - grid.origin[2]) * inverse;
+  if (!(fx >= 0 && fy >= 0 && fz >= 0 && fx < nx - 1 && fy < ny - 1 && fz < nz - 1)) return beyondGrid(grid, fx, fy, fz);
   const i = fx | 0;
   const j = fy | 0;
   const k = fz | 0;
@@ -48,20 +57,45 @@ export function distanceAt(grid: DistanceGrid, x: number, y: number, z: number):
 }
 
 /**
- * Moves point `index` of `points` (xyz triples) out of the head to `margin`
- * metres outside the skin if it lies closer; returns whether it moved.
- * Newton steps along the distance gradient: the skin is smooth on the scale
- * of a cell, so two steps land within a few micrometres.
+ * Outside the grid (which encloses the head with room to spare): the value
+ * at the nearest point of the grid plus the way there. Continuous, with a
+ * gradient pointing away from the head, so long hair hanging past the grid
+ * still reads as outside and still knows which way is out.
  */
-export function pushOutOfHead(grid: DistanceGrid, points: Float32Array | Float64Array, index: number, margin: number): boolean {
+function beyondGrid(grid: DistanceGrid, fx: number, fy: number, fz: number): number {
+  const cx = Math.min(grid.size[0] - 1.001, Math.max(0, fx));
+  const cy = Math.min(grid.size[1] - 1.001, Math.max(0, fy));
+  const cz = Math.min(grid.size[2] - 1.001, Math.max(0, fz));
+  const away = Math.hypot(fx - cx, fy - cy, fz - cz) * grid.cell;
+  return (
+    distanceAt(grid, grid.origin[0] + cx * grid.cell, grid.origin[1] + cy * grid.cell, grid.origin[2] + cz * grid.cell) + away
+  );
+}
+
+/**
+ * Moves point `index` of `points` (xyz triples) out of the head to `margin`
+ * metres outside the skin if it lies closer. Newton steps along the distance
+ * gradient: points just under the skin (hair brushing the head) land on the
+ * margin in one or two. Returns false, leaving the point where it was, if
+ * that would move it farther than `maxMove` or leave it inside: deep inside
+ * (in a crease behind the ear, near the medial axis) the gradient can lead
+ * to some far side of the head.
+ */
+export function pushOutOfHead(
+  grid: DistanceGrid,
+  points: Float32Array | Float64Array,
+  index: number,
+  margin: number,
+  maxMove = Infinity,
+): boolean {
   const o = index * 3;
   let x = points[o]!;
   let y = points[o + 1]!;
   let z = points[o + 2]!;
   let d = distanceAt(grid, x, y, z);
-  if (d >= margin) return false;
+  if (d >= margin) return true;
   const e = grid.cell * 0.25;
-  for (let step = 0; step < 3 && d < margin; step++) {
+  for (let step = 0; step < 8 && d < margin; step++) {
     const gx = (distanceAt(grid, x + e, y, z) - distanceAt(grid, x - e, y, z)) / (2 * e);
     const gy = (distanceAt(grid, x, y + e, z) - distanceAt(grid, x, y - e, z)) / (2 * e);
     const gz = (distanceAt(grid, x, y, z + e) - distanceAt(grid, x, y, z - e)) / (2 * e);
@@ -74,6 +108,7 @@ export function pushOutOfHead(grid: DistanceGrid, points: Float32Array | Float64
     z += s * gz;
     d = distanceAt(grid, x, y, z);
   }
+  if (d < 0 || (x - points[o]!) ** 2 + (y - points[o + 1]!) ** 2 + (z - points[o + 2]!) ** 2 > maxMove * maxMove) return false;
   points[o] = x;
   points[o + 1] = y;
   points[o + 2] = z;

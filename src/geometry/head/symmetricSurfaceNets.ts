@@ -50,6 +50,24 @@ export interface SampledField {
   readonly values: Float64Array;
 }
 
+/** Trilinear value of a coarse grid at fractional grid coordinates (clamped to the grid). */
+function coarseAt(values: Float64Array, nx: number, ny: number, nz: number, fx: number, fy: number, fz: number): number {
+  const i = Math.min(nx - 2, Math.max(0, Math.floor(fx)));
+  const j = Math.min(ny - 2, Math.max(0, Math.floor(fy)));
+  const k = Math.min(nz - 2, Math.max(0, Math.floor(fz)));
+  const u = Math.min(1, Math.max(0, fx - i));
+  const v = Math.min(1, Math.max(0, fy - j));
+  const w = Math.min(1, Math.max(0, fz - k));
+  const at = (a: number, b: number, c: number): number => values[((k + c) * ny + (j + b)) * nx + (i + a)]!;
+  const x00 = at(0, 0, 0) + u * (at(1, 0, 0) - at(0, 0, 0));
+  const x10 = at(0, 1, 0) + u * (at(1, 1, 0) - at(0, 1, 0));
+  const x01 = at(0, 0, 1) + u * (at(1, 0, 1) - at(0, 0, 1));
+  const x11 = at(0, 1, 1) + u * (at(1, 1, 1) - at(0, 1, 1));
+  const y0 = x00 + v * (x10 - x00);
+  const y1 = x01 + v * (x11 - x01);
+  return y0 + w * (y1 - y0);
+}
+
 /** Mesh the zero set of `field` (negative inside) over a grid symmetric about x = 0. */
 export function symmetricSurfaceNets(field: ScalarField, spec: SymmetricGridSpec): SymmetricQuadMesh {
   const h = spec.cell;
@@ -92,7 +110,16 @@ export function symmetricSurfaceNets(field: ScalarField, spec: SymmetricGridSpec
       for (let i = halfX; i < nx; i++) {
         const ci = Math.min(cnx - 1, Math.round((i - halfX) / 2));
         const near = coarseValues[(ck * cny + cj) * cnx + ci]!;
-        const v = Math.abs(near) > far ? near : field(xOf(i), y, z);
+        let v: number;
+        if (Math.abs(near) > far) {
+          // Only the sign matters to the mesher here; the distance grid made
+          // from these samples wants a smooth field, so interpolate the coarse
+          // pass rather than copy it (copies would make flat steps).
+          const smooth = coarseAt(coarseValues, cnx, cny, cnz, (i - halfX) / 2, j / 2, k / 2);
+          v = smooth * near > 0 && Math.abs(smooth) > LIPSCHITZ * h ? smooth : near;
+        } else {
+          v = field(xOf(i), y, z);
+        }
         values[sampleIndex(i, j, k)] = v;
         values[sampleIndex(nx - 1 - i, j, k)] = v;
       }

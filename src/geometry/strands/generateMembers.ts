@@ -1,4 +1,4 @@
-import { pushOutOfHead, type DistanceGrid } from '../head/DistanceGrid';
+import { distanceAt, pushOutOfHead, type DistanceGrid } from '../head/DistanceGrid';
 import { hash32, Random } from '../random';
 import type { KeyStrandSampling } from './sampleKeyStrand';
 
@@ -14,6 +14,55 @@ export interface MemberParams {
 
 /** Gap kept between hair and skin, metres: a little more than a hair's width. */
 export const SKIN_MARGIN = 5e-4;
+
+/**
+ * A one-sample test that most points near the head pass: the nearest grid
+ * sample is within √3/2 of a cell, so a value that far above the margin
+ * (with slope up to 1.5) proves the point clear without interpolating.
+ */
+function clearOfSkin(grid: DistanceGrid, points: Float32Array, o: number): boolean {
+  const nx = grid.size[0];
+  const ny = grid.size[1];
+  const nz = grid.size[2];
+  const inverse = grid.inverseCell;
+  const fx = (points[o]! - grid.origin[0]) * inverse + 0.5;
+  const fy = (points[o + 1]! - grid.origin[1]) * inverse + 0.5;
+  const fz = (points[o + 2]! - grid.origin[2]) * inverse + 0.5;
+  if (!(fx >= 0 && fy >= 0 && fz >= 0 && fx < nx && fy < ny && fz < nz)) return true;
+  const i = fx | 0;
+  const j = fy | 0;
+  const k = fz | 0;
+  return grid.values[(k * ny + j) * nx + i]! > SKIN_MARGIN + 1.3 * grid.cell;
+}
+
+/** The farthest a point is pushed straight out of the skin; deeper points are handled along their strand. */
+const MAX_PUSH = 0.015;
+
+/**
+ * Keeps point `index` (not a root) outside the skin. Just under it, it is
+ * pushed straight out. Deeper (a key strand driven through the head, or a
+ * crease behind an ear), the strand is followed from its previous point,
+ * which is outside, to where it enters the skin, and the point is put there,
+ * on the margin: the strand rests against the head instead of jumping.
+ */
+function keepOutOfHead(grid: DistanceGrid, points: Float32Array, index: number): void {
+  if (pushOutOfHead(grid, points, index, SKIN_MARGIN, MAX_PUSH)) return;
+  const o = index * 3;
+  const px = points[o - 3]!;
+  const py = points[o - 2]!;
+  const pz = points[o - 1]!;
+  let inside = 1;
+  let outside = 0;
+  for (let step = 0; step < 12; step++) {
+    const t = (inside + outside) / 2;
+    const d = distanceAt(grid, px + t * (points[o]! - px), py + t * (points[o + 1]! - py), pz + t * (points[o + 2]! - pz));
+    if (d < SKIN_MARGIN) inside = t;
+    else outside = t;
+  }
+  points[o] = px + outside * (points[o]! - px);
+  points[o + 1] = py + outside * (points[o + 1]! - py);
+  points[o + 2] = pz + outside * (points[o + 2]! - pz);
+}
 
 /**
  * The random draws of one member strand, made from its root's identity so
@@ -44,16 +93,50 @@ export function drawMember(random: Random, seed: number, root: number, params: M
 }
 
 /**
+ * The offset of each control point of member `draw` (xyz, metres), into `out`:
+ * - `linear-offset` (the paper): one offset vector per member, fixed in the
+ *   key strand's rotation-minimising frame, its length ℓ times the growth
+ *   at each control point (0 at the root, so roots stay on the scalp);
+ * - `choe-ko`: an independent random vector per control point, uniform in
+ *   the ball of radius maxOffset times the same growth.
+ */
+export function memberControlOffsets(
+  key: KeyStrandSampling,
+  draw: MemberDraw,
+  params: MemberParams,
+  random: Random,
+  out: Float64Array,
+): void {
+  const frames = key.controlFrames;
+  for (let k = 0; k < key.controlPointCount; k++) {
+    const g = key.controlGrowth[k]!;
+    if (params.distribution === 'choe-ko') {
+      const z = 2 * random.next() - 1;
+      const phi = 2 * Math.PI * random.next();
+      const r = Math.sqrt(Math.max(0, 1 - z * z));
+      const radius = params.maxOffset * g * Math.cbrt(random.next());
+      out[k * 3] = radius * r * Math.cos(phi);
+      out[k * 3 + 1] = radius * r * Math.sin(phi);
+      out[k * 3 + 2] = radius * z;
+    } else {
+      const l = draw.offset * g;
+      const f = k * 9;
+      for (let c = 0; c < 3; c++) {
+        out[k * 3 + c] = l * (draw.dt * frames[f + c]! + draw.dn * frames[f + 3 + c]! + draw.db * frames[f + 6 + c]!);
+      }
+    }
+  }
+}
+
+/**
  * Writes the member strands of one wisp into `out` (xyz per point, strands
  * one after another, `pointsPerStrand` points each).
  *
- * A member is the key strand reproduced at the member's root, plus an
- * offset that is zero at the root and grows along the strand:
- * - `linear-offset` (the paper): one offset vector per member, fixed in the
- *   key strand's rotation-minimising frame, its length following the growth
- *   profile — the member keeps the key strand's shape;
- * - `choe-ko`: an independent random offset at every control point, joined
- *   by the key strand's own spline — uniformly curved wisps turn wavy.
+ * A member is the key strand reproduced at the member's root plus an offset
+ * curve: the key strand's own spline (same knots) through the member's
+ * control-point offsets (memberControlOffsets). The paper's offsets keep the
+ * key strand's shape; Choe & Ko's make uniformly curved wisps wavy. Members
+ * shortened by length variation read the key strand up to their length.
  * Points that would fall inside the head are pushed out to SKIN_MARGIN.
  *
  * @param roots xyz of the members' roots, metres, on the scalp
@@ -73,15 +156,14 @@ export function generateMembers(
   const fine = key.fine;
   const last = fine - 2;
   const kp = key.positions;
-  const tg = key.tangentGrowth;
-  const ng = key.normalGrowth;
-  const bg = key.binormalGrowth;
-  const maxGrowth = key.growth[fine - 1]!;
+  const weights = key.weights;
+  const weightIndex = key.weightIndex;
+  const maxGrowth = key.controlGrowth[key.controlPointCount - 1]!;
   const random = new Random(0);
   const draw: MemberDraw = { length: 1, offset: 0, dt: 0, dn: 0, db: 0 };
+  const offsets = new Float64Array(key.controlPointCount * 3);
+  const frames = key.grownFrames;
   const choeKo = params.distribution === 'choe-ko';
-  const n = key.controlPointCount;
-  const controlOffsets = new Float64Array(n * 3);
   const fineScale = (fine - 1) / (pointsPerStrand - 1);
   const kx0 = kp[0]!;
   const ky0 = kp[1]!;
@@ -89,27 +171,19 @@ export function generateMembers(
 
   for (let m = 0; m < strands; m++) {
     drawMember(random, seed, rootIds[m]!, params, draw);
+    if (choeKo) memberControlOffsets(key, draw, params, random, offsets);
+    const lt = draw.offset * draw.dt;
+    const ln = draw.offset * draw.dn;
+    const lb = draw.offset * draw.db;
     const rx = roots[m * 3]!;
     const ry = roots[m * 3 + 1]!;
     const rz = roots[m * 3 + 2]!;
     const dx = rx - kx0;
     const dy = ry - ky0;
     const dz = rz - kz0;
-    const shift = Math.hypot(dx, dy, dz);
-    if (choeKo) {
-      // Choe & Ko: every control point its own offset, uniform in the ball
-      // whose radius follows the same growth profile (zero at the root).
-      for (let k = 0; k < n; k++) {
-        const z = 2 * random.next() - 1;
-        const phi = 2 * Math.PI * random.next();
-        const r = Math.sqrt(Math.max(0, 1 - z * z));
-        const radius = params.maxOffset * key.controlGrowth[k]! * Math.cbrt(random.next());
-        controlOffsets[k * 3] = radius * r * Math.cos(phi);
-        controlOffsets[k * 3 + 1] = radius * r * Math.sin(phi);
-        controlOffsets[k * 3 + 2] = radius * z;
-      }
-    }
-    const reach = shift + (choeKo ? params.maxOffset * maxGrowth : draw.offset * maxGrowth);
+    // How far this member can stray from the key strand: bounds the distance
+    // lookups to the points that could be near the skin.
+    const reach = Math.hypot(dx, dy, dz) + (choeKo ? params.maxOffset : draw.offset) * maxGrowth * 1.2;
     const base = m * pointsPerStrand;
     out[base * 3] = rx;
     out[base * 3 + 1] = ry;
@@ -120,47 +194,41 @@ export function generateMembers(
       if (i > last) i = last;
       const a = f - i;
       const i3 = i * 3;
-      const o = (base + j) * 3;
-      let px = kp[i3]! + a * (kp[i3 + 3]! - kp[i3]!) + dx;
-      let py = kp[i3 + 1]! + a * (kp[i3 + 4]! - kp[i3 + 1]!) + dy;
-      let pz = kp[i3 + 2]! + a * (kp[i3 + 5]! - kp[i3 + 2]!) + dz;
+      let ox0: number, oy0: number, oz0: number, ox1: number, oy1: number, oz1: number;
       if (choeKo) {
-        let ox0 = 0, oy0 = 0, oz0 = 0, ox1 = 0, oy1 = 0, oz1 = 0;
+        ox0 = oy0 = oz0 = ox1 = oy1 = oz1 = 0;
+        const i4 = i * 4;
         for (let q = 0; q < 4; q++) {
-          const w0 = key.weights[i * 4 + q]!;
-          const c0 = key.weightIndex[i * 4 + q]! * 3;
-          ox0 += w0 * controlOffsets[c0]!;
-          oy0 += w0 * controlOffsets[c0 + 1]!;
-          oz0 += w0 * controlOffsets[c0 + 2]!;
-          const w1 = key.weights[i * 4 + 4 + q]!;
-          const c1 = key.weightIndex[i * 4 + 4 + q]! * 3;
-          ox1 += w1 * controlOffsets[c1]!;
-          oy1 += w1 * controlOffsets[c1 + 1]!;
-          oz1 += w1 * controlOffsets[c1 + 2]!;
+          const w0 = weights[i4 + q]!;
+          const c0 = weightIndex[i4 + q]! * 3;
+          ox0 += w0 * offsets[c0]!;
+          oy0 += w0 * offsets[c0 + 1]!;
+          oz0 += w0 * offsets[c0 + 2]!;
+          const w1 = weights[i4 + 4 + q]!;
+          const c1 = weightIndex[i4 + 4 + q]! * 3;
+          ox1 += w1 * offsets[c1]!;
+          oy1 += w1 * offsets[c1 + 1]!;
+          oz1 += w1 * offsets[c1 + 2]!;
         }
-        px += ox0 + a * (ox1 - ox0);
-        py += oy0 + a * (oy1 - oy0);
-        pz += oz0 + a * (oz1 - oz0);
       } else {
-        const l = draw.offset;
-        const t = draw.dt;
-        const nn = draw.dn;
-        const b = draw.db;
-        const x0 = t * tg[i3]! + nn * ng[i3]! + b * bg[i3]!;
-        const y0 = t * tg[i3 + 1]! + nn * ng[i3 + 1]! + b * bg[i3 + 1]!;
-        const z0 = t * tg[i3 + 2]! + nn * ng[i3 + 2]! + b * bg[i3 + 2]!;
-        const x1 = t * tg[i3 + 3]! + nn * ng[i3 + 3]! + b * bg[i3 + 3]!;
-        const y1 = t * tg[i3 + 4]! + nn * ng[i3 + 4]! + b * bg[i3 + 4]!;
-        const z1 = t * tg[i3 + 5]! + nn * ng[i3 + 5]! + b * bg[i3 + 5]!;
-        px += l * (x0 + a * (x1 - x0));
-        py += l * (y0 + a * (y1 - y0));
-        pz += l * (z0 + a * (z1 - z0));
+        // The same spline, folded into the key strand's grown frames (one
+        // direction per member, so the sum over control points is precomputed).
+        const i9 = i * 9;
+        ox0 = lt * frames[i9]! + ln * frames[i9 + 3]! + lb * frames[i9 + 6]!;
+        oy0 = lt * frames[i9 + 1]! + ln * frames[i9 + 4]! + lb * frames[i9 + 7]!;
+        oz0 = lt * frames[i9 + 2]! + ln * frames[i9 + 5]! + lb * frames[i9 + 8]!;
+        ox1 = lt * frames[i9 + 9]! + ln * frames[i9 + 12]! + lb * frames[i9 + 15]!;
+        oy1 = lt * frames[i9 + 10]! + ln * frames[i9 + 13]! + lb * frames[i9 + 16]!;
+        oz1 = lt * frames[i9 + 11]! + ln * frames[i9 + 14]! + lb * frames[i9 + 17]!;
       }
-      out[o] = px;
-      out[o + 1] = py;
-      out[o + 2] = pz;
+      const o = (base + j) * 3;
+      out[o] = kp[i3]! + a * (kp[i3 + 3]! - kp[i3]!) + dx + ox0 + a * (ox1 - ox0);
+      out[o + 1] = kp[i3 + 1]! + a * (kp[i3 + 4]! - kp[i3 + 1]!) + dy + oy0 + a * (oy1 - oy0);
+      out[o + 2] = kp[i3 + 2]! + a * (kp[i3 + 5]! - kp[i3 + 2]!) + dz + oz0 + a * (oz1 - oz0);
       // Only points that could be near the skin pay for a distance lookup.
-      if (grid && key.spanClearance[i]! - reach < SKIN_MARGIN * 2) pushOutOfHead(grid, out, base + j, SKIN_MARGIN);
+      if (grid && key.spanClearance[i]! - reach < SKIN_MARGIN * 2 && !clearOfSkin(grid, out, o)) {
+        keepOutOfHead(grid, out, base + j);
+      }
     }
   }
 }

@@ -18,19 +18,22 @@ export interface KeyStrandSampling {
   /** xyz per fine sample, metres, evenly spaced along the key strand. */
   readonly positions: Float64Array;
   /**
-   * The rotation-minimising frame per fine sample, pre-scaled by the offset
-   * growth there: a member's offset at sample i is ℓ·(d_T·Tg + d_N·Ng + d_B·Bg).
+   * Per fine sample, the key strand's spline as weights over 4 control
+   * points: applied to per-control-point offsets, they give the member's
+   * offset curve through the same knots.
    */
-  readonly tangentGrowth: Float64Array;
-  readonly normalGrowth: Float64Array;
-  readonly binormalGrowth: Float64Array;
-  /** Offset growth g per fine sample: 0 at the root, 1 at the first control point, 1 + offsetGrowth at the tip. */
-  readonly growth: Float64Array;
-  /** Per fine sample, the spline as weights over 4 control points (for per-control-point offsets). */
   readonly weightIndex: Int32Array;
   readonly weights: Float64Array;
-  /** Offset growth at each control point. */
+  /** Offset growth at each control point: 0 at the root, 1 at the first control point, 1 + offsetGrowth at the tip. */
   readonly controlGrowth: Float64Array;
+  /** The rotation-minimising frame at each control point: tangent, normal, binormal (xyz each, 9 per point). */
+  readonly controlFrames: Float64Array;
+  /**
+   * Per fine sample, the spline through the control points' frames scaled
+   * by their growth (tangent, normal, binormal: 9 numbers): the paper's
+   * member offset there is ℓ·(d_T·T̃ + d_N·Ñ + d_B·B̃), no per-member spline.
+   */
+  readonly grownFrames: Float64Array;
   /**
    * Per span between fine samples i and i + 1, a lower bound on the signed
    * distance (metres) from any point of the span to the head; +∞ without a head.
@@ -71,7 +74,7 @@ export function sampleKeyStrand(
   const curve = centripetalCatmullRom(flat);
   const fine = FINE_PER_SEGMENT * (pointsPerStrand - 1) + 1;
   const sampled = sampleByArcLength(curve, fine);
-  const { normals, binormals } = rotationMinimizingFrames(sampled.positions, sampled.tangents, fine, rootNormal ?? undefined);
+  const { normals } = rotationMinimizingFrames(sampled.positions, sampled.tangents, fine, rootNormal ?? undefined);
 
   // Arc fraction of each control point: where the sample parameters pass its knot.
   const controlFraction = new Float64Array(n);
@@ -88,49 +91,86 @@ export function sampleKeyStrand(
   controlFraction[n - 1] = 1;
   const s1 = n > 1 ? controlFraction[1]! : 1;
 
-  const growth = new Float64Array(fine);
-  const tangentGrowth = new Float64Array(fine * 3);
-  const normalGrowth = new Float64Array(fine * 3);
-  const binormalGrowth = new Float64Array(fine * 3);
   const weightIndex = new Int32Array(fine * 4);
   const weights = new Float64Array(fine * 4);
   const clearance = new Float64Array(fine);
   const spanClearance = new Float64Array(fine - 1);
   const idx = new Int32Array(4);
   const w = new Float64Array(4);
+  const p = sampled.positions;
   for (let i = 0; i < fine; i++) {
-    const g = offsetGrowthAt(i / (fine - 1), s1, offsetGrowth);
-    growth[i] = g;
-    for (let c = 0; c < 3; c++) {
-      tangentGrowth[i * 3 + c] = g * sampled.tangents[i * 3 + c]!;
-      normalGrowth[i * 3 + c] = g * normals[i * 3 + c]!;
-      binormalGrowth[i * 3 + c] = g * binormals[i * 3 + c]!;
-    }
     curveWeights(curve, params[i]!, idx, w);
     weightIndex.set(idx, i * 4);
     weights.set(w, i * 4);
-    const p = sampled.positions;
     clearance[i] = grid ? distanceAt(grid, p[i * 3]!, p[i * 3 + 1]!, p[i * 3 + 2]!) : Infinity;
   }
   // The distance changes by at most the distance moved (times the field's
-  // slope, about 1 near the skin): half a span below the lower end is safe.
+  // slope, about 1 near the skin): a little below the lower end is safe.
   const span = sampled.length / (fine - 1);
   for (let i = 0; i < fine - 1; i++) spanClearance[i] = Math.min(clearance[i]!, clearance[i + 1]!) - 0.75 * span;
+
   const controlGrowth = new Float64Array(n);
-  for (let k = 0; k < n; k++) controlGrowth[k] = offsetGrowthAt(controlFraction[k]!, s1, offsetGrowth);
+  const controlFrames = new Float64Array(n * 9);
+  for (let k = 0; k < n; k++) {
+    controlGrowth[k] = offsetGrowthAt(controlFraction[k]!, s1, offsetGrowth);
+    frameAt(controlFraction[k]! * (fine - 1), sampled.tangents, normals, controlFrames, k * 9);
+  }
+
+  const grownFrames = new Float64Array(fine * 9);
+  for (let i = 0; i < fine; i++) {
+    for (let q = 0; q < 4; q++) {
+      const k = weightIndex[i * 4 + q]!;
+      const weight = weights[i * 4 + q]! * controlGrowth[k]!;
+      for (let c = 0; c < 9; c++) grownFrames[i * 9 + c] += weight * controlFrames[k * 9 + c]!;
+    }
+  }
 
   return {
     fine,
     positions: sampled.positions,
-    tangentGrowth,
-    normalGrowth,
-    binormalGrowth,
-    growth,
     weightIndex,
     weights,
     controlGrowth,
+    controlFrames,
+    grownFrames,
     spanClearance,
     length: sampled.length,
     controlPointCount: n,
   };
+}
+
+/**
+ * The frame at fractional fine index f: tangent and normal interpolated
+ * between the neighbouring samples, then made orthonormal again (the
+ * binormal is their cross product). Written as 9 numbers at `offset`.
+ */
+function frameAt(f: number, tangents: Float64Array, normals: Float64Array, out: Float64Array, offset: number): void {
+  const last = tangents.length / 3 - 1;
+  const i = Math.min(last - 1, Math.max(0, Math.floor(f)));
+  const a = Math.min(1, Math.max(0, f - i));
+  const t = [0, 1, 2].map((c) => tangents[i * 3 + c]! + a * (tangents[i * 3 + 3 + c]! - tangents[i * 3 + c]!));
+  const tl = Math.hypot(t[0]!, t[1]!, t[2]!) || 1;
+  const tx = t[0]! / tl;
+  const ty = t[1]! / tl;
+  const tz = t[2]! / tl;
+  let nx = normals[i * 3]! + a * (normals[i * 3 + 3]! - normals[i * 3]!);
+  let ny = normals[i * 3 + 1]! + a * (normals[i * 3 + 4]! - normals[i * 3 + 1]!);
+  let nz = normals[i * 3 + 2]! + a * (normals[i * 3 + 5]! - normals[i * 3 + 2]!);
+  const along = nx * tx + ny * ty + nz * tz;
+  nx -= along * tx;
+  ny -= along * ty;
+  nz -= along * tz;
+  const nl = Math.hypot(nx, ny, nz) || 1;
+  nx /= nl;
+  ny /= nl;
+  nz /= nl;
+  out[offset] = tx;
+  out[offset + 1] = ty;
+  out[offset + 2] = tz;
+  out[offset + 3] = nx;
+  out[offset + 4] = ny;
+  out[offset + 5] = nz;
+  out[offset + 6] = ty * nz - tz * ny;
+  out[offset + 7] = tz * nx - tx * nz;
+  out[offset + 8] = tx * ny - ty * nx;
 }

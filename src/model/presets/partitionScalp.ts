@@ -6,10 +6,29 @@ import type { HeadMesh } from '../../geometry/head/HeadMesh';
  * partition). Seeds are spread by farthest-point sampling; each patch lists
  * its seed first (the anchor of its key strand, near the patch's middle),
  * then its other triangles in ascending order.
+ *
+ * On a head with a mirror map the right half is split and the left half is
+ * its mirror image, so no patch straddles the midline: a parting is clean.
  */
 export function partitionScalp(head: HeadMesh, count: number): number[][] {
+  const { centroids } = head.topology;
+  const mirrored = head.scalpTriangles.every((t) => head.mirror[t]! >= 0);
+  if (!mirrored) return partitionTriangles(head, Array.from(head.scalpTriangles), count);
+  const right = Array.from(head.scalpTriangles).filter((t) => centroids[t * 3]! > 0);
+  const rightPatches = partitionTriangles(head, right, Math.ceil(count / 2));
+  const leftPatches = rightPatches.map(([seed, ...rest]) => [
+    head.mirror[seed!]!,
+    ...rest.map((t) => head.mirror[t]!).sort((a, b) => a - b),
+  ]);
+  return [...rightPatches, ...leftPatches];
+}
+
+/** The geodesic Voronoi partition of `triangles` (a subset of the scalp) into `count` patches. */
+function partitionTriangles(head: HeadMesh, triangles: readonly number[], count: number): number[][] {
   const { centroids, adjacency } = head.topology;
-  const scalp = head.scalpTriangles;
+  const scalp = triangles;
+  const member = new Uint8Array(head.indices.length / 3);
+  for (const t of triangles) member[t] = 1;
   const distanceTo = (a: number, b: number): number =>
     Math.hypot(centroids[a * 3]! - centroids[b * 3]!, centroids[a * 3 + 1]! - centroids[b * 3 + 1]!, centroids[a * 3 + 2]! - centroids[b * 3 + 2]!);
 
@@ -46,7 +65,7 @@ export function partitionScalp(head: HeadMesh, count: number): number[][] {
     if (d > best[t]!) continue;
     for (let e = 0; e < 3; e++) {
       const n = adjacency[t * 3 + e]!;
-      if (n < 0 || !head.scalpMask[n]) continue;
+      if (n < 0 || !member[n]) continue;
       const nd = d + distanceTo(t, n);
       if (nd < best[n]!) {
         best[n] = nd;

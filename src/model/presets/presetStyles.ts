@@ -3,6 +3,7 @@ import type { HeadMesh } from '../../geometry/head/HeadMesh';
 import { hash32, Random } from '../../geometry/random';
 import { rotationMinimizingFrames } from '../../geometry/spline/rotationMinimizingFrames';
 import { DEFAULT_HAIR, emptyStyle, type HairStyle, type Vec3, type Wisp, type WispId, type WispParams } from '../HairStyle';
+import { anchorNormal, triangleCentroid } from '../scalpAnchor';
 import { partitionScalp } from './partitionScalp';
 import { controlPointsAlong, traceStrandPath } from './traceStrandPath';
 
@@ -15,16 +16,7 @@ export const PRESETS = {
 export type PresetId = keyof typeof PRESETS;
 
 function anchor(head: HeadMesh, triangle: number): { root: Vec3; normal: Vec3 } {
-  const c = head.topology.centroids;
-  const n: [number, number, number] = [0, 0, 0];
-  for (let k = 0; k < 3; k++) {
-    const v = head.indices[triangle * 3 + k]! * 3;
-    n[0] += head.normals[v]!;
-    n[1] += head.normals[v + 1]!;
-    n[2] += head.normals[v + 2]!;
-  }
-  const l = Math.hypot(...n) || 1;
-  return { root: [c[triangle * 3]!, c[triangle * 3 + 1]!, c[triangle * 3 + 2]!], normal: [n[0] / l, n[1] / l, n[2] / l] };
+  return { root: triangleCentroid(head, triangle), normal: anchorNormal(head, triangle) };
 }
 
 function round(p: Vec3): Vec3 {

@@ -1,0 +1,97 @@
+import { readFileSync } from 'node:fs';
+import type { HeadMesh } from '../../src/geometry/head/HeadMesh';
+import { expectedStrandCount } from '../../src/model/density';
+import { HairGenerator } from '../../src/model/HairGenerator';
+import type { HairStyle } from '../../src/model/HairStyle';
+import { createWisp, moveControlPoint } from '../../src/model/ops';
+import { validateStyle } from '../../src/model/validateStyle';
+import { median, type BenchResults } from '../table';
+
+function time(run: () => void): number {
+  const start = performance.now();
+  run();
+  return performance.now() - start;
+}
+
+/** The smooth-medium preset (wisps over the whole scalp) at a given strand count and points per strand. */
+function presetAt(head: HeadMesh, strands: number, pointsPerStrand: number): HairStyle {
+  const result = validateStyle(JSON.parse(readFileSync('public/styles/smooth-medium.json', 'utf8')), head);
+  if (!result.ok) throw new Error(result.error.message);
+  const style = result.style;
+  const scale = strands / expectedStrandCount(style, head);
+  return { ...style, hair: { ...style.hair, densityScale: scale, pointsPerStrand } };
+}
+
+/** Generates every wisp; returns the total strands, points and bytes held. */
+function generateAll(generator: HairGenerator, style: HairStyle): { strands: number; points: number; bytes: number } {
+  let strands = 0;
+  let points = 0;
+  let bytes = 0;
+  for (const wisp of style.wisps) {
+    const result = generator.generateWisp(wisp, style.hair);
+    strands += result.strandCount;
+    points += result.strandCount * result.pointsPerStrand;
+    // What a wisp's result holds: the positions, plus its layout (two numbers and an id).
+    bytes += result.positions.byteLength + 3 * 8;
+  }
+  return { strands, points, bytes };
+}
+
+function generatorFor(head: HeadMesh, style: HairStyle): HairGenerator {
+  const generator = new HairGenerator(head);
+  generator.setRootSettings({ density: style.density, densityScale: style.hair.densityScale, seed: style.hair.seed });
+  return generator;
+}
+
+/**
+ * The wisp model in Node: full generations at the paper's scale and at
+ * 100k strands (collision included), the floor (writing the same output
+ * once), one 1,000-strand wisp after a control-point move, bytes per point.
+ */
+export function benchHairGeneration(head: HeadMesh): BenchResults {
+  const results: BenchResults = {};
+
+  // The paper's head: 16,215 strands of 23 points (356,730 segments).
+  const paper = presetAt(head, 16_215, 23);
+  const paperGenerator = generatorFor(head, paper);
+  results['model.paper_roots_ms'] = time(() => paperGenerator.rootField());
+  const paperCount = generateAll(paperGenerator, paper);
+  results['model.paper_strands'] = paperCount.strands;
+  results['model.paper_ms'] = median(Array.from({ length: 5 }, () => time(() => generateAll(paperGenerator, paper))));
+
+  // A full head: 100,000 strands of 32 points.
+  const full = presetAt(head, 100_000, 32);
+  const fullGenerator = generatorFor(head, full);
+  results['model.roots100k_ms'] = time(() => fullGenerator.rootField());
+  let held = { strands: 0, points: 0, bytes: 0 };
+  const fullTimes = Array.from({ length: 5 }, () => time(() => (held = generateAll(fullGenerator, full))));
+  results['model.full100k_ms'] = median(fullTimes);
+  results['model.full100k_strands'] = held.strands;
+  const floatCount = held.points * 3;
+  results['model.floor100k_ms'] = median(Array.from({ length: 7 }, () => time(() => new Float32Array(floatCount).fill(1))));
+  results['model.bytes_per_point'] = held.bytes / held.points;
+
+  // One wisp of about 1,000 strands, regenerated after each move of its tip.
+  let style = { ...full, wisps: [] as HairStyle['wisps'] };
+  const triangles: number[] = [];
+  for (let i = 5000, expected = 0; expected < 1000; i++) {
+    const t = head.scalpTriangles[i]!;
+    triangles.push(t);
+    expected += full.density.default * full.hair.densityScale * 1e4 * head.topology.areas[t]!;
+  }
+  style = createWisp(style, { head, triangles });
+  const wispGenerator = generatorFor(head, style);
+  let strands = 0;
+  const wispTimes: number[] = [];
+  for (let i = 0; i < 41; i++) {
+    const wisp = style.wisps[0]!;
+    const last = wisp.keyStrand.length - 1;
+    const tip = wisp.keyStrand[last]!;
+    style = moveControlPoint(style, { wispId: wisp.id, index: last, position: [tip[0] + 1e-3 * Math.sin(i), tip[1], tip[2] + 1e-3 * Math.cos(i)] });
+    const moved = style.wisps[0]!;
+    wispTimes.push(time(() => (strands = wispGenerator.generateWisp(moved, style.hair).strandCount)));
+  }
+  results['model.wisp1k_strands'] = strands;
+  results['model.wisp1k_ms'] = median(wispTimes.slice(1));
+  return results;
+}

@@ -1,0 +1,84 @@
+import { expect, test } from '@playwright/test';
+import { canvasPixels, differingFraction, idle, openStudio, studioState } from './studio';
+
+test('grows the default style in the hair worker', async ({ page }) => {
+  const { errors } = await openStudio(page);
+  const state = await studioState(page);
+  expect(state.style.name).toBe('Smooth medium length');
+  expect(state.hair.inWorker).toBe(true);
+  expect(state.hair.wisps).toBe(state.style.wisps);
+  // A full head: about 150 strands per cm² over 715 cm².
+  expect(state.hair.strands).toBeGreaterThan(100_000);
+  expect(state.hair.points).toBe(state.hair.strands * 24);
+  await expect(page.getByTestId('status')).toContainText('strands');
+  expect(await page.evaluate(() => window.__hair!.glError())).toBe(0);
+  expect(errors).toEqual([]);
+});
+
+test('the worker’s hair is byte for byte what the model makes on the main thread', async ({ page }) => {
+  await openStudio(page, '/?style=curly-short');
+  await page.evaluate(() => window.__hair!.setHair({ densityScale: 0.3 }));
+  await idle(page);
+  const wisps = await page.evaluate(() => window.__hair!.style().wisps.map((w) => w.id));
+  for (const id of [wisps[0]!, wisps[Math.floor(wisps.length / 2)]!, wisps.at(-1)!]) {
+    const [fromWorker, fromMain] = await page.evaluate(
+      (wispId) => [window.__hair!.wispPositions(wispId), window.__hair!.wispPositionsOnMainThread(wispId)],
+      id,
+    );
+    expect(fromWorker).not.toBeNull();
+    expect(fromWorker!.length).toBeGreaterThan(0);
+    expect(fromWorker).toEqual(fromMain);
+  }
+});
+
+test('opening another built-in style regrows the hair', async ({ page }) => {
+  await openStudio(page, '/?style=smooth-medium');
+  await page.evaluate(() => window.__hair!.setHair({ densityScale: 0.2 }));
+  await idle(page);
+  const before = await canvasPixels(page);
+  await page.getByLabel('Style').selectOption('curly-short');
+  await idle(page);
+  await page.evaluate(() => window.__hair!.setHair({ densityScale: 0.2 }));
+  await idle(page);
+  const state = await studioState(page);
+  expect(state.style.name).toBe('Curly short');
+  expect(state.hair.points).toBe(state.hair.strands * 48);
+  expect(differingFraction(before, await canvasPixels(page))).toBeGreaterThan(0.05);
+});
+
+test('the hair toggle hides and shows the hair', async ({ page }) => {
+  await openStudio(page, '/?style=curly-short');
+  await page.evaluate(() => window.__hair!.setHair({ densityScale: 0.2 }));
+  await idle(page);
+  const withHair = await canvasPixels(page);
+  await page.keyboard.press('h');
+  await idle(page);
+  await expect(page.getByRole('button', { name: /Hair/ })).toHaveAttribute('aria-pressed', 'false');
+  const bald = await canvasPixels(page);
+  expect(differingFraction(withHair, bald)).toBeGreaterThan(0.05);
+  await page.keyboard.press('h');
+  await idle(page);
+  expect(differingFraction(withHair, await canvasPixels(page), 1)).toBe(0);
+});
+
+test('curly short, seen from the side', async ({ page }) => {
+  await openStudio(page, '/?style=curly-short');
+  await page.evaluate(() => window.__hair!.setHair({ densityScale: 0.25 }));
+  await page.getByRole('button', { name: /Side/ }).click();
+  await idle(page);
+  await expect(page.locator('#viewport canvas')).toHaveScreenshot('curly-short-side.png');
+});
+
+test('switching to Choe & Ko offsets regrows every wisp with per-control-point offsets', async ({ page }) => {
+  await openStudio(page, '/?style=curly-short');
+  await page.evaluate(() => window.__hair!.setHair({ densityScale: 0.2 }));
+  await idle(page);
+  const ours = await canvasPixels(page);
+  const offsets = page.getByLabel('Offsets');
+  await expect(offsets).toHaveValue('linear-offset');
+  await offsets.selectOption('choe-ko');
+  await idle(page);
+  const distributions = await page.evaluate(() => [...new Set(window.__hair!.style().wisps.map((w) => w.params.distribution))]);
+  expect(distributions).toEqual(['choe-ko']);
+  expect(differingFraction(ours, await canvasPixels(page))).toBeGreaterThan(0.02);
+});
