@@ -1,3 +1,4 @@
+import { Random } from '../../../src/geometry/random';
 import { beforeAll, describe, expect, it } from 'vitest';
 import type { HeadMesh } from '../../../src/geometry/head/HeadMesh';
 import { buildMannequinHead } from '../../../src/geometry/head/mannequin';
@@ -22,16 +23,10 @@ beforeAll(() => {
   head = buildMannequinHead();
 });
 
-/** mulberry32: a small seeded generator, so a failure replays exactly. */
+/** The model's own seeded generator as a function, so a failure replays exactly. */
 function random(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
+  const generator = new Random(seed);
+  return () => generator.next();
 }
 
 describe('ops', () => {
