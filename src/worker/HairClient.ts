@@ -14,6 +14,34 @@ export interface ArrivedStrands {
 
 export type StrandsListener = (wispId: WispId, strands: ArrivedStrands | null) => void;
 
+/** Where requests go and replies come from. */
+export interface HairTransport {
+  readonly post: (request: HairRequest) => void;
+  readonly terminate: () => void;
+  readonly inWorker: boolean;
+}
+
+/**
+ * The real hair worker, or where workers are unavailable (or blocked) the
+ * same service on this thread, still answering asynchronously.
+ */
+export function connectHairService(receive: (reply: HairReply) => void, onFailure: (message: string) => void): HairTransport {
+  let worker: Worker | null = null;
+  try {
+    worker = new Worker(new URL('./hair.worker.ts', import.meta.url), { type: 'module' });
+  } catch {
+    worker = null;
+  }
+  if (worker) {
+    const w = worker;
+    w.onmessage = (event: MessageEvent<HairReply>) => receive(event.data);
+    w.onerror = (event) => onFailure(`hair worker failed: ${event.message}`);
+    return { post: (request) => w.postMessage(request), terminate: () => w.terminate(), inWorker: true };
+  }
+  const service = new HairService(receive);
+  return { post: (request) => service.handle(request), terminate: () => undefined, inWorker: false };
+}
+
 /**
  * The main thread's side of hair generation. Given each new style it asks
  * for exactly the wisps whose objects changed (all of them when the roots
@@ -21,8 +49,7 @@ export type StrandsListener = (wispId: WispId, strands: ArrivedStrands | null) =
  * newest result per wisp: a late reply to an old request is dropped.
  */
 export class HairClient {
-  private readonly post: (request: HairRequest) => void;
-  private readonly worker: Worker | null;
+  private readonly transport: HairTransport;
   private nextRequestId = 1;
   private readonly newestRequest = new Map<WispId, number>();
   private readonly pendingEnds = new Map<number, () => void>();
@@ -31,37 +58,28 @@ export class HairClient {
   private sentPointsPerStrand = 0;
   /** Generation time of the latest finished request, ms (in the worker). */
   lastMilliseconds = 0;
-  /** Whether generation runs in a worker (false: the main-thread fallback). */
-  readonly inWorker: boolean;
 
   constructor(
     head: HeadMesh,
     private readonly idle: IdleTracker,
     private readonly listener: StrandsListener,
     private readonly onError: (message: string) => void = (message) => console.error(message),
+    connect: typeof connectHairService = connectHairService,
   ) {
-    let worker: Worker | null = null;
-    try {
-      worker = new Worker(new URL('./hair.worker.ts', import.meta.url), { type: 'module' });
-    } catch {
-      worker = null;
-    }
-    this.worker = worker;
-    this.inWorker = worker !== null;
-    if (worker) {
-      worker.onmessage = (event: MessageEvent<HairReply>) => this.receive(event.data);
-      worker.onerror = (event) => {
-        this.onError(`hair worker failed: ${event.message}`);
+    this.transport = connect(
+      (reply) => this.receive(reply),
+      (message) => {
+        this.onError(message);
         for (const end of this.pendingEnds.values()) end();
         this.pendingEnds.clear();
-      };
-      this.post = (request) => worker.postMessage(request);
-    } else {
-      // No workers (or blocked): the same service on this thread, still asynchronous.
-      const service = new HairService((reply) => this.receive(reply));
-      this.post = (request) => service.handle(request);
-    }
+      },
+    );
     this.post({ type: 'head', head });
+  }
+
+  /** Whether generation runs in a worker (false: the main-thread fallback). */
+  get inWorker(): boolean {
+    return this.transport.inWorker;
   }
 
   /** Sends what changed between the last style and this one. */
@@ -103,9 +121,13 @@ export class HairClient {
   }
 
   dispose(): void {
-    this.worker?.terminate();
+    this.transport.terminate();
     for (const end of this.pendingEnds.values()) end();
     this.pendingEnds.clear();
+  }
+
+  private post(request: HairRequest): void {
+    this.transport.post(request);
   }
 
   private receive(reply: HairReply): void {
