@@ -1,6 +1,6 @@
 import { expect, test } from '@playwright/test';
 import { MANNEQUIN_FINGERPRINT } from '../src/geometry/head/mannequin';
-import { openStudio, studioState } from './studio';
+import { openPreset, openStudio, studioState } from './studio';
 
 test('boots on the mannequin with no console or WebGL errors', async ({ page }) => {
   const { errors } = await openStudio(page);
@@ -15,7 +15,7 @@ test('boots on the mannequin with no console or WebGL errors', async ({ page }) 
 });
 
 test('draws on demand: an idle studio renders no frames', async ({ page }) => {
-  await openStudio(page);
+  await openPreset(page, 'curly-short', 0.2);
   const before = (await studioState(page)).frames;
   // Let several animation frames pass: a render loop would draw in each.
   await page.evaluate(

@@ -1,5 +1,5 @@
 import { expect, test } from '@playwright/test';
-import { canvasPixels, differingFraction, idle, openStudio, studioState } from './studio';
+import { canvasPixels, differingFraction, idle, openPreset, openStudio, studioState } from './studio';
 
 test('grows the default style in the hair worker', async ({ page }) => {
   const { errors } = await openStudio(page);
@@ -16,9 +16,7 @@ test('grows the default style in the hair worker', async ({ page }) => {
 });
 
 test('the worker’s hair is byte for byte what the model makes on the main thread', async ({ page }) => {
-  await openStudio(page, '/?style=curly-short');
-  await page.evaluate(() => window.__hair!.setHair({ densityScale: 0.3 }));
-  await idle(page);
+  await openPreset(page, 'curly-short', 0.3);
   const wisps = await page.evaluate(() => window.__hair!.style().wisps.map((w) => w.id));
   for (const id of [wisps[0]!, wisps[Math.floor(wisps.length / 2)]!, wisps.at(-1)!]) {
     const [fromWorker, fromMain] = await page.evaluate(
@@ -32,13 +30,9 @@ test('the worker’s hair is byte for byte what the model makes on the main thre
 });
 
 test('opening another built-in style regrows the hair', async ({ page }) => {
-  await openStudio(page, '/?style=smooth-medium');
-  await page.evaluate(() => window.__hair!.setHair({ densityScale: 0.2 }));
-  await idle(page);
+  await openPreset(page, 'smooth-medium', 0.1);
   const before = await canvasPixels(page);
   await page.getByLabel('Style').selectOption('curly-short');
-  await idle(page);
-  await page.evaluate(() => window.__hair!.setHair({ densityScale: 0.2 }));
   await idle(page);
   const state = await studioState(page);
   expect(state.style.name).toBe('Curly short');
@@ -47,9 +41,7 @@ test('opening another built-in style regrows the hair', async ({ page }) => {
 });
 
 test('the hair toggle hides and shows the hair', async ({ page }) => {
-  await openStudio(page, '/?style=curly-short');
-  await page.evaluate(() => window.__hair!.setHair({ densityScale: 0.2 }));
-  await idle(page);
+  await openPreset(page, 'curly-short', 0.2);
   const withHair = await canvasPixels(page);
   await page.keyboard.press('h');
   await idle(page);
@@ -62,17 +54,14 @@ test('the hair toggle hides and shows the hair', async ({ page }) => {
 });
 
 test('curly short, seen from the side', async ({ page }) => {
-  await openStudio(page, '/?style=curly-short');
-  await page.evaluate(() => window.__hair!.setHair({ densityScale: 0.25 }));
+  await openPreset(page, 'curly-short', 0.25);
   await page.getByRole('button', { name: /Side/ }).click();
   await idle(page);
   await expect(page.locator('#viewport canvas')).toHaveScreenshot('curly-short-side.png');
 });
 
 test('switching to Choe & Ko offsets regrows every wisp with per-control-point offsets', async ({ page }) => {
-  await openStudio(page, '/?style=curly-short');
-  await page.evaluate(() => window.__hair!.setHair({ densityScale: 0.2 }));
-  await idle(page);
+  await openPreset(page, 'curly-short', 0.2);
   const ours = await canvasPixels(page);
   const offsets = page.getByLabel('Offsets');
   await expect(offsets).toHaveValue('linear-offset');

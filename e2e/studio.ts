@@ -69,3 +69,23 @@ export function differingFraction(a: PNG, b: PNG, tolerance = 8): number {
   }
   return differ / (a.width * a.height);
 }
+
+/**
+ * Opens a built-in style at a fraction of its density, starting from a bald
+ * head so that software rendering never has to draw the full head of hair.
+ */
+export async function openPreset(page: Page, id: string, densityScale: number): Promise<{ errors: string[] }> {
+  const opened = await openStudio(page, '/?style=empty');
+  const problem = await page.evaluate(
+    async ([presetId, scale]) => {
+      const response = await fetch(`styles/${presetId}.json`);
+      const doc = await response.json();
+      doc.hair.densityScale = scale;
+      return window.__hair!.openStyle(doc);
+    },
+    [id, densityScale] as const,
+  );
+  expect(problem).toBeNull();
+  await idle(page);
+  return opened;
+}

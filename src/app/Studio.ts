@@ -3,11 +3,12 @@ import { headKey, type HeadMesh } from '../geometry/head/HeadMesh';
 import type { Distribution, HairStyle } from '../model/HairStyle';
 import { setWispParams } from '../model/ops';
 import type { PresetEntry } from '../io/presets';
-import { HairLines } from '../render/HairLines';
+import { HairStrands } from '../render/hair/HairStrands';
 import { HeadModel } from '../render/HeadModel';
 import type { CameraViewName } from '../render/cameraViews';
 import { createStudioLights } from '../render/studioLights';
 import { Viewport } from '../render/Viewport';
+import { Vector2 } from 'three';
 import { StatusBar } from '../ui/StatusBar';
 import { Toolbar } from '../ui/Toolbar';
 import { HairClient } from '../worker/HairClient';
@@ -51,7 +52,7 @@ export class Studio {
   readonly store: StyleStore;
   readonly hairClient: HairClient;
   private readonly headModel: HeadModel;
-  readonly hairLines = new HairLines();
+  readonly hair = new HairStrands();
   private readonly toolbar: Toolbar;
   private readonly status: StatusBar;
   private presetId = '';
@@ -66,11 +67,17 @@ export class Studio {
     this.viewport.scene.add(createStudioLights());
     this.headModel = new HeadModel(head);
     this.viewport.scene.add(this.headModel.mesh);
-    this.viewport.scene.add(this.hairLines.group);
+    this.viewport.scene.add(this.hair.mesh);
+    const size = new Vector2();
+    this.viewport.beforeDraw.push((renderer) => {
+      renderer.getDrawingBufferSize(size);
+      this.hair.mesh.material.setViewport(size.x, size.y);
+      this.hair.prepare(renderer);
+    });
 
     this.store = new StyleStore(style);
     this.hairClient = new HairClient(head, this.idle, (wispId, strands) => {
-      this.hairLines.setWisp(wispId, strands);
+      this.hair.setWisp(wispId, strands);
       this.showStatus();
       this.viewport.frames.request();
     });
@@ -117,8 +124,8 @@ export class Studio {
         label: 'Hair',
         title: 'Show or hide the hair',
         key: 'h',
-        run: () => this.setHairVisible(!this.hairLines.group.visible),
-        pressed: () => this.hairLines.group.visible,
+        run: () => this.setHairVisible(!this.hair.visible),
+        pressed: () => this.hair.visible,
       },
       'separator',
       { id: 'view-front', label: 'Front', title: 'View the head from the front', key: '1', run: () => this.setView('front') },
@@ -160,7 +167,7 @@ export class Studio {
   }
 
   setHairVisible(on: boolean): void {
-    this.hairLines.group.visible = on;
+    this.hair.visible = on;
     this.toolbar.refresh();
     this.viewport.frames.request();
   }
@@ -170,7 +177,7 @@ export class Studio {
   }
 
   state(): StudioState {
-    const counts = this.hairLines.counts();
+    const counts = this.hair.counts();
     return {
       head: {
         key: headKey(this.head),
@@ -189,7 +196,8 @@ export class Studio {
 
   private showStyle(style: HairStyle): void {
     this.toolbar.refresh();
-    this.hairLines.setColour(style.hair.colour);
+    this.hair.setColour(style.hair.colour);
+    this.hair.setStrandWidth(style.hair.strandWidth);
     this.hairClient.update(style);
     this.showStatus();
     this.viewport.frames.request();
@@ -197,7 +205,7 @@ export class Studio {
 
   private showStatus(): void {
     const { head } = this;
-    const counts = this.hairLines.counts();
+    const counts = this.hair.counts();
     const segments = counts.points - counts.strands;
     const style = this.store.current;
     this.status.show(

@@ -33,7 +33,7 @@ export class Viewport {
     container.appendChild(this.renderer.domElement);
     this.scene.background = BACKGROUND;
 
-    this.frames = new FrameScheduler(() => this.renderer.render(this.scene, this.camera), idle);
+    this.frames = new FrameScheduler(() => this.draw(), idle);
 
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
     this.controls.target.set(...ORBIT_TARGET);
@@ -53,6 +53,14 @@ export class Viewport {
     this.resizeObserver.observe(container);
     window.addEventListener('resize', this.onWindowResize);
     this.resize();
+  }
+
+  /** Called before every frame is drawn (uploads, uniforms that follow the drawing size). */
+  readonly beforeDraw: Array<(renderer: WebGLRenderer) => void> = [];
+
+  private draw(): void {
+    for (const hook of this.beforeDraw) hook(this.renderer);
+    this.renderer.render(this.scene, this.camera);
   }
 
   /** Puts the camera at a named view around the orbit target. */

@@ -1,0 +1,34 @@
+// Strand fragments: Kajiya-Kay shading with two specular lobes, per-strand
+// colour and highlight variation; the ribbon's pixel coverage is its alpha
+// (blended, so a hundred faint sub-pixel strands add up to a soft mass).
+precision highp float;
+precision highp int;
+
+#include <hair_hash>
+#include <hair_kajiya_kay>
+
+uniform vec3 cameraPosition;
+uniform vec3 uLightDirection;   // unit, toward the light
+uniform vec3 uLightColour;
+uniform vec3 uAmbient;
+uniform vec3 uHairColour;       // linear RGB
+
+in vec3 vTangent;
+in vec3 vWorld;
+in float vCoverage;
+in float vAlong;
+flat in uint vStrand;
+
+layout(location = 0) out vec4 fragColour;
+
+void main() {
+  vec3 T = normalize(vTangent);
+  vec3 E = normalize(cameraPosition - vWorld);
+  vec3 N = normalize(E - dot(E, T) * T);
+  float r1 = hair_hash(vStrand);
+  float r2 = hair_hash(vStrand + 7919u);
+  // Slight per-strand colour jitter, lighter toward the tips.
+  vec3 colour = uHairColour * (0.85 + 0.3 * r1) * mix(0.9, 1.12, vAlong);
+  vec3 lit = kajiya_kay(T, N, uLightDirection, E, colour, (r2 - 0.5) * 0.12, r2);
+  fragColour = vec4(uAmbient * colour + uLightColour * lit, vCoverage);
+}

@@ -1,0 +1,61 @@
+import { BufferAttribute, InstancedBufferAttribute, InstancedBufferGeometry, Sphere, Vector3 } from 'three';
+
+/**
+ * One ribbon per strand, instanced: the base mesh is a single strand's
+ * ribbon (two vertices per point, indexed into triangles), and each instance
+ * names the strand slot it draws. Everything else comes from the strand
+ * texture, so the only per-strand GPU data is one float.
+ */
+export class StrandGeometry extends InstancedBufferGeometry {
+  private slots: InstancedBufferAttribute;
+
+  constructor(pointsPerStrand: number) {
+    super();
+    this.setRibbon(pointsPerStrand);
+    this.slots = new InstancedBufferAttribute(new Float32Array(1), 1);
+    this.setAttribute('aSlot', this.slots);
+    this.instanceCount = 0;
+    // Hair is culled by hand (it is never far outside the head's bounds).
+    this.boundingSphere = new Sphere(new Vector3(0, -0.05, 0), 0.6);
+  }
+
+  /** Rebuilds the base ribbon for a new number of points per strand. */
+  setRibbon(pointsPerStrand: number): void {
+    const corners = new Float32Array(pointsPerStrand * 2 * 2);
+    for (let j = 0; j < pointsPerStrand; j++) {
+      corners.set([j, -1, j, 1], j * 4);
+    }
+    const index = new Uint16Array((pointsPerStrand - 1) * 6);
+    for (let j = 0; j < pointsPerStrand - 1; j++) {
+      const a = j * 2;
+      index.set([a, a + 1, a + 2, a + 1, a + 3, a + 2], j * 6);
+    }
+    this.setAttribute('corner', new BufferAttribute(corners, 2));
+    this.setIndex(new BufferAttribute(index, 1));
+  }
+
+  /** The strand slots to draw, the first `count` entries of `slots`. */
+  setSlots(slots: Float32Array, count: number): void {
+    if (count > this.slots.array.length) {
+      // Grow with room to spare; the old buffer goes with the attribute.
+      const grown = new InstancedBufferAttribute(new Float32Array(Math.ceil(count * 1.25)), 1);
+      this.deleteAttribute('aSlot');
+      this.slots = grown;
+      this.setAttribute('aSlot', grown);
+      // three caps instanced draws at the instance attribute's length, but
+      // measures it only once per geometry: let it measure the new one.
+      (this as unknown as { _maxInstanceCount?: number })._maxInstanceCount = undefined;
+    }
+    (this.slots.array as Float32Array).set(slots.subarray(0, count));
+    this.slots.clearUpdateRanges();
+    this.slots.addUpdateRange(0, count);
+    this.slots.needsUpdate = true;
+    this.instanceCount = count;
+  }
+
+  /** GPU bytes of the per-strand list and the base ribbon. */
+  get bytes(): number {
+    const corner = this.getAttribute('corner');
+    return this.slots.array.byteLength + (corner ? corner.array.byteLength : 0) + (this.index ? this.index.array.byteLength : 0);
+  }
+}

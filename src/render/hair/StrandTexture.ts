@@ -1,0 +1,106 @@
+import { Box2, DataTexture, FloatType, NearestFilter, RGBFormat, Vector2, type WebGLRenderer } from 'three';
+
+/** Texels per row: within every WebGL2's MAX_TEXTURE_SIZE (8192 on SwiftShader). */
+export const STRAND_TEXTURE_WIDTH = 4096;
+
+/**
+ * Every strand point of the hair in one RGB32F texture (12 bytes a point),
+ * strand after strand, pulled by the vertex shader by index: no vertex
+ * attributes are duplicated per ribbon vertex. A CPU mirror keeps what was
+ * written; only the rows a wisp touched are uploaded again.
+ */
+export class StrandTexture {
+  texture: DataTexture;
+  private data: Float32Array;
+  private rows: number;
+  private dirtyFrom = Infinity;
+  private dirtyTo = -Infinity;
+  private fullUpload = true;
+  /** Uploaded bytes since the last call to takeUploadedBytes(): tests check edits stay local. */
+  private uploaded = 0;
+
+  constructor(points = STRAND_TEXTURE_WIDTH) {
+    this.rows = Math.max(1, Math.ceil(points / STRAND_TEXTURE_WIDTH));
+    this.data = new Float32Array(this.rows * STRAND_TEXTURE_WIDTH * 3);
+    this.texture = this.makeTexture();
+  }
+
+  /** Points the texture holds. */
+  get capacity(): number {
+    return this.rows * STRAND_TEXTURE_WIDTH;
+  }
+
+  /** GPU bytes of the texture. */
+  get bytes(): number {
+    return this.data.byteLength;
+  }
+
+  /** Makes room for `points` points (keeping what is there); a grown texture is uploaded whole. */
+  reserve(points: number): void {
+    if (points <= this.capacity) return;
+    const rows = Math.ceil((points * 1.5) / STRAND_TEXTURE_WIDTH);
+    const data = new Float32Array(rows * STRAND_TEXTURE_WIDTH * 3);
+    data.set(this.data);
+    this.data = data;
+    this.rows = rows;
+    this.texture.dispose();
+    this.texture = this.makeTexture();
+    this.fullUpload = true;
+  }
+
+  /** Writes xyz points starting at point index `first`. */
+  write(first: number, positions: Float32Array): void {
+    this.data.set(positions, first * 3);
+    const points = positions.length / 3;
+    if (points === 0) return;
+    this.dirtyFrom = Math.min(this.dirtyFrom, Math.floor(first / STRAND_TEXTURE_WIDTH));
+    this.dirtyTo = Math.max(this.dirtyTo, Math.floor((first + points - 1) / STRAND_TEXTURE_WIDTH) + 1);
+  }
+
+  /** A copy of `count` points from point index `first` (from the CPU mirror). */
+  read(first: number, count: number): Float32Array {
+    return this.data.slice(first * 3, (first + count) * 3);
+  }
+
+  /** Sends what changed to the GPU: the whole texture after a resize, else only the dirty rows. */
+  upload(renderer: WebGLRenderer): void {
+    if (this.fullUpload) {
+      this.texture.needsUpdate = true;
+      renderer.initTexture(this.texture);
+      this.uploaded += this.data.byteLength;
+      this.fullUpload = false;
+    } else if (this.dirtyTo > this.dirtyFrom) {
+      // A CPU-side view of the same data; copyTextureToTexture uploads the
+      // region from it with texSubImage2D (it is never itself uploaded).
+      const source = new DataTexture(this.data, STRAND_TEXTURE_WIDTH, this.rows, RGBFormat, FloatType);
+      const region = new Box2(new Vector2(0, this.dirtyFrom), new Vector2(STRAND_TEXTURE_WIDTH, this.dirtyTo));
+      renderer.copyTextureToTexture(source, this.texture, region, new Vector2(0, this.dirtyFrom));
+      this.uploaded += (this.dirtyTo - this.dirtyFrom) * STRAND_TEXTURE_WIDTH * 12;
+    }
+    this.dirtyFrom = Infinity;
+    this.dirtyTo = -Infinity;
+  }
+
+  /** Bytes uploaded since the last call. */
+  takeUploadedBytes(): number {
+    const bytes = this.uploaded;
+    this.uploaded = 0;
+    return bytes;
+  }
+
+  dispose(): void {
+    this.texture.dispose();
+  }
+
+  private makeTexture(): DataTexture {
+    const texture = new DataTexture(this.data, STRAND_TEXTURE_WIDTH, this.rows, RGBFormat, FloatType);
+    texture.minFilter = NearestFilter;
+    texture.magFilter = NearestFilter;
+    texture.generateMipmaps = false;
+    texture.unpackAlignment = 4;
+    // three maps RGB + float to no sized format of its own; name it.
+    texture.internalFormat = 'RGB32F';
+    texture.name = 'strand points';
+    return texture;
+  }
+}

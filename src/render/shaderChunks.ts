@@ -1,0 +1,23 @@
+import { ShaderChunk } from 'three';
+import hairHash from '../../shaders/chunks/hair_hash.glsl?raw';
+import hairKajiyaKay from '../../shaders/chunks/hair_kajiya_kay.glsl?raw';
+import hairPoints from '../../shaders/chunks/hair_points.glsl?raw';
+
+/**
+ * Our GLSL chunks, registered beside three's own so shaders can
+ * `#include <hair_…>`. Every chunk name starts with `hair_`.
+ */
+const CHUNKS: Record<string, string> = {
+  hair_hash: hairHash,
+  hair_kajiya_kay: hairKajiyaKay,
+  hair_points: hairPoints,
+};
+
+let registered = false;
+
+export function registerShaderChunks(): void {
+  if (registered) return;
+  const chunks = ShaderChunk as unknown as Record<string, string>;
+  for (const [name, source] of Object.entries(CHUNKS)) chunks[name] = source;
+  registered = true;
+}
