@@ -20,9 +20,9 @@ test('an orbit drag turns the view', async ({ page }) => {
   const before = await studioState(page);
   const pixelsBefore = await canvasPixels(page);
   const box = (await page.locator('#viewport canvas').boundingBox())!;
-  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.move(box.x + box.width * 0.3, box.y + box.height / 2);
   await page.mouse.down();
-  await page.mouse.move(box.x + box.width / 2 + 120, box.y + box.height / 2, { steps: 6 });
+  await page.mouse.move(box.x + box.width * 0.3 + 120, box.y + box.height / 2, { steps: 6 });
   await page.mouse.up();
   await idle(page);
   const after = await studioState(page);

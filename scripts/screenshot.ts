@@ -2,7 +2,8 @@
  * Renders the studio to PNG files: `npm run screenshot` writes the README's
  * picture (docs/screenshot.png). Extra arguments: `--out DIR` writes one
  * picture per named view there instead, `--size WxH` sets the viewport,
- * `--style ID` opens a built-in style (or `empty`), `--scalp` tints the scalp.
+ * `--style ID` opens a built-in style (or `empty`), `--density F` at F times
+ * its density, `--scalp` tints the scalp.
  */
 import { mkdirSync } from 'node:fs';
 import { join } from 'node:path';
@@ -19,16 +20,31 @@ const [width, height] = (option('--size') ?? '960x600').split('x').map(Number) a
 const outDir = option('--out');
 const tint = args.includes('--scalp');
 const style = option('--style');
+const density = option('--density');
 
 await build({ mode: 'test', logLevel: 'warn', build: { outDir: 'dist-shot' } });
 const server = await preview({ mode: 'test', preview: { port: 4317, strictPort: true }, build: { outDir: 'dist-shot' } });
 const browser = await chromium.launch({ executablePath: chromiumExecutable(), args: [...CHROMIUM_ARGS] });
 try {
   const page = await browser.newPage({ viewport: { width, height }, deviceScaleFactor: 1 });
+  page.setDefaultTimeout(300_000);
   page.on('console', (m) => console.log('[page]', m.type(), m.text()));
-  await page.goto(`http://127.0.0.1:4317/${style ? `?style=${encodeURIComponent(style)}` : ''}`);
+  // With --density the style opens at a fraction of its strands (software rendering is slow).
+  const first = density ? 'empty' : style;
+  await page.goto(`http://127.0.0.1:4317/${first ? `?style=${encodeURIComponent(first)}` : ''}`);
   await page.waitForFunction(() => window.__hair !== undefined);
   await page.evaluate(() => window.__hair!.ready);
+  if (density) {
+    const problem = await page.evaluate(
+      async ([id, scale]) => {
+        const doc = await (await fetch(`styles/${id}.json`)).json();
+        doc.hair.densityScale = scale;
+        return window.__hair!.openStyle(doc);
+      },
+      [style ?? 'smooth-medium', Number(density)] as const,
+    );
+    if (problem) throw new Error(problem);
+  }
   if (outDir) {
     mkdirSync(outDir, { recursive: true });
     for (const view of ['front', 'side', 'back', 'top'] as const) {

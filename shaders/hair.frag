@@ -6,12 +6,14 @@ precision highp int;
 
 #include <hair_hash>
 #include <hair_kajiya_kay>
+#include <hair_shadow>
 
 uniform vec3 cameraPosition;
 uniform vec3 uLightDirection;   // unit, toward the light
 uniform vec3 uLightColour;
 uniform vec3 uAmbient;
 uniform vec3 uHairColour;       // linear RGB
+uniform float uCoverageScale;   // > 1 while a subset of the strands stands in for all
 
 in vec3 vTangent;
 in vec3 vWorld;
@@ -30,5 +32,8 @@ void main() {
   // Slight per-strand colour jitter, lighter toward the tips.
   vec3 colour = uHairColour * (0.85 + 0.3 * r1) * mix(0.9, 1.12, vAlong);
   vec3 lit = kajiya_kay(T, N, uLightDirection, E, colour, (r2 - 0.5) * 0.12, r2);
-  fragColour = vec4(uAmbient * colour + uLightColour * lit, vCoverage);
+  float shadow = hair_shadow(vWorld);
+  // Ambient light is dimmed a little by the hair around a strand too (deep hair is dark).
+  float occlusion = mix(0.55, 1.0, shadow);
+  fragColour = vec4(uAmbient * colour * occlusion + uLightColour * lit * shadow, min(1.0, vCoverage * uCoverageScale));
 }

@@ -28,8 +28,8 @@ vec3 kajiya_kay(vec3 T, vec3 N, vec3 L, vec3 E, vec3 colour, float shift, float 
   float diffuse = sqrt(max(0.0, 1.0 - tl * tl));
   // Primary lobe: white, shifted toward the root; secondary: hair-coloured,
   // wider, shifted toward the tip, sparkling with a per-strand jitter.
-  float primary = kk_specular(T, N, L, E, shift - 0.05, KK_P1) * 0.22;
-  float secondary = kk_specular(T, N, L, E, shift + 0.1, KK_P2) * 0.3 * (0.6 + 0.8 * jitter);
+  float primary = kk_specular(T, N, L, E, shift - 0.05, KK_P1) * 0.12;
+  float secondary = kk_specular(T, N, L, E, shift + 0.1, KK_P2) * 0.25 * (0.6 + 0.8 * jitter);
   return colour * diffuse * 0.75 + vec3(primary) + colour * secondary;
 }
 

@@ -3,12 +3,11 @@ import { headKey, type HeadMesh } from '../geometry/head/HeadMesh';
 import type { Distribution, HairStyle } from '../model/HairStyle';
 import { setWispParams } from '../model/ops';
 import type { PresetEntry } from '../io/presets';
-import { HairStrands } from '../render/hair/HairStrands';
-import { HeadModel } from '../render/HeadModel';
 import type { CameraViewName } from '../render/cameraViews';
-import { createStudioLights } from '../render/studioLights';
+import { StudioScene, type RenderSettings } from '../render/StudioScene';
+import { loadRenderPreferences, saveRenderPreferences } from '../io/renderPreferences';
+import { RenderPanel } from '../ui/RenderPanel';
 import { Viewport } from '../render/Viewport';
-import { Vector2 } from 'three';
 import { StatusBar } from '../ui/StatusBar';
 import { Toolbar } from '../ui/Toolbar';
 import { HairClient } from '../worker/HairClient';
@@ -19,6 +18,7 @@ export interface StudioElements {
   readonly viewport: HTMLElement;
   readonly toolbar: HTMLElement;
   readonly status: HTMLElement;
+  readonly panels: HTMLElement;
 }
 
 /** What the studio shows right now, in plain data (read by the UI and by tests). */
@@ -51,8 +51,8 @@ export class Studio {
   readonly viewport: Viewport;
   readonly store: StyleStore;
   readonly hairClient: HairClient;
-  private readonly headModel: HeadModel;
-  readonly hair = new HairStrands();
+  readonly scene: StudioScene;
+  private readonly renderPanel: RenderPanel;
   private readonly toolbar: Toolbar;
   private readonly status: StatusBar;
   private presetId = '';
@@ -64,20 +64,14 @@ export class Studio {
     private readonly options: StudioOptions,
   ) {
     this.viewport = new Viewport(elements.viewport, this.idle);
-    this.viewport.scene.add(createStudioLights());
-    this.headModel = new HeadModel(head);
-    this.viewport.scene.add(this.headModel.mesh);
-    this.viewport.scene.add(this.hair.mesh);
-    const size = new Vector2();
-    this.viewport.beforeDraw.push((renderer) => {
-      renderer.getDrawingBufferSize(size);
-      this.hair.mesh.material.setViewport(size.x, size.y);
-      this.hair.prepare(renderer);
-    });
+    this.scene = new StudioScene(this.viewport, head);
+    this.scene.apply(loadRenderPreferences());
+    this.renderPanel = new RenderPanel(elements.panels, this.scene.settings, (changes) => this.setRenderSettings(changes));
+    this.viewport.afterDraw.push(() => this.showRenderStats());
 
     this.store = new StyleStore(style);
     this.hairClient = new HairClient(head, this.idle, (wispId, strands) => {
-      this.hair.setWisp(wispId, strands);
+      this.scene.hair.setWisp(wispId, strands);
       this.showStatus();
       this.viewport.frames.request();
     });
@@ -116,16 +110,16 @@ export class Studio {
         label: 'Scalp',
         title: 'Tint the scalp: the triangles hair can grow on',
         key: 't',
-        run: () => this.setScalpTint(!this.headModel.showsScalp),
-        pressed: () => this.headModel.showsScalp,
+        run: () => this.setScalpTint(!this.scene.headModel.showsScalp),
+        pressed: () => this.scene.headModel.showsScalp,
       },
       {
         id: 'hair',
         label: 'Hair',
         title: 'Show or hide the hair',
         key: 'h',
-        run: () => this.setHairVisible(!this.hair.visible),
-        pressed: () => this.hair.visible,
+        run: () => this.setHairVisible(!this.scene.hair.visible),
+        pressed: () => this.scene.hair.visible,
       },
       'separator',
       { id: 'view-front', label: 'Front', title: 'View the head from the front', key: '1', run: () => this.setView('front') },
@@ -160,14 +154,20 @@ export class Studio {
     this.toolbar.refresh();
   }
 
+  /** Changes how the hair is drawn, and remembers it for next time. */
+  setRenderSettings(changes: Partial<RenderSettings>): void {
+    this.scene.apply(changes);
+    saveRenderPreferences(this.scene.settings);
+  }
+
   setScalpTint(on: boolean): void {
-    this.headModel.setScalpTint(on);
+    this.scene.headModel.setScalpTint(on);
     this.toolbar.refresh();
     this.viewport.frames.request();
   }
 
   setHairVisible(on: boolean): void {
-    this.hair.visible = on;
+    this.scene.hair.visible = on;
     this.toolbar.refresh();
     this.viewport.frames.request();
   }
@@ -177,7 +177,7 @@ export class Studio {
   }
 
   state(): StudioState {
-    const counts = this.hair.counts();
+    const counts = this.scene.hair.counts();
     return {
       head: {
         key: headKey(this.head),
@@ -188,7 +188,7 @@ export class Studio {
       },
       style: { name: this.store.current.name, wisps: this.store.current.wisps.length },
       hair: { ...counts, inWorker: this.hairClient.inWorker },
-      scalpTint: this.headModel.showsScalp,
+      scalpTint: this.scene.headModel.showsScalp,
       camera: this.viewport.cameraState(),
       frames: this.viewport.frames.frames,
     };
@@ -196,16 +196,28 @@ export class Studio {
 
   private showStyle(style: HairStyle): void {
     this.toolbar.refresh();
-    this.hair.setColour(style.hair.colour);
-    this.hair.setStrandWidth(style.hair.strandWidth);
+    this.scene.hair.setColour(style.hair.colour);
+    this.scene.hair.setStrandWidth(style.hair.strandWidth);
     this.hairClient.update(style);
     this.showStatus();
     this.viewport.frames.request();
   }
 
+  private showRenderStats(): void {
+    const counts = this.scene.hair.counts();
+    const memory = this.scene.hairMemory();
+    const timing = [...this.viewport.timer.latest()].map(([name, ms]) => `${name} ${ms.toFixed(1)}`).join(', ');
+    this.renderPanel.showStats({
+      strands: counts.strands.toLocaleString('en'),
+      segments: (counts.points - counts.strands).toLocaleString('en'),
+      gpuMemory: `${(memory.bytes / 1048576).toFixed(1)} MB, ${memory.perPoint.toFixed(1)} B/point`,
+      timing: `${timing}${this.viewport.timer.onGpu ? ' (GPU)' : ' (CPU)'}`,
+    });
+  }
+
   private showStatus(): void {
     const { head } = this;
-    const counts = this.hair.counts();
+    const counts = this.scene.hair.counts();
     const segments = counts.points - counts.strands;
     const style = this.store.current;
     this.status.show(

@@ -82,7 +82,7 @@ export function installTestHandle(ready: Promise<void>, studio: () => Studio | n
       s.store.set(setHairParams(s.store.current, { params }));
     },
     wispPositions: (wispId) => {
-      const positions = need().hair.wispPositions(wispId);
+      const positions = need().scene.hair.wispPositions(wispId);
       return positions ? Array.from(positions) : null;
     },
     wispPositionsOnMainThread: (wispId) => {

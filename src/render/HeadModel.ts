@@ -1,5 +1,6 @@
-import { BufferAttribute, BufferGeometry, Color, Mesh, MeshStandardMaterial } from 'three';
+import { BufferAttribute, BufferGeometry, Color, Mesh, type IUniform } from 'three';
 import type { HeadMesh } from '../geometry/head/HeadMesh';
+import { SkinMaterial } from './SkinMaterial';
 
 const SKIN = new Color('#d9c2ad');
 const SCALP_TINT = new Color('#8b5a3a');
@@ -10,11 +11,14 @@ const SCALP_TINT = new Color('#8b5a3a');
  * selection and wisp ownership later, without colour bleeding across borders.
  */
 export class HeadModel {
-  readonly mesh: Mesh<BufferGeometry, MeshStandardMaterial>;
+  readonly mesh: Mesh<BufferGeometry, SkinMaterial>;
   private readonly colors: BufferAttribute;
   private scalpTinted = false;
 
-  constructor(private readonly head: HeadMesh) {
+  constructor(
+    private readonly head: HeadMesh,
+    shared: Record<string, IUniform> = {},
+  ) {
     const triangles = head.indices.length / 3;
     const positions = new Float32Array(triangles * 9);
     const normals = new Float32Array(triangles * 9);
@@ -33,8 +37,8 @@ export class HeadModel {
     this.colors = new BufferAttribute(new Uint8Array(triangles * 9), 3, true);
     geometry.setAttribute('color', this.colors);
     geometry.computeBoundingSphere();
-    const material = new MeshStandardMaterial({ vertexColors: true, roughness: 0.62, metalness: 0 });
-    this.mesh = new Mesh(geometry, material);
+    geometry.computeBoundingBox();
+    this.mesh = new Mesh(geometry, new SkinMaterial(shared));
     this.mesh.name = 'head';
     this.paint();
   }

@@ -1,8 +1,10 @@
-import { Color, NeutralToneMapping, PerspectiveCamera, Scene, SRGBColorSpace, Vector2, WebGLRenderer } from 'three';
+import { Color, PerspectiveCamera, Scene, Vector2, WebGLRenderer } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import type { IdleTracker } from '../app/IdleTracker';
 import { CAMERA_VIEWS, ORBIT_TARGET, type CameraViewName } from './cameraViews';
 import { FrameScheduler } from './FrameScheduler';
+import { PassTimer } from './PassTimer';
+import { FramePipeline, type PixelRect } from './post/FramePipeline';
 
 const MAX_PIXEL_RATIO = 2;
 const BACKGROUND = new Color('#2a2c31');
@@ -24,13 +26,14 @@ export class Viewport {
     private readonly container: HTMLElement,
     idle: IdleTracker,
   ) {
-    this.renderer = new WebGLRenderer({ antialias: true, powerPreference: 'high-performance' });
-    this.renderer.outputColorSpace = SRGBColorSpace;
-    this.renderer.toneMapping = NeutralToneMapping;
+    // The frame is rendered off screen and anti-aliased by the pipeline, so
+    // the canvas itself needs no multisampling.
+    this.renderer = new WebGLRenderer({ antialias: false, powerPreference: 'high-performance' });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO));
     this.renderer.domElement.tabIndex = 0;
     this.renderer.domElement.setAttribute('aria-label', 'Head and hair view; drag to orbit, wheel to zoom');
     container.appendChild(this.renderer.domElement);
+    this.timer = new PassTimer(this.renderer.getContext() as WebGL2RenderingContext);
     this.scene.background = BACKGROUND;
 
     this.frames = new FrameScheduler(() => this.draw(), idle);
@@ -55,12 +58,20 @@ export class Viewport {
     this.resize();
   }
 
-  /** Called before every frame is drawn (uploads, uniforms that follow the drawing size). */
+  /** Called before every frame is drawn (uploads, shadow maps, uniforms that follow the drawing size). */
   readonly beforeDraw: Array<(renderer: WebGLRenderer) => void> = [];
+  readonly pipeline = new FramePipeline();
+  readonly timer: PassTimer;
+  /** Calls after every frame (the stats panel). */
+  readonly afterDraw: Array<() => void> = [];
+  /** Where the hair is on screen this frame, for the filters that work only there. */
+  hairRect: () => PixelRect | null = () => null;
 
   private draw(): void {
     for (const hook of this.beforeDraw) hook(this.renderer);
-    this.renderer.render(this.scene, this.camera);
+    this.camera.updateMatrixWorld();
+    this.pipeline.render(this.renderer, this.scene, this.camera, this.hairRect(), this.timer);
+    for (const hook of this.afterDraw) hook();
   }
 
   /** Puts the camera at a named view around the orbit target. */
@@ -83,6 +94,7 @@ export class Viewport {
     this.resizeObserver.disconnect();
     window.removeEventListener('resize', this.onWindowResize);
     this.controls.dispose();
+    this.pipeline.dispose();
     this.renderer.dispose();
     this.renderer.domElement.remove();
   }

@@ -2,6 +2,8 @@ import { ShaderChunk } from 'three';
 import hairHash from '../../shaders/chunks/hair_hash.glsl?raw';
 import hairKajiyaKay from '../../shaders/chunks/hair_kajiya_kay.glsl?raw';
 import hairPoints from '../../shaders/chunks/hair_points.glsl?raw';
+import hairRibbon from '../../shaders/chunks/hair_ribbon.glsl?raw';
+import hairShadow from '../../shaders/chunks/hair_shadow.glsl?raw';
 
 /**
  * Our GLSL chunks, registered beside three's own so shaders can
@@ -11,6 +13,8 @@ const CHUNKS: Record<string, string> = {
   hair_hash: hairHash,
   hair_kajiya_kay: hairKajiyaKay,
   hair_points: hairPoints,
+  hair_ribbon: hairRibbon,
+  hair_shadow: hairShadow,
 };
 
 let registered = false;

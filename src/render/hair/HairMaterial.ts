@@ -1,4 +1,4 @@
-import { Color, GLSL3, RawShaderMaterial, Vector2, Vector3, type Texture } from 'three';
+import { Color, GLSL3, RawShaderMaterial, Vector2, type IUniform, type Texture } from 'three';
 import hairFragment from '../../../shaders/hair.frag?raw';
 import hairVertex from '../../../shaders/hair.vert?raw';
 import { registerShaderChunks } from '../shaderChunks';
@@ -7,9 +7,20 @@ import { STRAND_TEXTURE_WIDTH } from './StrandTexture';
 /** Ribbons narrower than this many pixels are drawn this wide, with their coverage scaled down. */
 export const MIN_RIBBON_PIXELS = 1;
 
-/** The hair's shading: Kajiya-Kay ribbons pulled from the strand texture. */
+/** The uniforms that place and size ribbons: shared by the hair and its shadow passes. */
+export function ribbonUniforms(points: Texture): Record<string, IUniform> {
+  return {
+    uPoints: { value: points },
+    uPointsPerStrand: { value: 24 },
+    uRootWidth: { value: 8e-5 },
+    uTipWidth: { value: 0.35 },
+    uMinPixels: { value: MIN_RIBBON_PIXELS },
+  };
+}
+
+/** The hair's shading: Kajiya-Kay ribbons pulled from the strand texture (linear output). */
 export class HairMaterial extends RawShaderMaterial {
-  constructor(points: Texture) {
+  constructor(ribbons: Record<string, IUniform>, shared: Record<string, IUniform> = {}) {
     registerShaderChunks();
     super({
       glslVersion: GLSL3,
@@ -17,15 +28,10 @@ export class HairMaterial extends RawShaderMaterial {
       fragmentShader: hairFragment,
       defines: { HAIR_TEXTURE_WIDTH: STRAND_TEXTURE_WIDTH },
       uniforms: {
-        uPoints: { value: points },
-        uPointsPerStrand: { value: 24 },
-        uRootWidth: { value: 8e-5 },
-        uTipWidth: { value: 0.35 },
+        ...ribbons,
+        ...shared,
         uViewport: { value: new Vector2(1, 1) },
-        uMinPixels: { value: MIN_RIBBON_PIXELS },
-        uLightDirection: { value: new Vector3(0.4, 0.7, 0.6).normalize() },
-        uLightColour: { value: new Color(1, 0.96, 0.9).multiplyScalar(2.2) },
-        uAmbient: { value: new Color(0.22, 0.21, 0.2) },
+        uCoverageScale: { value: 1 },
         uHairColour: { value: new Color('#4b3221') },
       },
     });
@@ -52,11 +58,12 @@ export class HairMaterial extends RawShaderMaterial {
     (this.uniforms.uHairColour!.value as Color).set(colour);
   }
 
-  setViewport(width: number, height: number): void {
-    (this.uniforms.uViewport!.value as Vector2).set(width, height);
+  /** Multiplies every strand's coverage: a preview of a quarter of the strands draws each four times as dense. */
+  setCoverageScale(scale: number): void {
+    this.uniforms.uCoverageScale!.value = scale;
   }
 
-  setLight(direction: Vector3): void {
-    (this.uniforms.uLightDirection!.value as Vector3).copy(direction).normalize();
+  setViewport(width: number, height: number): void {
+    (this.uniforms.uViewport!.value as Vector2).set(width, height);
   }
 }

@@ -1,10 +1,14 @@
-import { Mesh, type WebGLRenderer } from 'three';
+import { Box3, Mesh, type IUniform, type WebGLRenderer } from 'three';
 import type { WispId } from '../../model/HairStyle';
 import type { ArrivedStrands } from '../../worker/HairClient';
-import { HairMaterial } from './HairMaterial';
+import { HairMaterial, ribbonUniforms } from './HairMaterial';
+import { hash32 } from '../../geometry/random';
 import { StrandGeometry } from './StrandGeometry';
 import { StrandSlots } from './StrandSlots';
 import { StrandTexture } from './StrandTexture';
+
+/** Share of the strands drawn while the camera or an edit moves. */
+export const PREVIEW_FRACTION = 0.25;
 
 /**
  * The hair on the GPU: every wisp's strands in one strand texture (a run of
@@ -13,25 +17,56 @@ import { StrandTexture } from './StrandTexture';
  */
 export class HairStrands {
   readonly mesh: Mesh<StrandGeometry, HairMaterial>;
+  /** A stable subset of the strands, drawn instead of all of them while something moves. */
+  readonly previewMesh: Mesh<StrandGeometry, HairMaterial>;
   private readonly slots = new StrandSlots<WispId>();
   private readonly texture = new StrandTexture();
   private pointsPerStrand = 0;
   private slotList = new Float32Array(1024);
+  private previewList = new Float32Array(1024);
   private slotListDirty = false;
+  private readonly wispBounds = new Map<WispId, Box3>();
+  private boundsCache: Box3 | null = null;
+  private changes = 0;
+  /** Shared by the hair material and the shadow passes: where ribbons are and how wide. */
+  readonly ribbonUniforms: Record<string, IUniform>;
 
-  constructor() {
-    this.mesh = new Mesh(new StrandGeometry(2), new HairMaterial(this.texture.texture));
+  constructor(shared: Record<string, IUniform> = {}) {
+    this.ribbonUniforms = ribbonUniforms(this.texture.texture);
+    this.mesh = new Mesh(new StrandGeometry(2), new HairMaterial(this.ribbonUniforms, shared));
     this.mesh.name = 'hair';
     this.mesh.frustumCulled = false;
+    this.previewMesh = new Mesh(new StrandGeometry(2), this.mesh.material);
+    this.previewMesh.name = 'hair preview';
+    this.previewMesh.frustumCulled = false;
+    this.previewMesh.visible = false;
   }
 
+  /** Draws PREVIEW_FRACTION of the strands (their coverage raised to keep the look), or all of them. */
+  setPreview(on: boolean): void {
+    this.drawFull = !on;
+    this.mesh.material.setCoverageScale(on ? 1 / PREVIEW_FRACTION : 1);
+    this.visible = this.shown;
+  }
+
+  /** Whether the preview subset is drawn instead of all strands. */
+  get previewing(): boolean {
+    return !this.drawFull;
+  }
+
+  private drawFull = true;
+
   get visible(): boolean {
-    return this.mesh.visible;
+    return this.shown;
   }
 
   set visible(on: boolean) {
-    this.mesh.visible = on;
+    this.shown = on;
+    this.mesh.visible = on && this.drawFull;
+    this.previewMesh.visible = on && !this.drawFull;
   }
+
+  private shown = true;
 
   setColour(colour: string): void {
     this.mesh.material.setColour(colour);
@@ -41,15 +76,33 @@ export class HairStrands {
     this.mesh.material.setStrandWidth(metres);
   }
 
+  /** Bumped whenever the hair's geometry changes: what the shadow maps depend on. */
+  get version(): number {
+    return this.changes;
+  }
+
+  /** Bounds of all hair shown, metres. */
+  get bounds(): Box3 {
+    if (!this.boundsCache) {
+      this.boundsCache = new Box3();
+      for (const box of this.wispBounds.values()) this.boundsCache.union(box);
+    }
+    return this.boundsCache;
+  }
+
   /** Replaces one wisp's strands (null removes the wisp). */
   setWisp(wispId: WispId, strands: ArrivedStrands | null): void {
+    this.changes++;
+    this.boundsCache = null;
     if (!strands || strands.strandCount === 0) {
+      this.wispBounds.delete(wispId);
       if (this.slots.get(wispId)) {
         this.slots.release(wispId);
         this.slotListDirty = true;
       }
       return;
     }
+    this.wispBounds.set(wispId, boundsOf(strands.positions));
     if (strands.pointsPerStrand !== this.pointsPerStrand) this.restart(strands.pointsPerStrand);
     const before = this.slots.get(wispId);
     const beforeCount = before?.count;
@@ -61,8 +114,7 @@ export class HairStrands {
 
   /** Uploads what changed; call before drawing. */
   prepare(renderer: WebGLRenderer): void {
-    const material = this.mesh.material;
-    if (material.uniforms.uPoints!.value !== this.texture.texture) material.setPoints(this.texture.texture);
+    if (this.ribbonUniforms.uPoints!.value !== this.texture.texture) this.ribbonUniforms.uPoints!.value = this.texture.texture;
     this.texture.upload(renderer);
     if (this.slotListDirty) this.rebuildSlotList();
   }
@@ -84,9 +136,9 @@ export class HairStrands {
     return { wisps, strands, points: strands * this.pointsPerStrand };
   }
 
-  /** GPU bytes held for the hair: strand texture, slot list, base ribbon. */
+  /** GPU bytes held for the hair: strand texture, slot lists, base ribbons. */
   get gpuBytes(): number {
-    return this.texture.bytes + this.mesh.geometry.bytes;
+    return this.texture.bytes + this.mesh.geometry.bytes + this.previewMesh.geometry.bytes;
   }
 
   /** Bytes uploaded since the last call (tests check that an edit stays local). */
@@ -96,6 +148,7 @@ export class HairStrands {
 
   dispose(): void {
     this.mesh.geometry.dispose();
+    this.previewMesh.geometry.dispose();
     this.mesh.material.dispose();
     this.texture.dispose();
   }
@@ -103,8 +156,12 @@ export class HairStrands {
   /** A new number of points per strand changes every slot's layout: start empty. */
   private restart(pointsPerStrand: number): void {
     this.pointsPerStrand = pointsPerStrand;
-    for (const [key] of [...this.slots.entries()]) this.slots.release(key);
+    for (const [key] of [...this.slots.entries()]) {
+      this.slots.release(key);
+      this.wispBounds.delete(key);
+    }
     this.mesh.geometry.setRibbon(pointsPerStrand);
+    this.previewMesh.geometry.setRibbon(pointsPerStrand);
     this.mesh.material.setPointsPerStrand(pointsPerStrand);
     this.slotListDirty = true;
   }
@@ -112,12 +169,38 @@ export class HairStrands {
   private rebuildSlotList(): void {
     let total = 0;
     for (const [, range] of this.slots.entries()) total += range.count;
-    if (this.slotList.length < total) this.slotList = new Float32Array(Math.ceil(total * 1.25));
+    if (this.slotList.length < total) {
+      this.slotList = new Float32Array(Math.ceil(total * 1.25));
+      this.previewList = new Float32Array(this.slotList.length);
+    }
     let n = 0;
     for (const [, range] of this.slots.entries()) {
       for (let s = 0; s < range.count; s++) this.slotList[n++] = range.start + s;
     }
     this.mesh.geometry.setSlots(this.slotList, n);
+    // The preview: the strands whose slot hashes below the fraction (stable while slots stay).
+    let k = 0;
+    for (let i = 0; i < n; i++) {
+      const slot = this.slotList[i]!;
+      if (hash32(slot) / 4294967296 < PREVIEW_FRACTION) this.previewList[k++] = slot;
+    }
+    this.previewMesh.geometry.setSlots(this.previewList, k);
     this.slotListDirty = false;
   }
+}
+
+function boundsOf(positions: Float32Array): Box3 {
+  const box = new Box3();
+  for (let i = 0; i < positions.length; i += 3) {
+    const x = positions[i]!;
+    const y = positions[i + 1]!;
+    const z = positions[i + 2]!;
+    if (x < box.min.x) box.min.x = x;
+    if (y < box.min.y) box.min.y = y;
+    if (z < box.min.z) box.min.z = z;
+    if (x > box.max.x) box.max.x = x;
+    if (y > box.max.y) box.max.y = y;
+    if (z > box.max.z) box.max.z = z;
+  }
+  return box;
 }

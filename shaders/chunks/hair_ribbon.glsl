@@ -1,0 +1,56 @@
+// hair_ribbon: a strand ribbon's vertex from the strand texture, facing a
+// viewer. Hair narrower than uMinPixels is drawn that wide with its
+// coverage scaled down ("phone-wire" anti-aliasing).
+// use: hair_ribbon(corner, slot, viewDirection, eye, viewProjection, projectionScale, viewport) -> HairRibbon
+//   viewDirection: unit vector from the point to the viewer for an orthographic view (light), or zero
+//   eye: the viewer's position for a perspective view (used when viewDirection is zero)
+//   projectionScale: projectionMatrix[1][1]
+// needs: hair_points; uniforms uPointsPerStrand, uRootWidth, uTipWidth, uMinPixels
+#ifndef HAIR_RIBBON
+#define HAIR_RIBBON
+
+uniform int uPointsPerStrand;
+uniform float uRootWidth;   // metres
+uniform float uTipWidth;    // fraction of the root width at the tip
+uniform float uMinPixels;   // narrowest ribbon, pixels
+
+struct HairRibbon {
+  vec4 clip;       // clip-space position of the ribbon vertex
+  vec3 point;      // the strand point, world space
+  vec3 tangent;    // unit, toward the tip
+  float coverage;  // true width / drawn width, 0…1
+  float along;     // 0 at the root, 1 at the tip
+};
+
+HairRibbon hair_ribbon(vec2 corner, float slot, vec3 viewDirection, vec3 eye, mat4 viewProjection, float projectionScale, vec2 viewport) {
+  int P = uPointsPerStrand;
+  int j = int(corner.x);
+  int base = int(slot) * P;
+  vec3 p = hair_point(base + j);
+  vec3 before = hair_point(base + max(j - 1, 0));
+  vec3 after = hair_point(base + min(j + 1, P - 1));
+  vec3 tangent = after - before;
+  tangent = dot(tangent, tangent) > 1e-20 ? normalize(tangent) : vec3(0.0, -1.0, 0.0);
+
+  vec3 toViewer = dot(viewDirection, viewDirection) > 0.5 ? viewDirection : normalize(eye - p);
+  vec3 side = cross(tangent, toViewer);
+  // Seen end-on the ribbon has no preferred side: any perpendicular will do.
+  side = dot(side, side) > 1e-12 ? normalize(side) : normalize(cross(tangent, abs(tangent.y) < 0.9 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0)));
+
+  float along = float(j) / float(P - 1);
+  float width = uRootWidth * mix(1.0, uTipWidth, along);
+  vec4 clip = viewProjection * vec4(p, 1.0);
+  float pixelsPerMetre = projectionScale * 0.5 * viewport.y / max(clip.w, 1e-6);
+  float pixels = width * pixelsPerMetre;
+  float drawn = max(pixels, uMinPixels);
+
+  HairRibbon r;
+  r.point = p;
+  r.tangent = tangent;
+  r.coverage = pixels / drawn;
+  r.along = along;
+  r.clip = viewProjection * vec4(p + side * (corner.y * 0.5 * drawn / pixelsPerMetre), 1.0);
+  return r;
+}
+
+#endif

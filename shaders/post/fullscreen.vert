@@ -1,0 +1,10 @@
+// One triangle that covers the screen; uv 0…1 over the viewport.
+precision highp float;
+
+in vec3 position;
+out vec2 vUv;
+
+void main() {
+  vUv = position.xy * 0.5 + 0.5;
+  gl_Position = vec4(position.xy, 0.0, 1.0);
+}

@@ -1,0 +1,56 @@
+// The frame's last step: a highlight roll-off (identity below 0.8, so dark
+// hair and background keep their values) and sRGB encoding of the linear
+// scene, through a reconstruction filter:
+// OUTPUT_KERNEL 0 one tap; 1 box 3x3 and 2 Gaussian 3x3 (the paper's post
+// filters); 3 a 2x2 box and 4 a 4x4 Gaussian over a twice-as-large frame
+// (supersampling, plain and with the paper's Gaussian).
+precision highp float;
+
+uniform highp sampler2D uScene;
+uniform vec2 uSourceTexel;   // 1 / source size
+
+in vec2 vUv;
+layout(location = 0) out vec4 fragColour;
+
+vec3 neutral(vec3 c) {
+  // Above the knee, values approach 1 smoothly instead of clipping.
+  const float knee = 0.8;
+  vec3 over = max(c - knee, 0.0);
+  return min(c, vec3(knee)) + (1.0 - knee) * (1.0 - exp(-over / (1.0 - knee)));
+}
+
+vec3 encode(vec3 linear) {
+  vec3 c = clamp(linear, 0.0, 1.0);
+  return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
+}
+
+vec3 tap(vec2 offset) {
+  return neutral(texture(uScene, vUv + offset * uSourceTexel).rgb);
+}
+
+void main() {
+#if OUTPUT_KERNEL == 0
+  vec3 c = tap(vec2(0.0));
+#elif OUTPUT_KERNEL == 1
+  vec3 c = vec3(0.0);
+  for (int y = -1; y <= 1; y++)
+    for (int x = -1; x <= 1; x++) c += tap(vec2(x, y));
+  c /= 9.0;
+#elif OUTPUT_KERNEL == 2
+  vec3 c = tap(vec2(0.0)) * 4.0
+    + (tap(vec2(1.0, 0.0)) + tap(vec2(-1.0, 0.0)) + tap(vec2(0.0, 1.0)) + tap(vec2(0.0, -1.0))) * 2.0
+    + tap(vec2(1.0, 1.0)) + tap(vec2(-1.0, 1.0)) + tap(vec2(1.0, -1.0)) + tap(vec2(-1.0, -1.0));
+  c /= 16.0;
+#elif OUTPUT_KERNEL == 3
+  // vUv is the centre of a 2x2 block of the large frame.
+  vec3 c = (tap(vec2(-0.5, -0.5)) + tap(vec2(0.5, -0.5)) + tap(vec2(-0.5, 0.5)) + tap(vec2(0.5, 0.5))) * 0.25;
+#else
+  // 4x4 taps around the block, binomial weights 1 3 3 1.
+  vec3 c = vec3(0.0);
+  float w[4] = float[4](1.0, 3.0, 3.0, 1.0);
+  for (int y = 0; y < 4; y++)
+    for (int x = 0; x < 4; x++) c += tap(vec2(float(x) - 1.5, float(y) - 1.5)) * w[x] * w[y];
+  c /= 64.0;
+#endif
+  fragColour = vec4(encode(c), 1.0);
+}

@@ -1,0 +1,125 @@
+import { Box3, Vector2, type WebGLRenderer } from 'three';
+import type { HeadMesh } from '../geometry/head/HeadMesh';
+import { HairStrands } from './hair/HairStrands';
+import { HeadModel } from './HeadModel';
+import { DEFAULT_KEY_LIGHT, StudioLighting, type KeyLightAngles } from './lighting/StudioLighting';
+import { ANTI_ALIASING, type AntiAliasing } from './post/FramePipeline';
+import { screenRect } from './post/screenRect';
+import { OpacityShadowMaps, type LayerPlacement, type ShadowMapBuild } from './shadows/OpacityShadowMaps';
+import type { Viewport } from './Viewport';
+
+/** How the studio draws the hair: the choices of the render panel. */
+export interface RenderSettings {
+  readonly shadows: boolean;
+  readonly placement: LayerPlacement;
+  readonly build: ShadowMapBuild;
+  readonly antiAliasing: AntiAliasing;
+  readonly keyLight: KeyLightAngles;
+}
+
+export const DEFAULT_RENDER_SETTINGS: RenderSettings = {
+  shadows: true,
+  placement: 'uniform',
+  build: 'mrt',
+  antiAliasing: 'gaussian',
+  keyLight: DEFAULT_KEY_LIGHT,
+};
+
+export { ANTI_ALIASING };
+
+/** Shadow map resolution, texels: about a millimetre over a head of hair. */
+const SHADOW_MAP_SIZE = 512;
+
+/**
+ * What the viewport draws: the head in skin, the hair as shaded ribbons,
+ * both lit by the studio lights and shadowed through the hair's opacity
+ * maps. The maps are rebuilt only when the hair or the light changes.
+ */
+export class StudioScene {
+  readonly lighting = new StudioLighting();
+  readonly headModel: HeadModel;
+  readonly hair: HairStrands;
+  readonly shadows: OpacityShadowMaps;
+  private current: RenderSettings = DEFAULT_RENDER_SETTINGS;
+  private builtFor = '';
+  private readonly headBounds: Box3;
+  private readonly sceneBounds = new Box3();
+  private readonly size = new Vector2();
+
+  constructor(
+    private readonly viewport: Viewport,
+    head: HeadMesh,
+  ) {
+    this.hair = new HairStrands(this.lighting.uniforms);
+    this.headModel = new HeadModel(head, this.lighting.uniforms);
+    this.shadows = new OpacityShadowMaps(SHADOW_MAP_SIZE, this.hair.mesh.geometry, this.hair.ribbonUniforms, this.headModel.mesh.geometry);
+    Object.assign(this.hair.mesh.material.uniforms, this.shadows.uniforms);
+    Object.assign(this.headModel.mesh.material.uniforms, this.shadows.uniforms);
+    this.headBounds = this.headModel.mesh.geometry.boundingBox!.clone();
+    viewport.scene.add(this.headModel.mesh, this.hair.mesh, this.hair.previewMesh);
+    // While the camera moves, a quarter of the strands stand in for all; a
+    // full-quality frame follows when it stops.
+    viewport.controls.addEventListener('start', () => this.setInteracting(true));
+    viewport.controls.addEventListener('end', () => this.setInteracting(false));
+    viewport.beforeDraw.push((renderer) => this.beforeDraw(renderer));
+    viewport.hairRect = () => {
+      if (!this.hair.visible) return null;
+      this.viewport.renderer.getDrawingBufferSize(this.size);
+      return screenRect(this.hair.bounds, this.viewport.camera, this.size.x, this.size.y);
+    };
+    this.apply(DEFAULT_RENDER_SETTINGS);
+  }
+
+  get settings(): RenderSettings {
+    return this.current;
+  }
+
+  /** Changes how the hair is drawn; redraws. */
+  apply(changes: Partial<RenderSettings>): void {
+    const next = { ...this.current, ...changes };
+    const shadowsChanged = next.shadows !== this.current.shadows || next.placement !== this.current.placement || this.builtFor === '';
+    this.current = next;
+    if (changes.keyLight) this.lighting.setKeyLight(changes.keyLight);
+    this.shadows.build = next.build;
+    if (this.shadows.placement !== next.placement) this.shadows.placement = next.placement;
+    this.viewport.pipeline.mode = next.antiAliasing;
+    if (shadowsChanged) {
+      for (const material of [this.hair.mesh.material, this.headModel.mesh.material]) {
+        if (next.shadows) material.defines.HAIR_SHADOWS = 1;
+        else delete material.defines.HAIR_SHADOWS;
+        if (next.placement === 'deep') material.defines.OSM_DEEP = 1;
+        else delete material.defines.OSM_DEEP;
+        material.needsUpdate = true;
+      }
+    }
+    this.viewport.frames.request();
+  }
+
+  /** Preview quality while something moves (camera, edit); full quality when it stops. */
+  setInteracting(on: boolean): void {
+    if (this.hair.previewing === on) return;
+    this.hair.setPreview(on);
+    this.viewport.frames.request();
+  }
+
+  /** GPU bytes held for the hair, and per point drawn. */
+  hairMemory(): { bytes: number; perPoint: number } {
+    const points = this.hair.counts().points;
+    const bytes = this.hair.gpuBytes;
+    return { bytes, perPoint: points > 0 ? bytes / points : 0 };
+  }
+
+  private beforeDraw(renderer: WebGLRenderer): void {
+    renderer.getDrawingBufferSize(this.size);
+    this.hair.mesh.material.setViewport(this.size.x, this.size.y);
+    this.hair.prepare(renderer);
+    // While something moves the maps wait; they depend on the hair, the light
+    // and how they are made, not on the camera.
+    if (!this.current.shadows || this.hair.previewing) return;
+    const key = `${this.hair.version}|${this.lighting.version}|${this.current.build}|${this.current.placement}`;
+    if (key === this.builtFor) return;
+    this.sceneBounds.copy(this.headBounds).union(this.hair.bounds);
+    this.viewport.timer.time('shadow maps', () => this.shadows.update(renderer, this.lighting.direction, this.sceneBounds, this.hair.bounds));
+    this.builtFor = key;
+  }
+}

@@ -1,0 +1,216 @@
+import {
+  BufferAttribute,
+  BufferGeometry,
+  GLSL3,
+  HalfFloatType,
+  LinearFilter,
+  Mesh,
+  OrthographicCamera,
+  RawShaderMaterial,
+  Scene,
+  ShaderMaterial,
+  Vector2,
+  Vector4,
+  WebGLRenderTarget,
+  type Camera,
+  type Texture,
+  type WebGLRenderer,
+} from 'three';
+import { FXAAShader } from 'three/addons/shaders/FXAAShader.js';
+import copyFragment from '../../../shaders/post/copy.frag?raw';
+import fullscreenVertex from '../../../shaders/post/fullscreen.vert?raw';
+import outputFragment from '../../../shaders/post/output.frag?raw';
+import type { PassTimer } from '../PassTimer';
+
+/** The anti-aliasing the studio offers (the paper's post filters and supersampling, and today's). */
+export type AntiAliasing = 'none' | 'box' | 'gaussian' | 'fxaa' | 'ssaa2' | 'ssaa2-gaussian' | 'msaa4';
+
+export const ANTI_ALIASING: readonly AntiAliasing[] = ['none', 'box', 'gaussian', 'fxaa', 'ssaa2', 'ssaa2-gaussian', 'msaa4'];
+
+/** A screen rectangle in drawing-buffer pixels (origin bottom left, as GL has it). */
+export interface PixelRect {
+  readonly x: number;
+  readonly y: number;
+  readonly width: number;
+  readonly height: number;
+}
+
+const KERNEL = { tap: 0, box: 1, gaussian: 2, down2: 3, down2Gaussian: 4 } as const;
+
+function fullscreenTriangle(): BufferGeometry {
+  const geometry = new BufferGeometry();
+  geometry.setAttribute('position', new BufferAttribute(new Float32Array([-1, -1, 0, 3, -1, 0, -1, 3, 0]), 3));
+  return geometry;
+}
+
+/**
+ * Renders a frame: the scene in linear light into a half-float target (twice
+ * the size for supersampling, multisampled for MSAA), then tone mapping and
+ * sRGB encoding to the canvas through the chosen filter. The paper's post
+ * filters and FXAA run only inside the rectangle around the hair (a scissor),
+ * since skin and background have no hair-fine detail to smooth.
+ */
+export class FramePipeline {
+  mode: AntiAliasing = 'gaussian';
+  private scene: WebGLRenderTarget | null = null;
+  private sceneKey = '';
+  private ldr: WebGLRenderTarget | null = null;
+  private readonly quadScene = new Scene();
+  private readonly quad: Mesh;
+  private readonly quadCamera = new OrthographicCamera(-1, 1, 1, -1, 0, 1);
+  private readonly outputs = new Map<number, RawShaderMaterial>();
+  private readonly copy: RawShaderMaterial;
+  private readonly fxaa: ShaderMaterial;
+  private readonly size = new Vector2();
+  private readonly scissor = new Vector4();
+
+  constructor() {
+    this.copy = new RawShaderMaterial({
+      glslVersion: GLSL3,
+      vertexShader: fullscreenVertex,
+      fragmentShader: copyFragment,
+      uniforms: { uScene: { value: null } },
+      depthTest: false,
+      depthWrite: false,
+    });
+    this.fxaa = new ShaderMaterial({ ...FXAAShader, uniforms: { tDiffuse: { value: null }, resolution: { value: new Vector2() } } });
+    this.fxaa.depthTest = false;
+    this.fxaa.depthWrite = false;
+    this.quad = new Mesh(fullscreenTriangle(), this.copy);
+    this.quad.frustumCulled = false;
+    this.quadScene.add(this.quad);
+  }
+
+  /** The frame's scene texture (linear, before output): tests read it back. */
+  get sceneTarget(): WebGLRenderTarget | null {
+    return this.scene;
+  }
+
+  /** Draws `scene` from `camera` to the canvas; `hairRect` bounds the hair on screen (null: no hair). */
+  render(renderer: WebGLRenderer, scene: Scene, camera: Camera, hairRect: PixelRect | null, timer?: PassTimer): void {
+    const run = (name: string, pass: () => void): void => (timer ? timer.time(name, pass) : pass());
+    let source: Texture | null = null;
+    run('scene', () => {
+      source = this.renderScene(renderer, scene, camera);
+    });
+    run('output', () => this.renderOutput(renderer, source!, hairRect));
+  }
+
+  private renderScene(renderer: WebGLRenderer, scene: Scene, camera: Camera): Texture {
+    renderer.getDrawingBufferSize(this.size);
+    const width = Math.max(1, this.size.x);
+    const height = Math.max(1, this.size.y);
+    const factor = this.mode === 'ssaa2' || this.mode === 'ssaa2-gaussian' ? 2 : 1;
+    const target = this.sceneTargetFor(width * factor, height * factor, this.mode === 'msaa4' ? 4 : 0);
+
+    renderer.setRenderTarget(target);
+    renderer.render(scene, camera);
+    renderer.setRenderTarget(null);
+    return target.texture;
+  }
+
+  private renderOutput(renderer: WebGLRenderer, source: Texture, hairRect: PixelRect | null): void {
+    const width = Math.max(1, this.size.x);
+    const height = Math.max(1, this.size.y);
+    switch (this.mode) {
+      case 'none':
+      case 'msaa4':
+        this.output(renderer, source, KERNEL.tap, null);
+        return;
+      case 'ssaa2':
+        this.output(renderer, source, KERNEL.down2, null);
+        return;
+      case 'ssaa2-gaussian':
+        this.output(renderer, source, KERNEL.down2Gaussian, null);
+        return;
+      case 'box':
+      case 'gaussian':
+        this.output(renderer, source, KERNEL.tap, null);
+        if (hairRect) this.output(renderer, source, this.mode === 'box' ? KERNEL.box : KERNEL.gaussian, hairRect);
+        return;
+      case 'fxaa': {
+        const ldr = this.ldrTarget(width, height);
+        renderer.setRenderTarget(ldr);
+        this.output(renderer, source, KERNEL.tap, null, ldr);
+        renderer.setRenderTarget(null);
+        this.pass(renderer, this.copy, ldr.texture, null);
+        if (hairRect) {
+          (this.fxaa.uniforms.resolution!.value as Vector2).set(1 / width, 1 / height);
+          this.pass(renderer, this.fxaa, ldr.texture, hairRect);
+        }
+        return;
+      }
+    }
+  }
+
+  dispose(): void {
+    this.scene?.dispose();
+    this.ldr?.dispose();
+    for (const material of this.outputs.values()) material.dispose();
+    this.copy.dispose();
+    this.fxaa.dispose();
+    this.quad.geometry.dispose();
+  }
+
+  private output(renderer: WebGLRenderer, source: Texture, kernel: number, rect: PixelRect | null, into: WebGLRenderTarget | null = null): void {
+    let material = this.outputs.get(kernel);
+    if (!material) {
+      material = new RawShaderMaterial({
+        glslVersion: GLSL3,
+        vertexShader: fullscreenVertex,
+        fragmentShader: outputFragment,
+        defines: { OUTPUT_KERNEL: kernel },
+        uniforms: { uScene: { value: null }, uSourceTexel: { value: new Vector2() } },
+        depthTest: false,
+        depthWrite: false,
+      });
+      this.outputs.set(kernel, material);
+    }
+    const image = source.image as { width: number; height: number };
+    (material.uniforms.uSourceTexel!.value as Vector2).set(1 / image.width, 1 / image.height);
+    this.pass(renderer, material, source, rect, into);
+  }
+
+  private pass(renderer: WebGLRenderer, material: RawShaderMaterial | ShaderMaterial, source: Texture, rect: PixelRect | null, into: WebGLRenderTarget | null = null): void {
+    if (material.uniforms.uScene) material.uniforms.uScene.value = source;
+    if (material.uniforms.tDiffuse) material.uniforms.tDiffuse.value = source;
+    this.quad.material = material;
+    renderer.setRenderTarget(into);
+    const autoClear = renderer.autoClear;
+    renderer.autoClear = false;
+    if (rect) {
+      // Scissor rectangles are in CSS pixels for the canvas in three.js.
+      const ratio = into ? 1 : renderer.getPixelRatio();
+      this.scissor.set(rect.x / ratio, rect.y / ratio, rect.width / ratio, rect.height / ratio);
+      renderer.setScissor(this.scissor);
+      renderer.setScissorTest(true);
+    }
+    renderer.render(this.quadScene, this.quadCamera);
+    if (rect) renderer.setScissorTest(false);
+    renderer.autoClear = autoClear;
+  }
+
+  private sceneTargetFor(width: number, height: number, samples: number): WebGLRenderTarget {
+    const key = `${width}x${height}x${samples}`;
+    if (!this.scene || this.sceneKey !== key) {
+      this.scene?.dispose();
+      this.scene = new WebGLRenderTarget(width, height, {
+        type: HalfFloatType,
+        samples,
+        depthBuffer: true,
+        minFilter: LinearFilter,
+        magFilter: LinearFilter,
+      });
+      this.sceneKey = key;
+    }
+    return this.scene;
+  }
+
+  private ldrTarget(width: number, height: number): WebGLRenderTarget {
+    if (!this.ldr || this.ldr.width !== width || this.ldr.height !== height) {
+      this.ldr?.dispose();
+      this.ldr = new WebGLRenderTarget(width, height, { depthBuffer: false, minFilter: LinearFilter, magFilter: LinearFilter });
+    }
+    return this.ldr;
+  }
+}

@@ -1,0 +1,90 @@
+import GUI from 'lil-gui';
+import type { AntiAliasing } from '../render/post/FramePipeline';
+import type { RenderSettings } from '../render/StudioScene';
+
+/** Numbers the stats folder shows (read after every frame). */
+export interface RenderStats {
+  strands: string;
+  segments: string;
+  gpuMemory: string;
+  timing: string;
+}
+
+const AA_LABELS: Record<string, AntiAliasing> = {
+  None: 'none',
+  'Box filter': 'box',
+  'Gaussian filter': 'gaussian',
+  FXAA: 'fxaa',
+  '2× supersampling': 'ssaa2',
+  '2× supersampling + Gaussian': 'ssaa2-gaussian',
+  'MSAA 4×': 'msaa4',
+};
+
+const DEGREES = 180 / Math.PI;
+
+/**
+ * The render panel (lil-gui): shadows, their layers, anti-aliasing, the key
+ * light's direction, and live statistics. It only reads and reports
+ * settings; the studio applies them.
+ */
+export class RenderPanel {
+  private readonly gui: GUI;
+  private readonly model: {
+    shadows: boolean;
+    placement: string;
+    build: string;
+    antiAliasing: AntiAliasing;
+    azimuth: number;
+    elevation: number;
+  };
+  private readonly stats: RenderStats = { strands: '', segments: '', gpuMemory: '', timing: '' };
+  private readonly statControllers: Array<{ updateDisplay(): unknown }> = [];
+
+  constructor(container: HTMLElement, settings: RenderSettings, onChange: (changes: Partial<RenderSettings>) => void) {
+    this.gui = new GUI({ container, title: 'Render' });
+    this.gui.domElement.id = 'render-panel';
+    // On a narrow window the panel starts folded, leaving the view to the head.
+    if (window.innerWidth < 800) this.gui.close();
+    this.model = {
+      shadows: settings.shadows,
+      placement: settings.placement,
+      build: settings.build,
+      antiAliasing: settings.antiAliasing,
+      azimuth: Math.round(settings.keyLight.azimuth * DEGREES),
+      elevation: Math.round(settings.keyLight.elevation * DEGREES),
+    };
+    const light = (): void =>
+      onChange({ keyLight: { azimuth: this.model.azimuth / DEGREES, elevation: this.model.elevation / DEGREES } });
+    this.gui.add(this.model, 'antiAliasing', AA_LABELS).name('Anti-aliasing').onChange((v: AntiAliasing) => onChange({ antiAliasing: v }));
+    const shadowFolder = this.gui.addFolder('Shadows');
+    shadowFolder.add(this.model, 'shadows').name('Self-shadowing').onChange((v: boolean) => onChange({ shadows: v }));
+    shadowFolder
+      .add(this.model, 'placement', { 'Opacity maps': 'uniform', 'Deep opacity maps': 'deep' })
+      .name('Layers')
+      .onChange((v: RenderSettings['placement']) => onChange({ placement: v }));
+    shadowFolder
+      .add(this.model, 'build', { 'One pass (MRT)': 'mrt', 'Four passes': 'four-pass' })
+      .name('16 layers in')
+      .onChange((v: RenderSettings['build']) => onChange({ build: v }));
+    const lightFolder = this.gui.addFolder('Key light');
+    lightFolder.add(this.model, 'azimuth', -180, 180, 1).name('Around (°)').onChange(light);
+    lightFolder.add(this.model, 'elevation', -30, 89, 1).name('Height (°)').onChange(light);
+    const statsFolder = this.gui.addFolder('Statistics');
+    // Refreshed by showStats() after each frame: lil-gui's listen() would poll every animation frame.
+    this.statControllers.push(
+      statsFolder.add(this.stats, 'strands').name('Strands').disable(),
+      statsFolder.add(this.stats, 'segments').name('Segments').disable(),
+      statsFolder.add(this.stats, 'gpuMemory').name('Hair GPU memory').disable(),
+      statsFolder.add(this.stats, 'timing').name('ms per pass').disable(),
+    );
+  }
+
+  showStats(stats: RenderStats): void {
+    Object.assign(this.stats, stats);
+    for (const controller of this.statControllers) controller.updateDisplay();
+  }
+
+  dispose(): void {
+    this.gui.destroy();
+  }
+}
