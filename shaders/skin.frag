@@ -28,7 +28,10 @@ void main() {
   vec3 ambient = mix(uGround, uSky, N.y * 0.5 + 0.5);
   vec3 H = normalize(uLightDirection + E);
   float sheen = pow(max(0.0, dot(N, H)), 24.0) * 0.06;
-  float shadow = hair_shadow(vWorld + N * 0.0015);
+  // Look the shadow up a little off the skin, more where the light grazes it, so
+  // the head's own depth map does not shadow the surface it was made from.
+  float grazing = 1.0 - max(dot(N, uLightDirection), 0.0);
+  float shadow = hair_shadow(vWorld + N * (0.0015 + 0.005 * grazing));
   // Skin reflects less than its albedo colour suggests under a strong key.
   vec3 albedo = vAlbedo * 0.8;
   vec3 colour = albedo * (ambient + uFillColour * fill + uLightColour * key * shadow) + uLightColour * sheen * shadow;

@@ -4,6 +4,7 @@ import type { HairParams, HairStyle } from '../model/HairStyle';
 import { setHairParams } from '../model/ops';
 import { validateStyle } from '../model/validateStyle';
 import { benchHeadBuild, benchWispRoundtrip } from './benchInPage';
+import { renderTestHandle, type RenderTestHandle } from './renderTestHandle';
 import type { Studio, StudioState } from './Studio';
 
 /**
@@ -33,6 +34,8 @@ export interface StudioTestHandle {
   wispPositions(wispId: string): number[] | null;
   /** The same wisp generated on this thread by the same model code. */
   wispPositionsOnMainThread(wispId: string): number[];
+  /** Renderer probes: synthetic strands, read-backs, counters. */
+  readonly render: RenderTestHandle;
   /** Benchmarks run inside the page (`npm run bench`): times in ms. */
   readonly bench: {
     /** Builds the mannequin `runs` times; each build's duration. */
@@ -94,6 +97,7 @@ export function installTestHandle(ready: Promise<void>, studio: () => Studio | n
       mainThread.setRootSettings({ density: style.density, densityScale: style.hair.densityScale, seed: style.hair.seed });
       return Array.from(mainThread.generateWisp(wisp, style.hair).positions);
     },
+    render: renderTestHandle(need),
     bench: {
       headBuild: benchHeadBuild,
       firstFrameAt: () => studio()?.viewport.frames.firstFrameAt ?? null,

@@ -109,6 +109,13 @@ export class StudioScene {
     return { bytes, perPoint: points > 0 ? bytes / points : 0 };
   }
 
+  /** Builds the shadow maps now, whatever the cache says (tests compare builds). */
+  rebuildShadows(renderer: WebGLRenderer): void {
+    this.hair.prepare(renderer);
+    this.sceneBounds.copy(this.headBounds).union(this.hair.bounds);
+    this.shadows.update(renderer, this.lighting.direction, this.sceneBounds, this.hair.bounds);
+  }
+
   private beforeDraw(renderer: WebGLRenderer): void {
     renderer.getDrawingBufferSize(this.size);
     this.hair.mesh.material.setViewport(this.size.x, this.size.y);

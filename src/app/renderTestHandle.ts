@@ -1,0 +1,156 @@
+import { Vector3, type WebGLRenderer, type WebGLRenderTarget } from 'three';
+import type { WispId } from '../model/HairStyle';
+import type { RenderSettings } from '../render/StudioScene';
+import type { Studio } from './Studio';
+
+/** The wisp id synthetic test strands are shown under. */
+const TEST_WISP = '__test' as WispId;
+
+/** Renderer probes for the browser tests: synthetic strands, read-backs, counters. */
+export interface RenderTestHandle {
+  /** Replaces all hair with these strands (xyz per point), drawn like any wisp. */
+  showStrands(positions: number[], pointsPerStrand: number, strandWidth: number, colour: string): void;
+  setRender(changes: Partial<RenderSettings>): void;
+  /** Puts the camera at `position` looking at `target` (anywhere: the orbit's limits are lifted). */
+  setCamera(position: [number, number, number], target: [number, number, number]): void;
+  /** Drawing-buffer pixel (origin bottom left) where a world point appears. */
+  project(point: [number, number, number]): [number, number];
+  /** Linear RGBA of the scene (before output) at a drawing-buffer pixel, averaged over a square of `radius`. */
+  scenePixel(x: number, y: number, radius?: number): [number, number, number, number];
+  /** The unit vector toward the key light. */
+  lightDirection(): [number, number, number];
+  /** The key light's and the ambient's linear colours. */
+  lightColours(): { light: [number, number, number]; ambient: [number, number, number] };
+  /** The screen rectangle the post filters work in this frame (drawing-buffer pixels, origin bottom left). */
+  hairRect(): { x: number; y: number; width: number; height: number } | null;
+  /** What the opacity maps hold where a world point falls: its light depth, the layers' placement and the 16 values. */
+  shadowLayersAt(point: [number, number, number]): { depth: number; first: number; spacing: number; layers: number[] };
+  /** How often the opacity shadow maps were built. */
+  shadowRebuilds(): number;
+  /** The 16 layer maps of both builds, compared: the largest difference and the largest value. */
+  compareShadowBuilds(): { maxDifference: number; maxValue: number };
+  /** Bytes uploaded to the strand texture since the last call. */
+  takeUploadedBytes(): number;
+  /** Hair GPU bytes per strand point. */
+  gpuBytesPerPoint(): number;
+}
+
+function readFloats(renderer: WebGLRenderer, target: WebGLRenderTarget, attachment: number, x: number, y: number, width: number, height: number): Float32Array {
+  const gl = renderer.getContext() as WebGL2RenderingContext;
+  const out = new Float32Array(width * height * 4);
+  renderer.setRenderTarget(target);
+  if (target.textures.length > 1) gl.readBuffer(gl.COLOR_ATTACHMENT0 + attachment);
+  gl.readPixels(x, y, width, height, gl.RGBA, gl.FLOAT, out);
+  if (target.textures.length > 1) gl.readBuffer(gl.COLOR_ATTACHMENT0);
+  renderer.setRenderTarget(null);
+  return out;
+}
+
+export function renderTestHandle(need: () => Studio): RenderTestHandle {
+  return {
+    showStrands(positions, pointsPerStrand, strandWidth, colour) {
+      const s = need();
+      for (const wisp of s.store.current.wisps) s.scene.hair.setWisp(wisp.id, null);
+      const data = Float32Array.from(positions);
+      s.scene.hair.setWisp(TEST_WISP, { positions: data, strandCount: data.length / 3 / pointsPerStrand, pointsPerStrand });
+      s.scene.hair.setStrandWidth(strandWidth);
+      s.scene.hair.setColour(colour);
+      s.viewport.frames.request();
+    },
+    setRender(changes) {
+      need().scene.apply(changes);
+    },
+    setCamera(position, target) {
+      const v = need().viewport;
+      v.controls.maxTargetRadius = Infinity;
+      v.controls.maxDistance = Infinity;
+      v.controls.target.set(...target);
+      v.camera.position.set(...position);
+      v.controls.update();
+      v.frames.request();
+    },
+    project(point) {
+      const v = need().viewport;
+      v.camera.updateMatrixWorld();
+      const p = new Vector3(...point).project(v.camera);
+      const width = v.renderer.domElement.width;
+      const height = v.renderer.domElement.height;
+      return [((p.x + 1) / 2) * width, ((p.y + 1) / 2) * height];
+    },
+    scenePixel(x, y, radius = 0) {
+      const v = need().viewport;
+      const target = v.pipeline.sceneTarget;
+      if (!target) throw new Error('no frame drawn yet');
+      const size = 2 * radius + 1;
+      const data = readFloats(v.renderer, target, 0, Math.round(x) - radius, Math.round(y) - radius, size, size);
+      const sum = [0, 0, 0, 0];
+      for (let i = 0; i < data.length; i++) sum[i % 4]! += data[i]!;
+      const n = size * size;
+      return [sum[0]! / n, sum[1]! / n, sum[2]! / n, sum[3]! / n];
+    },
+    lightDirection() {
+      const d = need().scene.lighting.direction;
+      return [d.x, d.y, d.z];
+    },
+    lightColours() {
+      const u = need().scene.lighting.uniforms;
+      return { light: [u.uLightColour.value.r, u.uLightColour.value.g, u.uLightColour.value.b], ambient: [u.uAmbient.value.r, u.uAmbient.value.g, u.uAmbient.value.b] };
+    },
+    hairRect() {
+      return need().viewport.hairRect();
+    },
+    shadowRebuilds() {
+      return need().scene.shadows.rebuilds;
+    },
+    shadowLayersAt(point) {
+      const s = need();
+      const maps = s.scene.shadows;
+      const p = new Vector3(...point).applyMatrix4(maps.uniforms.uLightViewProjection.value);
+      const x = Math.min(maps.size - 1, Math.max(0, Math.floor((p.x * 0.5 + 0.5) * maps.size)));
+      const y = Math.min(maps.size - 1, Math.max(0, Math.floor((p.y * 0.5 + 0.5) * maps.size)));
+      const layers: number[] = [];
+      for (let group = 0; group < 4; group++) {
+        const { target, attachment } = maps.layerTarget(group);
+        layers.push(...readFloats(s.viewport.renderer, target, attachment, x, y, 1, 1));
+      }
+      const l = maps.uniforms.uLayers.value;
+      return { depth: p.z * 0.5 + 0.5, first: l.x, spacing: l.y, layers };
+    },
+    compareShadowBuilds() {
+      const s = need();
+      const maps = s.scene.shadows;
+      const renderer = s.viewport.renderer;
+      const size = maps.size;
+      const read = (): Float32Array[] =>
+        [0, 1, 2, 3].map((group) => {
+          const { target, attachment } = maps.layerTarget(group);
+          return readFloats(renderer, target, attachment, 0, 0, size, size);
+        });
+      const previous = maps.build;
+      s.scene.apply({ build: 'mrt' });
+      s.scene.rebuildShadows(renderer);
+      const mrt = read();
+      s.scene.apply({ build: 'four-pass' });
+      s.scene.rebuildShadows(renderer);
+      const passes = read();
+      s.scene.apply({ build: previous });
+      let maxDifference = 0;
+      let maxValue = 0;
+      for (let g = 0; g < 4; g++) {
+        const a = mrt[g]!;
+        const b = passes[g]!;
+        for (let i = 0; i < a.length; i++) {
+          maxDifference = Math.max(maxDifference, Math.abs(a[i]! - b[i]!));
+          maxValue = Math.max(maxValue, a[i]!);
+        }
+      }
+      return { maxDifference, maxValue };
+    },
+    takeUploadedBytes() {
+      return need().scene.hair.takeUploadedBytes();
+    },
+    gpuBytesPerPoint() {
+      return need().scene.hairMemory().perPoint;
+    },
+  };
+}
