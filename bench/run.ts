@@ -32,10 +32,36 @@ const notes: Record<string, string> = {
   'model.wisp1k_ms': 'one wisp regenerated after a control-point move, median of 40; goal <= 2',
   'worker.wisp1k_strands': 'strands in the wisp sent through the worker (count)',
   'worker.wisp1k_roundtrip_ms': 'the same through the real worker in Chromium, transfer included, median of 40; goal <= 5',
+  'render.paper_strands': 'strands drawn at the paper scale, 23 points each (count)',
+  'render.naive_lines_ms': 'three.js LineSegments + LineBasicMaterial, same strands: the floor',
+  'render.fat_lines_ms': 'three.js LineSegments2 / LineMaterial at 1 px',
+  'render.ribbons_ms': 'ours: ribbons, Kajiya-Kay, no shadows, no AA',
+  'render.full_cached_ms': 'ours: Kajiya-Kay + 16-layer opacity maps (cached) + FXAA',
+  'render.full_recompute_ms': 'the same with the maps rebuilt every frame',
+  'render.osm_mrt_ms': '16 layers in one MRT pass (with the head depth pass)',
+  'render.osm_4pass_ms': '16 layers in four passes',
+  'render.aa_none_ms': 'full frame, no AA',
+  'render.aa_box_ms': 'full frame, box filter',
+  'render.aa_gauss_ms': 'full frame, Gaussian filter',
+  'render.aa_fxaa_ms': 'full frame, FXAA',
+  'render.aa_ssaa2_ms': 'full frame, 2x supersampling',
+  'render.aa_msaa4_ms': 'full frame, MSAA 4x',
+  'render.gpu_bytes_per_point': 'hair GPU buffer bytes per strand point; goal <= 32',
+  'render.full100k_strands': 'strands in the full-head frame, 32 points each (count)',
+  'render.full100k_ms': 'full frame (shadows cached, FXAA) at 100,000 strands x 32 points',
 };
 
 const results: BenchResults = { ...benchHeadBuild(), ...benchHairGeneration(buildMannequinHead()) };
 if (!process.argv.includes('--node-only')) Object.assign(results, await benchInBrowser());
 printTable(results, notes);
+const ratio = (a: string, b: string): string => (results[a] && results[b] ? (results[a]! / results[b]!).toFixed(2) : 'n/a');
+if (results['render.ribbons_ms'] !== undefined) {
+  console.log('\nratios (targets in brackets):');
+  console.log(`  ribbons / fat_lines        ${ratio('render.ribbons_ms', 'render.fat_lines_ms')}  [<= 0.7]`);
+  console.log(`  full_cached / naive_lines  ${ratio('render.full_cached_ms', 'render.naive_lines_ms')}  [<= 2.5]`);
+  console.log(`  osm_4pass / osm_mrt        ${ratio('render.osm_4pass_ms', 'render.osm_mrt_ms')}  [>= 2]`);
+  console.log(`  fxaa / none                ${ratio('render.aa_fxaa_ms', 'render.aa_none_ms')}  [<= 1.10]`);
+  console.log(`  gauss / none               ${ratio('render.aa_gauss_ms', 'render.aa_none_ms')}  [<= 1.15]`);
+}
 writeFileSync('bench-results.json', `${JSON.stringify(results, null, 2)}\n`);
 console.log(`\nwritten to bench-results.json (${new Date().toISOString().slice(0, 10)}, ${cpus()[0]?.model ?? 'unknown CPU'} x${cpus().length})`);

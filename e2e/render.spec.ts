@@ -165,6 +165,19 @@ test.describe('the hair renderer', () => {
     }
   });
 
+  test('an edit to one wisp uploads only that wisp’s rows of the strand texture', async ({ page }) => {
+    await openPreset(page, 'curly-short', 0.1);
+    const total = await page.evaluate(() => window.__hair!.state()!.hair.points * 12);
+    await page.evaluate(() => window.__hair!.render.takeUploadedBytes());
+    const wisp = await page.evaluate(() => window.__hair!.style().wisps[17]!.id);
+    await page.evaluate((id) => window.__hair!.setWispParams(id, { maxOffset: 0.006 }), wisp);
+    await idle(page);
+    const uploaded = await page.evaluate(() => window.__hair!.render.takeUploadedBytes());
+    expect(uploaded).toBeGreaterThan(0);
+    // One wisp of 240, padded to whole texture rows.
+    expect(uploaded).toBeLessThan(total / 20);
+  });
+
   test('holds at most 32 GPU bytes per strand point', async ({ page }) => {
     await openPreset(page, 'curly-short', 0.1);
     const perPoint = await page.evaluate(() => window.__hair!.render.gpuBytesPerPoint());

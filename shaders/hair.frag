@@ -6,7 +6,6 @@ precision highp int;
 
 #include <hair_hash>
 #include <hair_kajiya_kay>
-#include <hair_shadow>
 
 uniform vec3 cameraPosition;
 uniform vec3 uLightDirection;   // unit, toward the light
@@ -20,6 +19,7 @@ in vec3 vWorld;
 in float vCoverage;
 in float vAlong;
 flat in uint vStrand;
+in float vShadow;
 
 layout(location = 0) out vec4 fragColour;
 
@@ -32,7 +32,7 @@ void main() {
   // Slight per-strand colour jitter, lighter toward the tips.
   vec3 colour = uHairColour * (0.85 + 0.3 * r1) * mix(0.9, 1.12, vAlong);
   vec3 lit = kajiya_kay(T, N, uLightDirection, E, colour, (r2 - 0.5) * 0.12, r2);
-  float shadow = hair_shadow(vWorld);
+  float shadow = vShadow;
   // Ambient light is dimmed a little by the hair around a strand too (deep hair is dark).
   float occlusion = mix(0.55, 1.0, shadow);
   fragColour = vec4(uAmbient * colour * occlusion + uLightColour * lit * shadow, min(1.0, vCoverage * uCoverageScale));

@@ -5,6 +5,7 @@ precision highp int;
 
 #include <hair_points>
 #include <hair_ribbon>
+#include <hair_shadow>
 
 uniform mat4 viewMatrix;
 uniform mat4 projectionMatrix;
@@ -19,6 +20,7 @@ out vec3 vWorld;
 out float vCoverage;
 out float vAlong;
 flat out uint vStrand;
+out float vShadow;        // light reaching the strand point (opacity maps and the head's shadow)
 
 void main() {
   HairRibbon r = hair_ribbon(corner, aSlot, vec3(0.0), cameraPosition, projectionMatrix * viewMatrix, projectionMatrix[1][1], uViewport);
@@ -27,5 +29,8 @@ void main() {
   vTangent = r.tangent;
   vWorld = r.point;
   vStrand = uint(aSlot);
+  // Looked up per point, not per fragment: a strand's shadow changes slowly along
+  // it, and overlapping hair has many more fragments than points.
+  vShadow = hair_shadow(r.point);
   gl_Position = r.clip;
 }

@@ -32,11 +32,42 @@ export async function benchInBrowser(): Promise<BenchResults> {
     await page.evaluate(() => window.__hair!.ready);
     const roundtrip = await page.evaluate(() => window.__hair!.bench.wispRoundtrip(40));
     await page.close();
+
+    // Rendering at the paper's scale (16,215 strands x 23 points), then a full head.
+    const render = await browser.newPage({ viewport: { width: 1024, height: 768 }, deviceScaleFactor: 1 });
+    render.setDefaultTimeout(600_000);
+    await render.goto(`http://127.0.0.1:${PORT}/?style=empty`);
+    await render.waitForFunction(() => window.__hair !== undefined);
+    await render.evaluate(() => window.__hair!.ready);
+    const strandsAt = async (strands: number, points: number): Promise<number> =>
+      render.evaluate(
+        async ([wanted, p]) => {
+          const doc = await (await fetch('styles/smooth-medium.json')).json();
+          doc.hair.pointsPerStrand = p;
+          doc.hair.densityScale = wanted / 107221;
+          const problem = window.__hair!.openStyle(doc);
+          if (problem) throw new Error(problem);
+          await window.__hair!.whenIdle();
+          window.__hair!.setView('side');
+          await window.__hair!.whenIdle();
+          return window.__hair!.state()!.hair.strands;
+        },
+        [strands, points] as const,
+      );
+    const paperStrands = await strandsAt(16_215, 23);
+    const paper = await render.evaluate(() => window.__hair!.bench.render(5, true));
+    const fullStrands = await strandsAt(100_000, 32);
+    const full = await render.evaluate(() => window.__hair!.bench.render(3, false, true));
+    await render.close();
     return {
       'boot.first_frame_ms': median(firstFrames),
       'head.build_browser_ms': median(headBuilds),
       'worker.wisp1k_strands': roundtrip.strands,
       'worker.wisp1k_roundtrip_ms': median(roundtrip.times),
+      'render.paper_strands': paperStrands,
+      ...paper,
+      'render.full100k_strands': fullStrands,
+      'render.full100k_ms': full['render.full_cached_ms']!,
     };
   } finally {
     await browser.close();

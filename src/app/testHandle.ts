@@ -1,9 +1,10 @@
 import type { CameraViewName } from '../render/cameraViews';
 import { HairGenerator } from '../model/HairGenerator';
-import type { HairParams, HairStyle } from '../model/HairStyle';
-import { setHairParams } from '../model/ops';
+import type { HairParams, HairStyle, WispId, WispParams } from '../model/HairStyle';
+import { setHairParams, setWispParams } from '../model/ops';
 import { validateStyle } from '../model/validateStyle';
 import { benchHeadBuild, benchWispRoundtrip } from './benchInPage';
+import { renderBench as benchRender } from './renderBench';
 import { renderTestHandle, type RenderTestHandle } from './renderTestHandle';
 import type { Studio, StudioState } from './Studio';
 
@@ -30,6 +31,8 @@ export interface StudioTestHandle {
   openStyle(doc: unknown): string | null;
   /** Changes global hair parameters of the current style. */
   setHair(params: Partial<HairParams>): void;
+  /** Changes one wisp's parameters (the setWispParams op). */
+  setWispParams(wispId: string, params: Partial<WispParams>): void;
   /** The positions the renderer holds for a wisp (as received from the worker), or null. */
   wispPositions(wispId: string): number[] | null;
   /** The same wisp generated on this thread by the same model code. */
@@ -44,6 +47,8 @@ export interface StudioTestHandle {
     firstFrameAt(): number | null;
     /** A 1,000-strand wisp regenerated through the real worker after each move: times in ms. */
     wispRoundtrip(runs: number): Promise<{ times: number[]; strands: number }>;
+    /** Frame and pass times of the hair shown now (see renderBench). */
+    render(frames: number, withBaselines: boolean, fullOnly?: boolean): Record<string, number>;
   };
 }
 
@@ -84,6 +89,10 @@ export function installTestHandle(ready: Promise<void>, studio: () => Studio | n
       const s = need();
       s.store.set(setHairParams(s.store.current, { params }));
     },
+    setWispParams: (wispId, params) => {
+      const s = need();
+      s.store.set(setWispParams(s.store.current, { wispId: wispId as WispId, params }));
+    },
     wispPositions: (wispId) => {
       const positions = need().scene.hair.wispPositions(wispId);
       return positions ? Array.from(positions) : null;
@@ -102,6 +111,7 @@ export function installTestHandle(ready: Promise<void>, studio: () => Studio | n
       headBuild: benchHeadBuild,
       firstFrameAt: () => studio()?.viewport.frames.firstFrameAt ?? null,
       wispRoundtrip: (runs) => benchWispRoundtrip(need().head, runs),
+      render: (frames, withBaselines, fullOnly) => benchRender(need(), frames, withBaselines, fullOnly),
     },
   };
 }

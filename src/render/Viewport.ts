@@ -67,6 +67,11 @@ export class Viewport {
   /** Where the hair is on screen this frame, for the filters that work only there. */
   hairRect: () => PixelRect | null = () => null;
 
+  /** Draws a frame now, outside the scheduler (benchmarks). */
+  drawNow(): void {
+    this.draw();
+  }
+
   private draw(): void {
     for (const hook of this.beforeDraw) hook(this.renderer);
     this.camera.updateMatrixWorld();

@@ -1,6 +1,7 @@
 import {
   BufferAttribute,
   BufferGeometry,
+  FramebufferTexture,
   GLSL3,
   HalfFloatType,
   LinearFilter,
@@ -17,7 +18,6 @@ import {
   type WebGLRenderer,
 } from 'three';
 import { FXAAShader } from 'three/addons/shaders/FXAAShader.js';
-import copyFragment from '../../../shaders/post/copy.frag?raw';
 import fullscreenVertex from '../../../shaders/post/fullscreen.vert?raw';
 import outputFragment from '../../../shaders/post/output.frag?raw';
 import type { PassTimer } from '../PassTimer';
@@ -54,31 +54,31 @@ export class FramePipeline {
   mode: AntiAliasing = 'gaussian';
   private scene: WebGLRenderTarget | null = null;
   private sceneKey = '';
-  private ldr: WebGLRenderTarget | null = null;
   private readonly quadScene = new Scene();
   private readonly quad: Mesh;
   private readonly quadCamera = new OrthographicCamera(-1, 1, 1, -1, 0, 1);
   private readonly outputs = new Map<number, RawShaderMaterial>();
-  private readonly copy: RawShaderMaterial;
   private readonly fxaa: ShaderMaterial;
   private readonly size = new Vector2();
+  private rectCopy: FramebufferTexture | null = null;
+  private readonly rectScene = new Scene();
+  private readonly rectQuad: Mesh;
   private readonly scissor = new Vector4();
 
   constructor() {
-    this.copy = new RawShaderMaterial({
-      glslVersion: GLSL3,
-      vertexShader: fullscreenVertex,
-      fragmentShader: copyFragment,
-      uniforms: { uScene: { value: null } },
-      depthTest: false,
-      depthWrite: false,
-    });
     this.fxaa = new ShaderMaterial({ ...FXAAShader, uniforms: { tDiffuse: { value: null }, resolution: { value: new Vector2() } } });
     this.fxaa.depthTest = false;
     this.fxaa.depthWrite = false;
-    this.quad = new Mesh(fullscreenTriangle(), this.copy);
+    this.quad = new Mesh(fullscreenTriangle(), this.fxaa);
     this.quad.frustumCulled = false;
     this.quadScene.add(this.quad);
+    const rect = new BufferGeometry();
+    rect.setAttribute('position', new BufferAttribute(new Float32Array(12), 3));
+    rect.setAttribute('uv', new BufferAttribute(new Float32Array([0, 0, 1, 0, 0, 1, 1, 1]), 2));
+    rect.setIndex([0, 1, 2, 2, 1, 3]);
+    this.rectQuad = new Mesh(rect, this.fxaa);
+    this.rectQuad.frustumCulled = false;
+    this.rectScene.add(this.rectQuad);
   }
 
   /** The frame's scene texture (linear, before output): tests read it back. */
@@ -110,8 +110,6 @@ export class FramePipeline {
   }
 
   private renderOutput(renderer: WebGLRenderer, source: Texture, hairRect: PixelRect | null): void {
-    const width = Math.max(1, this.size.x);
-    const height = Math.max(1, this.size.y);
     switch (this.mode) {
       case 'none':
       case 'msaa4':
@@ -128,28 +126,52 @@ export class FramePipeline {
         this.output(renderer, source, KERNEL.tap, null);
         if (hairRect) this.output(renderer, source, this.mode === 'box' ? KERNEL.box : KERNEL.gaussian, hairRect);
         return;
-      case 'fxaa': {
-        const ldr = this.ldrTarget(width, height);
-        renderer.setRenderTarget(ldr);
-        this.output(renderer, source, KERNEL.tap, null, ldr);
-        renderer.setRenderTarget(null);
-        this.pass(renderer, this.copy, ldr.texture, null);
-        if (hairRect) {
-          (this.fxaa.uniforms.resolution!.value as Vector2).set(1 / width, 1 / height);
-          this.pass(renderer, this.fxaa, ldr.texture, hairRect);
-        }
+      case 'fxaa':
+        // As the paper post-filters: the frame goes to the screen, then only
+        // the hair's rectangle is copied to a texture and filtered back.
+        this.output(renderer, source, KERNEL.tap, null);
+        if (hairRect) this.fxaaRect(renderer, hairRect);
         return;
-      }
     }
   }
 
   dispose(): void {
     this.scene?.dispose();
-    this.ldr?.dispose();
+    this.rectCopy?.dispose();
     for (const material of this.outputs.values()) material.dispose();
-    this.copy.dispose();
     this.fxaa.dispose();
     this.quad.geometry.dispose();
+  }
+
+  private fxaaRect(renderer: WebGLRenderer, rect: PixelRect): void {
+    // Texture sizes rounded up, so an orbiting camera does not reallocate every frame.
+    const tw = Math.ceil(rect.width / 64) * 64;
+    const th = Math.ceil(rect.height / 64) * 64;
+    if (!this.rectCopy || this.rectCopy.image.width !== tw || this.rectCopy.image.height !== th) {
+      this.rectCopy?.dispose();
+      this.rectCopy = new FramebufferTexture(tw, th);
+      this.rectCopy.minFilter = LinearFilter;
+      this.rectCopy.magFilter = LinearFilter;
+    }
+    const x = Math.min(rect.x, this.size.x - tw);
+    const y = Math.min(rect.y, this.size.y - th);
+    const origin = new Vector2(Math.max(0, x), Math.max(0, y));
+    renderer.copyFramebufferToTexture(this.rectCopy, origin);
+    // A quad over exactly the copied region, its uv spanning the copy.
+    const x0 = (origin.x / this.size.x) * 2 - 1;
+    const y0 = (origin.y / this.size.y) * 2 - 1;
+    const x1 = ((origin.x + tw) / this.size.x) * 2 - 1;
+    const y1 = ((origin.y + th) / this.size.y) * 2 - 1;
+    const position = this.rectQuad.geometry.getAttribute('position') as BufferAttribute;
+    position.array.set([x0, y0, 0, x1, y0, 0, x0, y1, 0, x1, y1, 0]);
+    position.needsUpdate = true;
+    this.fxaa.uniforms.tDiffuse!.value = this.rectCopy;
+    (this.fxaa.uniforms.resolution!.value as Vector2).set(1 / tw, 1 / th);
+    const autoClear = renderer.autoClear;
+    renderer.autoClear = false;
+    renderer.setRenderTarget(null);
+    renderer.render(this.rectScene, this.quadCamera);
+    renderer.autoClear = autoClear;
   }
 
   private output(renderer: WebGLRenderer, source: Texture, kernel: number, rect: PixelRect | null, into: WebGLRenderTarget | null = null): void {
@@ -206,11 +228,5 @@ export class FramePipeline {
     return this.scene;
   }
 
-  private ldrTarget(width: number, height: number): WebGLRenderTarget {
-    if (!this.ldr || this.ldr.width !== width || this.ldr.height !== height) {
-      this.ldr?.dispose();
-      this.ldr = new WebGLRenderTarget(width, height, { depthBuffer: false, minFilter: LinearFilter, magFilter: LinearFilter });
-    }
-    return this.ldr;
-  }
+
 }

@@ -1,0 +1,131 @@
+import { BufferAttribute, BufferGeometry, LineBasicMaterial, LineSegments, Scene, Color } from 'three';
+import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
+import { LineSegments2 } from 'three/addons/lines/LineSegments2.js';
+import { LineSegmentsGeometry } from 'three/addons/lines/LineSegmentsGeometry.js';
+import type { AntiAliasing } from '../render/post/FramePipeline';
+import type { Studio } from './Studio';
+
+function median(values: number[]): number {
+  const sorted = [...values].sort((a, b) => a - b);
+  const mid = sorted.length >> 1;
+  return sorted.length % 2 ? sorted[mid]! : (sorted[mid - 1]! + sorted[mid]!) / 2;
+}
+
+/** Waits until the GPU has finished everything submitted (a one-pixel read forces it). */
+function finish(studio: Studio): void {
+  const gl = studio.viewport.renderer.getContext();
+  gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+}
+
+function timeFrames(studio: Studio, frames: number, draw: () => void): number {
+  draw();
+  finish(studio);
+  const times: number[] = [];
+  for (let i = 0; i < frames; i++) {
+    const start = performance.now();
+    draw();
+    finish(studio);
+    times.push(performance.now() - start);
+  }
+  return median(times);
+}
+
+/** All strand points shown, as segment pairs (what LineSegments wants). */
+function segmentPairs(studio: Studio): { pairs: Float32Array; points: number } {
+  const hair = studio.scene.hair;
+  const style = studio.store.current;
+  const parts: Float32Array[] = [];
+  let segments = 0;
+  const P = style.hair.pointsPerStrand;
+  for (const wisp of style.wisps) {
+    const positions = hair.wispPositions(wisp.id);
+    if (!positions) continue;
+    parts.push(positions);
+    segments += (positions.length / 3 / P) * (P - 1);
+  }
+  const pairs = new Float32Array(segments * 6);
+  let o = 0;
+  for (const positions of parts) {
+    for (let s = 0; s < positions.length / 3 / P; s++) {
+      for (let j = 0; j < P - 1; j++) {
+        const a = (s * P + j) * 3;
+        pairs.set(positions.subarray(a, a + 6), o);
+        o += 6;
+      }
+    }
+  }
+  return { pairs, points: segments + parts.reduce((n, p) => n + p.length / 3 / P, 0) };
+}
+
+/**
+ * Frame times (ms, medians) of the hair as the studio shows it, against
+ * three.js's own ways of drawing the same strands, and the shadow-map
+ * builds: the `render.*` rows of `npm run bench`.
+ */
+export function renderBench(studio: Studio, frames: number, withBaselines: boolean, fullOnly = false): Record<string, number> {
+  const results: Record<string, number> = {};
+  const viewport = studio.viewport;
+  const scene = studio.scene;
+  const draw = (): void => viewport.drawNow();
+  const settings = scene.settings;
+
+  if (withBaselines) {
+    // The floor and what a three.js user would pick: the same strands as lines.
+    const { pairs } = segmentPairs(studio);
+    const lineScene = new Scene();
+    lineScene.background = new Color('#2a2c31');
+    lineScene.add(scene.headModel.mesh.clone());
+    const naive = new BufferGeometry();
+    naive.setAttribute('position', new BufferAttribute(pairs, 3));
+    const naiveLines = new LineSegments(naive, new LineBasicMaterial({ color: '#4b3221' }));
+    lineScene.add(naiveLines);
+    const renderer = viewport.renderer;
+    results['render.naive_lines_ms'] = timeFrames(studio, frames, () => renderer.render(lineScene, viewport.camera));
+    lineScene.remove(naiveLines);
+    naive.dispose();
+    const fat = new LineSegmentsGeometry();
+    fat.setPositions(pairs);
+    const fatMaterial = new LineMaterial({ color: 0x4b3221, linewidth: 1, worldUnits: false });
+    fatMaterial.resolution.set(renderer.domElement.width, renderer.domElement.height);
+    const fatLines = new LineSegments2(fat, fatMaterial);
+    lineScene.add(fatLines);
+    results['render.fat_lines_ms'] = timeFrames(studio, frames, () => renderer.render(lineScene, viewport.camera));
+    lineScene.remove(fatLines);
+    fat.dispose();
+    fatMaterial.dispose();
+  }
+
+  scene.apply({ shadows: true, antiAliasing: 'fxaa', build: 'mrt', placement: 'uniform' });
+  results['render.full_cached_ms'] = timeFrames(studio, frames, draw);
+  if (fullOnly) {
+    scene.apply(settings);
+    return results;
+  }
+  scene.apply({ shadows: false, antiAliasing: 'none' });
+  results['render.ribbons_ms'] = timeFrames(studio, frames, draw);
+  scene.apply({ shadows: true, antiAliasing: 'fxaa' });
+  results['render.full_recompute_ms'] = timeFrames(studio, frames, () => {
+    scene.rebuildShadows(viewport.renderer);
+    draw();
+  });
+  for (const build of ['mrt', 'four-pass'] as const) {
+    scene.apply({ build });
+    results[build === 'mrt' ? 'render.osm_mrt_ms' : 'render.osm_4pass_ms'] = timeFrames(studio, frames, () => scene.rebuildShadows(viewport.renderer));
+  }
+  scene.apply({ build: 'mrt' });
+  const modes: Array<[AntiAliasing, string]> = [
+    ['none', 'render.aa_none_ms'],
+    ['box', 'render.aa_box_ms'],
+    ['gaussian', 'render.aa_gauss_ms'],
+    ['fxaa', 'render.aa_fxaa_ms'],
+    ['ssaa2', 'render.aa_ssaa2_ms'],
+    ['msaa4', 'render.aa_msaa4_ms'],
+  ];
+  for (const [mode, key] of modes) {
+    scene.apply({ antiAliasing: mode });
+    results[key] = timeFrames(studio, frames, draw);
+  }
+  results['render.gpu_bytes_per_point'] = scene.hairMemory().perPoint;
+  scene.apply(settings);
+  return results;
+}
