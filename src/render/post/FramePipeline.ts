@@ -61,6 +61,7 @@ export class FramePipeline {
   private readonly fxaa: ShaderMaterial;
   private readonly size = new Vector2();
   private rectCopy: FramebufferTexture | null = null;
+  private readonly rectOrigin = new Vector2();
   private readonly rectScene = new Scene();
   private readonly rectQuad: Mesh;
   private readonly scissor = new Vector4();
@@ -155,7 +156,7 @@ export class FramePipeline {
     }
     const x = Math.min(rect.x, this.size.x - tw);
     const y = Math.min(rect.y, this.size.y - th);
-    const origin = new Vector2(Math.max(0, x), Math.max(0, y));
+    const origin = this.rectOrigin.set(Math.max(0, x), Math.max(0, y));
     renderer.copyFramebufferToTexture(this.rectCopy, origin);
     // A quad over exactly the copied region, its uv spanning the copy.
     const x0 = (origin.x / this.size.x) * 2 - 1;
