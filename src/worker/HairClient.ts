@@ -56,8 +56,6 @@ export class HairClient {
   private sentWisps = new Map<WispId, Wisp>();
   private sentRoots: RootSettings | null = null;
   private sentPointsPerStrand = 0;
-  /** Generation time of the latest finished request, ms (in the worker). */
-  lastMilliseconds = 0;
 
   constructor(
     head: HeadMesh,
@@ -137,7 +135,6 @@ export class HairClient {
         this.listener(reply.wispId, reply);
         return;
       case 'done':
-        this.lastMilliseconds = reply.milliseconds;
         this.finish(reply.requestId);
         return;
       case 'error':

@@ -42,10 +42,6 @@ export class HairMaterial extends RawShaderMaterial {
     this.depthWrite = false;
   }
 
-  setPoints(points: Texture): void {
-    this.uniforms.uPoints!.value = points;
-  }
-
   setPointsPerStrand(points: number): void {
     this.uniforms.uPointsPerStrand!.value = points;
   }

@@ -72,8 +72,6 @@ export class OpacityShadowMaps {
   private placementMode: LayerPlacement = 'uniform';
   /** How many times the maps were built (tests check camera moves do not rebuild). */
   rebuilds = 0;
-  /** CPU time of the last build, ms. */
-  lastBuildMs = 0;
   private readonly camera = new OrthographicCamera();
   private readonly scene = new Scene();
   private readonly mrtTarget: WebGLRenderTarget;
@@ -158,11 +156,6 @@ export class OpacityShadowMaps {
     }
   }
 
-  /** The layer textures, for tests and for comparing the two builds. */
-  layerTextures(): Texture[] {
-    return this.passTargets && this.build === 'four-pass' ? this.passTargets.map((t) => t.texture) : [...this.mrtTarget.textures];
-  }
-
   /** The render target holding layers 4g … 4g + 3 (for read-back in tests). */
   layerTarget(group: number): { target: WebGLRenderTarget; attachment: number } {
     return this.build === 'four-pass' && this.passTargets
@@ -176,7 +169,6 @@ export class OpacityShadowMaps {
    * to the hair's depth range as the light sees it.
    */
   update(renderer: WebGLRenderer, lightDirection: Vector3, scene: Box3, hair: Box3): void {
-    const start = performance.now();
     this.fitLight(lightDirection, scene, hair);
     const previousTarget = renderer.getRenderTarget();
     const previousColour = renderer.getClearColor(scratchColour).clone();
@@ -228,7 +220,6 @@ export class OpacityShadowMaps {
     renderer.setClearColor(previousColour, previousAlpha);
     renderer.autoClear = previousAutoClear;
     this.rebuilds++;
-    this.lastBuildMs = performance.now() - start;
   }
 
   dispose(): void {
