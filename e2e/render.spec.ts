@@ -1,39 +1,6 @@
 import { expect, test, type Page } from '@playwright/test';
+import { hash, kajiyaKay, marschner, norm, srgbToLinear, type V3 } from './hairShading';
 import { canvasPixels, idle, openPreset, openStudio } from './studio';
-
-type V3 = [number, number, number];
-
-// The shaders' integer hash (hair_hash.glsl), for predicting per-strand variation.
-function mix32(x: number): number {
-  x = (x ^ (x >>> 16)) >>> 0;
-  x = Math.imul(x, 0x7feb352d) >>> 0;
-  x = (x ^ (x >>> 15)) >>> 0;
-  x = Math.imul(x, 0x846ca68b) >>> 0;
-  return (x ^ (x >>> 16)) >>> 0;
-}
-const hash = (x: number): number => (mix32(x) >>> 8) / 16777216;
-
-const norm = (v: V3): V3 => {
-  const l = Math.hypot(...v);
-  return [v[0] / l, v[1] / l, v[2] / l];
-};
-const dot = (a: V3, b: V3): number => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-const srgbToLinear = (c: number): number => (c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4);
-
-/** Kajiya-Kay as the shader computes it (hair_kajiya_kay.glsl), on the CPU. */
-function kajiyaKay(T: V3, N: V3, L: V3, E: V3, colour: V3, shift: number, jitter: number): V3 {
-  const specular = (s: number, exponent: number): number => {
-    const t = norm([T[0] + s * N[0], T[1] + s * N[1], T[2] + s * N[2]]);
-    const tl = dot(t, L);
-    const te = dot(t, E);
-    return Math.max(0, Math.sqrt(Math.max(0, 1 - tl * tl)) * Math.sqrt(Math.max(0, 1 - te * te)) - tl * te) ** exponent;
-  };
-  const tl = dot(T, L);
-  const diffuse = Math.sqrt(Math.max(0, 1 - tl * tl));
-  const primary = specular(shift - 0.05, 80) * 0.12;
-  const secondary = specular(shift + 0.1, 24) * 0.25 * (0.6 + 0.8 * jitter);
-  return colour.map((c) => c * diffuse * 0.75 + primary + c * secondary) as V3;
-}
 
 /** A straight strand from `from` to `to` with `points` points. */
 function strand(from: V3, to: V3, points: number): number[] {
@@ -72,6 +39,38 @@ test.describe('the hair renderer', () => {
     const expected = [0, 1, 2].map((c) => ambient[c]! * colour[c]! + light[c]! * lit[c]!);
     expect(measured[3]).toBeCloseTo(1, 2); // fully covered
     for (let c = 0; c < 3; c++) expect(Math.abs(measured[c]! - expected[c]!) / expected[c]!).toBeLessThan(0.02);
+    expect(await page.evaluate(() => window.__hair!.glError())).toBe(0);
+  });
+
+  test('shades a strand by the Marschner lobes, glowing when lit from behind', async ({ page }) => {
+    await openStudio(page, '/?style=empty');
+    await page.evaluate(() => window.__hair!.render.setCamera([0.35, 0, 0.5], [0.35, 0, 0]));
+    await show(page, strand([0.35, 0.05, 0], [0.35, -0.05, 0], 9), 9, 0.01, '#808080');
+    const [x, y] = await page.evaluate(() => window.__hair!.render.project([0.35, 0, 0]));
+    const { light, ambient } = await page.evaluate(() => window.__hair!.render.lightColours());
+    const T: V3 = [0, -1, 0];
+    const E: V3 = norm([0, 0, 0.5]);
+    const r1 = hash(0);
+    const r2 = hash(7919);
+    const base = srgbToLinear(0x80 / 255);
+    const colour: V3 = [0, 1, 2].map(() => base * (0.85 + 0.3 * r1) * (0.9 + (1.12 - 0.9) * 0.5)) as V3;
+    const shade = async (shading: 'kajiya-kay' | 'marschner', azimuth: number, elevation: number) => {
+      await page.evaluate(([s, a, e]) => window.__hair!.render.setRender({ shading: s, shadows: false, antiAliasing: 'none', keyLight: { azimuth: a, elevation: e } }), [shading, azimuth, elevation] as const);
+      await idle(page);
+      const measured = await page.evaluate(([px, py]) => window.__hair!.render.scenePixel(px, py), [x, y] as const);
+      const L = await page.evaluate(() => window.__hair!.render.lightDirection());
+      return { measured, L };
+    };
+    for (const [azimuth, elevation] of [[0.9, 0.4], [2.9, 0.02]] as const) {
+      const { measured, L } = await shade('marschner', azimuth, elevation);
+      const lit = marschner(T, L, E, colour, 0.3, (r2 - 0.5) * 0.02);
+      const expected = [0, 1, 2].map((c) => ambient[c]! * colour[c]! + light[c]! * lit[c]!);
+      for (let c = 0; c < 3; c++) expect(Math.abs(measured[c]! - expected[c]!) / expected[c]!).toBeLessThan(0.03);
+    }
+    // Lit from behind, light passes through the fibre (TT): Marschner's strand glows, Kajiya-Kay's stays dim.
+    const backlit = (await shade('marschner', 2.9, 0.02)).measured;
+    const kajiya = (await shade('kajiya-kay', 2.9, 0.02)).measured;
+    expect(backlit[1]!).toBeGreaterThan(2 * kajiya[1]!);
     expect(await page.evaluate(() => window.__hair!.glError())).toBe(0);
   });
 
@@ -191,6 +190,7 @@ test.describe('the hair renderer, as pictures', () => {
     ['shadows-on', { shadows: true, placement: 'uniform', antiAliasing: 'gaussian' }],
     ['shadows-off', { shadows: false, antiAliasing: 'gaussian' }],
     ['deep-opacity-maps', { shadows: true, placement: 'deep', antiAliasing: 'gaussian' }],
+    ['marschner', { shading: 'marschner', shadows: true, placement: 'uniform', antiAliasing: 'gaussian' }],
   ] as const) {
     test(`smooth medium length, ${name}`, async ({ page }) => {
       await openPreset(page, 'smooth-medium', 0.25);

@@ -3,7 +3,8 @@
  * picture (docs/screenshot.png). Extra arguments: `--out DIR` writes one
  * picture per named view there instead, `--size WxH` sets the viewport,
  * `--style ID` opens a built-in style (or `empty`), `--density F` at F times
- * its density, `--scalp` tints the scalp.
+ * its density, `--scalp` tints the scalp, `--render JSON` changes render
+ * settings (e.g. '{"shading":"marschner"}').
  */
 import { mkdirSync } from 'node:fs';
 import { join } from 'node:path';
@@ -21,6 +22,7 @@ const outDir = option('--out');
 const tint = args.includes('--scalp');
 const style = option('--style');
 const density = option('--density');
+const renderSettings = option('--render');
 
 await build({ mode: 'test', logLevel: 'warn', build: { outDir: 'dist-shot' } });
 const server = await preview({ mode: 'test', preview: { port: 4317, strictPort: true }, build: { outDir: 'dist-shot' } });
@@ -45,6 +47,7 @@ try {
     );
     if (problem) throw new Error(problem);
   }
+  if (renderSettings) await page.evaluate((r) => window.__hair!.render.setRender(JSON.parse(r)), renderSettings);
   if (outDir) {
     mkdirSync(outDir, { recursive: true });
     for (const view of ['front', 'side', 'back', 'top'] as const) {

@@ -1,11 +1,13 @@
-// Strand fragments: Kajiya-Kay shading with two specular lobes, per-strand
-// colour and highlight variation; the ribbon's pixel coverage is its alpha
+// Strand fragments: Kajiya-Kay shading with two specular lobes, or (with
+// HAIR_MARSCHNER) Marschner's R/TT/TRT lobes; per-strand colour and highlight
+// variation; the ribbon's pixel coverage is its alpha
 // (blended, so a hundred faint sub-pixel strands add up to a soft mass).
 precision highp float;
 precision highp int;
 
 #include <hair_hash>
 #include <hair_kajiya_kay>
+#include <hair_marschner>
 
 uniform vec3 cameraPosition;
 uniform vec3 uLightDirection;   // unit, toward the light
@@ -31,7 +33,12 @@ void main() {
   float r2 = hair_hash(vStrand + 7919u);
   // Slight per-strand colour jitter, lighter toward the tips.
   vec3 colour = uHairColour * (0.85 + 0.3 * r1) * mix(0.9, 1.12, vAlong);
+#ifdef HAIR_MARSCHNER
+  // Cuticle tilt varies a little from strand to strand, as the highlight shift does below.
+  vec3 lit = marschner(T, uLightDirection, E, colour, MARSCHNER_ROUGHNESS, (r2 - 0.5) * 0.02);
+#else
   vec3 lit = kajiya_kay(T, N, uLightDirection, E, colour, (r2 - 0.5) * 0.12, r2);
+#endif
   float shadow = vShadow;
   // Ambient light is dimmed a little by the hair around a strand too (deep hair is dark).
   float occlusion = mix(0.55, 1.0, shadow);

@@ -1,5 +1,5 @@
 import { ANTI_ALIASING, type AntiAliasing } from '../render/post/FramePipeline';
-import { DEFAULT_RENDER_SETTINGS, type RenderSettings } from '../render/StudioScene';
+import { DEFAULT_RENDER_SETTINGS, HAIR_SHADINGS, type HairShading, type RenderSettings } from '../render/StudioScene';
 
 const KEY = 'hair-studio.render.v1';
 
@@ -20,6 +20,7 @@ export function loadRenderPreferences(storage: Pick<Storage, 'getItem'> | null =
     typeof v === 'number' && Number.isFinite(v) && v >= min && v <= max ? v : fallback;
   const light = typeof r.keyLight === 'object' && r.keyLight !== null ? (r.keyLight as Record<string, unknown>) : {};
   return {
+    shading: HAIR_SHADINGS.includes(r.shading as HairShading) ? (r.shading as HairShading) : d.shading,
     shadows: typeof r.shadows === 'boolean' ? r.shadows : d.shadows,
     placement: r.placement === 'deep' || r.placement === 'uniform' ? r.placement : d.placement,
     build: r.build === 'mrt' || r.build === 'four-pass' ? r.build : d.build,

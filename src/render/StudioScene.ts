@@ -10,6 +10,7 @@ import type { Viewport } from './Viewport';
 
 /** How the studio draws the hair: the choices of the render panel. */
 export interface RenderSettings {
+  readonly shading: HairShading;
   readonly shadows: boolean;
   readonly placement: LayerPlacement;
   readonly build: ShadowMapBuild;
@@ -17,7 +18,12 @@ export interface RenderSettings {
   readonly keyLight: KeyLightAngles;
 }
 
+/** Kajiya-Kay's artist-friendly lobes, or Marschner's physically based R/TT/TRT. */
+export type HairShading = 'kajiya-kay' | 'marschner';
+export const HAIR_SHADINGS: readonly HairShading[] = ['kajiya-kay', 'marschner'];
+
 export const DEFAULT_RENDER_SETTINGS: RenderSettings = {
+  shading: 'kajiya-kay',
   shadows: true,
   placement: 'uniform',
   build: 'mrt',
@@ -78,11 +84,18 @@ export class StudioScene {
   apply(changes: Partial<RenderSettings>): void {
     const next = { ...this.current, ...changes };
     const shadowsChanged = next.shadows !== this.current.shadows || next.placement !== this.current.placement || this.builtFor === '';
+    const shadingChanged = next.shading !== this.current.shading || this.builtFor === '';
     this.current = next;
     if (changes.keyLight) this.lighting.setKeyLight(changes.keyLight);
     this.shadows.build = next.build;
     if (this.shadows.placement !== next.placement) this.shadows.placement = next.placement;
     this.viewport.pipeline.mode = next.antiAliasing;
+    if (shadingChanged) {
+      const material = this.hair.mesh.material;
+      if (next.shading === 'marschner') material.defines.HAIR_MARSCHNER = 1;
+      else delete material.defines.HAIR_MARSCHNER;
+      material.needsUpdate = true;
+    }
     if (shadowsChanged) {
       for (const material of [this.hair.mesh.material, this.headModel.mesh.material]) {
         if (next.shadows) material.defines.HAIR_SHADOWS = 1;

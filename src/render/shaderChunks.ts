@@ -1,6 +1,7 @@
 import { ShaderChunk } from 'three';
 import hairHash from '../../shaders/chunks/hair_hash.glsl?raw';
 import hairKajiyaKay from '../../shaders/chunks/hair_kajiya_kay.glsl?raw';
+import hairMarschner from '../../shaders/chunks/hair_marschner.glsl?raw';
 import hairPoints from '../../shaders/chunks/hair_points.glsl?raw';
 import hairRibbon from '../../shaders/chunks/hair_ribbon.glsl?raw';
 import hairShadow from '../../shaders/chunks/hair_shadow.glsl?raw';
@@ -12,6 +13,7 @@ import hairShadow from '../../shaders/chunks/hair_shadow.glsl?raw';
 const CHUNKS: Record<string, string> = {
   hair_hash: hairHash,
   hair_kajiya_kay: hairKajiyaKay,
+  hair_marschner: hairMarschner,
   hair_points: hairPoints,
   hair_ribbon: hairRibbon,
   hair_shadow: hairShadow,

@@ -23,13 +23,14 @@ const AA_LABELS: Record<string, AntiAliasing> = {
 const DEGREES = 180 / Math.PI;
 
 /**
- * The render panel (lil-gui): shadows, their layers, anti-aliasing, the key
+ * The render panel (lil-gui): the shading model, shadows, their layers, anti-aliasing, the key
  * light's direction, and live statistics. It only reads and reports
  * settings; the studio applies them.
  */
 export class RenderPanel {
   private readonly gui: GUI;
   private readonly model: {
+    shading: RenderSettings['shading'];
     shadows: boolean;
     placement: string;
     build: string;
@@ -46,6 +47,7 @@ export class RenderPanel {
     // On a narrow window the panel starts folded, leaving the view to the head.
     if (window.innerWidth < 800) this.gui.close();
     this.model = {
+      shading: settings.shading,
       shadows: settings.shadows,
       placement: settings.placement,
       build: settings.build,
@@ -55,6 +57,10 @@ export class RenderPanel {
     };
     const light = (): void =>
       onChange({ keyLight: { azimuth: this.model.azimuth / DEGREES, elevation: this.model.elevation / DEGREES } });
+    this.gui
+      .add(this.model, 'shading', { 'Kajiya-Kay': 'kajiya-kay', 'Marschner (physically based)': 'marschner' })
+      .name('Shading')
+      .onChange((v: RenderSettings['shading']) => onChange({ shading: v }));
     this.gui.add(this.model, 'antiAliasing', AA_LABELS).name('Anti-aliasing').onChange((v: AntiAliasing) => onChange({ antiAliasing: v }));
     const shadowFolder = this.gui.addFolder('Shadows');
     shadowFolder.add(this.model, 'shadows').name('Self-shadowing').onChange((v: boolean) => onChange({ shadows: v }));
