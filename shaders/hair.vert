@@ -5,7 +5,6 @@ precision highp int;
 
 #include <hair_points>
 #include <hair_ribbon>
-#include <hair_shadow>
 
 uniform mat4 viewMatrix;
 uniform mat4 projectionMatrix;
@@ -29,8 +28,12 @@ void main() {
   vTangent = r.tangent;
   vWorld = r.point;
   vStrand = uint(aSlot);
-  // Looked up per point, not per fragment: a strand's shadow changes slowly along
-  // it, and overlapping hair has many more fragments than points.
-  vShadow = hair_shadow(r.point);
+  // Looked up per point (strand_frames.frag), not per fragment: a strand's shadow
+  // changes slowly along it, and overlapping hair has many more fragments than points.
+#ifdef HAIR_SHADOWS
+  vShadow = hair_frame(int(aSlot) * uPointsPerStrand + int(corner.x)).w;
+#else
+  vShadow = 1.0;
+#endif
   gl_Position = r.clip;
 }

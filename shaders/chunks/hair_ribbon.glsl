@@ -6,6 +6,8 @@
 //   eye: the viewer's position for a perspective view (used when viewDirection is zero)
 //   projectionScale: projectionMatrix[1][1]
 // needs: hair_points; uniforms uPointsPerStrand, uRootWidth, uTipWidth, uMinPixels
+// options: HAIR_FRAMES: tangents read from uFrames (strand_frames.frag) instead of
+//   derived from the neighbouring points
 #ifndef HAIR_RIBBON
 #define HAIR_RIBBON
 
@@ -13,6 +15,15 @@ uniform int uPointsPerStrand;
 uniform float uRootWidth;   // metres
 uniform float uTipWidth;    // fraction of the root width at the tip
 uniform float uMinPixels;   // narrowest ribbon, pixels
+#ifdef HAIR_FRAMES
+#include <hair_frame>
+uniform highp usampler2D uFrames;
+
+// The point's tangent (xyz) and light (w), as strand_frames.frag worked them out.
+vec4 hair_frame(int index) {
+  return hair_unpack_frame(texelFetch(uFrames, ivec2(index % HAIR_TEXTURE_WIDTH, index / HAIR_TEXTURE_WIDTH), 0).r);
+}
+#endif
 
 struct HairRibbon {
   vec4 clip;       // clip-space position of the ribbon vertex
@@ -27,10 +38,14 @@ HairRibbon hair_ribbon(vec2 corner, float slot, vec3 viewDirection, vec3 eye, ma
   int j = int(corner.x);
   int base = int(slot) * P;
   vec3 p = hair_point(base + j);
+#ifdef HAIR_FRAMES
+  vec3 tangent = hair_frame(base + j).xyz;
+#else
   vec3 before = hair_point(base + max(j - 1, 0));
   vec3 after = hair_point(base + min(j + 1, P - 1));
   vec3 tangent = after - before;
   tangent = dot(tangent, tangent) > 1e-20 ? normalize(tangent) : vec3(0.0, -1.0, 0.0);
+#endif
 
   vec3 toViewer = dot(viewDirection, viewDirection) > 0.5 ? viewDirection : normalize(eye - p);
   vec3 side = cross(tangent, toViewer);

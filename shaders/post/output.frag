@@ -3,7 +3,9 @@
 // scene, through a reconstruction filter:
 // OUTPUT_KERNEL 0 one tap; 1 box 3x3 and 2 Gaussian 3x3 (the paper's post
 // filters); 3 a 2x2 box and 4 a 4x4 Gaussian over a twice-as-large frame
-// (supersampling, plain and with the paper's Gaussian).
+// (supersampling, plain and with the paper's Gaussian); 5 FXAA in the form of
+// Lottes' FXAA 3.11 "console" variant: no edge search, one blend along the
+// edge's direction, so its cost is a fixed nine taps a pixel.
 precision highp float;
 
 uniform highp sampler2D uScene;
@@ -28,6 +30,35 @@ vec3 tap(vec2 offset) {
   return neutral(texture(uScene, vUv + offset * uSourceTexel).rgb);
 }
 
+#if OUTPUT_KERNEL == 5
+// Perceptual luma of a tone-mapped colour (sqrt approximates the sRGB curve).
+float luma(vec3 c) {
+  return sqrt(dot(c, vec3(0.299, 0.587, 0.114)));
+}
+
+vec3 fxaa() {
+  vec3 m = tap(vec2(0.0));
+  float lm = luma(m);
+  float nw = luma(tap(vec2(-1.0, 1.0)));
+  float ne = luma(tap(vec2(1.0, 1.0)));
+  float sw = luma(tap(vec2(-1.0, -1.0)));
+  float se = luma(tap(vec2(1.0, -1.0)));
+  float lo = min(lm, min(min(nw, ne), min(sw, se)));
+  float hi = max(lm, max(max(nw, ne), max(sw, se)));
+  // Flat neighbourhoods (most of the frame, inside and out) keep their pixel.
+  if (hi - lo < max(1.0 / 24.0, hi * 0.125)) return m;
+  // The edge runs across the luma gradient.
+  vec2 dir = vec2(-((nw + ne) - (sw + se)), (nw + sw) - (ne + se));
+  float reduce = max((nw + ne + sw + se) * (0.25 / 8.0), 1.0 / 128.0);
+  dir = clamp(dir / (min(abs(dir.x), abs(dir.y)) + reduce), vec2(-8.0), vec2(8.0));
+  vec3 a = 0.5 * (tap(dir * (1.0 / 3.0 - 0.5)) + tap(dir * (2.0 / 3.0 - 0.5)));
+  vec3 b = 0.5 * a + 0.25 * (tap(dir * -0.5) + tap(dir * 0.5));
+  float lb = luma(b);
+  // The wider blend crossed another edge: keep the narrow one.
+  return lb < lo || lb > hi ? a : b;
+}
+#endif
+
 void main() {
 #if OUTPUT_KERNEL == 0
   vec3 c = tap(vec2(0.0));
@@ -41,6 +72,8 @@ void main() {
     + (tap(vec2(1.0, 0.0)) + tap(vec2(-1.0, 0.0)) + tap(vec2(0.0, 1.0)) + tap(vec2(0.0, -1.0))) * 2.0
     + tap(vec2(1.0, 1.0)) + tap(vec2(-1.0, 1.0)) + tap(vec2(1.0, -1.0)) + tap(vec2(-1.0, -1.0));
   c /= 16.0;
+#elif OUTPUT_KERNEL == 5
+  vec3 c = fxaa();
 #elif OUTPUT_KERNEL == 3
   // vUv is the centre of a 2x2 block of the large frame.
   vec3 c = (tap(vec2(-0.5, -0.5)) + tap(vec2(0.5, -0.5)) + tap(vec2(-0.5, 0.5)) + tap(vec2(0.5, 0.5))) * 0.25;

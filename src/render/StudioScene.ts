@@ -48,6 +48,8 @@ export class StudioScene {
   readonly shadows: OpacityShadowMaps;
   private current: RenderSettings = DEFAULT_RENDER_SETTINGS;
   private builtFor = '';
+  /** The points' light was worked out without the maps (shadows were off): look it up again. */
+  private relightPending = false;
   private readonly headBounds: Box3;
   private readonly sceneBounds = new Box3();
   private readonly size = new Vector2();
@@ -61,6 +63,7 @@ export class StudioScene {
     this.shadows = new OpacityShadowMaps(SHADOW_MAP_SIZE, this.hair.mesh.geometry, this.hair.ribbonUniforms, this.headModel.mesh.geometry);
     Object.assign(this.hair.mesh.material.uniforms, this.shadows.uniforms);
     Object.assign(this.headModel.mesh.material.uniforms, this.shadows.uniforms);
+    Object.assign(this.hair.frames.material.uniforms, this.shadows.uniforms);
     this.headBounds = this.headModel.mesh.geometry.boundingBox!.clone();
     viewport.scene.add(this.headModel.mesh, this.hair.mesh, this.hair.previewMesh);
     // While the camera moves, a quarter of the strands stand in for all; a
@@ -97,7 +100,8 @@ export class StudioScene {
       material.needsUpdate = true;
     }
     if (shadowsChanged) {
-      for (const material of [this.hair.mesh.material, this.headModel.mesh.material]) {
+      this.relightPending = true;
+      for (const material of [this.hair.mesh.material, this.headModel.mesh.material, this.hair.frames.material]) {
         if (next.shadows) material.defines.HAIR_SHADOWS = 1;
         else delete material.defines.HAIR_SHADOWS;
         if (next.placement === 'deep') material.defines.OSM_DEEP = 1;
@@ -127,6 +131,7 @@ export class StudioScene {
     this.hair.prepare(renderer);
     this.sceneBounds.copy(this.headBounds).union(this.hair.bounds);
     this.shadows.update(renderer, this.lighting.direction, this.sceneBounds, this.hair.bounds);
+    this.hair.relight(renderer);
   }
 
   private beforeDraw(renderer: WebGLRenderer): void {
@@ -137,9 +142,17 @@ export class StudioScene {
     // and how they are made, not on the camera.
     if (!this.current.shadows || this.hair.previewing) return;
     const key = `${this.hair.version}|${this.lighting.version}|${this.current.build}|${this.current.placement}`;
-    if (key === this.builtFor) return;
+    if (key === this.builtFor) {
+      if (this.relightPending) this.hair.relight(renderer);
+      this.relightPending = false;
+      return;
+    }
+    this.relightPending = false;
     this.sceneBounds.copy(this.headBounds).union(this.hair.bounds);
-    this.viewport.timer.time('shadow maps', () => this.shadows.update(renderer, this.lighting.direction, this.sceneBounds, this.hair.bounds));
+    this.viewport.timer.time('shadow maps', () => {
+      this.shadows.update(renderer, this.lighting.direction, this.sceneBounds, this.hair.bounds);
+      this.hair.relight(renderer);
+    });
     this.builtFor = key;
   }
 }

@@ -1,4 +1,5 @@
 import { ShaderChunk } from 'three';
+import hairFrame from '../../shaders/chunks/hair_frame.glsl?raw';
 import hairHash from '../../shaders/chunks/hair_hash.glsl?raw';
 import hairKajiyaKay from '../../shaders/chunks/hair_kajiya_kay.glsl?raw';
 import hairMarschner from '../../shaders/chunks/hair_marschner.glsl?raw';
@@ -11,6 +12,7 @@ import hairShadow from '../../shaders/chunks/hair_shadow.glsl?raw';
  * `#include <hair_…>`. Every chunk name starts with `hair_`.
  */
 const CHUNKS: Record<string, string> = {
+  hair_frame: hairFrame,
   hair_hash: hairHash,
   hair_kajiya_kay: hairKajiyaKay,
   hair_marschner: hairMarschner,

@@ -11,6 +11,7 @@ export const MIN_RIBBON_PIXELS = 1;
 export function ribbonUniforms(points: Texture): Record<string, IUniform> {
   return {
     uPoints: { value: points },
+    uFrames: { value: null as Texture | null },
     uPointsPerStrand: { value: 24 },
     uRootWidth: { value: 8e-5 },
     uTipWidth: { value: 0.35 },
@@ -26,7 +27,7 @@ export class HairMaterial extends RawShaderMaterial {
       glslVersion: GLSL3,
       vertexShader: hairVertex,
       fragmentShader: hairFragment,
-      defines: { HAIR_TEXTURE_WIDTH: STRAND_TEXTURE_WIDTH },
+      defines: { HAIR_TEXTURE_WIDTH: STRAND_TEXTURE_WIDTH, HAIR_FRAMES: 1 },
       uniforms: {
         ...ribbons,
         ...shared,

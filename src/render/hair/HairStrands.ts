@@ -3,6 +3,7 @@ import type { WispId } from '../../model/HairStyle';
 import type { ArrivedStrands } from '../../worker/HairClient';
 import { HairMaterial, ribbonUniforms } from './HairMaterial';
 import { hash32 } from '../../geometry/random';
+import { StrandFrames } from './StrandFrames';
 import { StrandGeometry } from './StrandGeometry';
 import { StrandSlots } from './StrandSlots';
 import { StrandTexture } from './StrandTexture';
@@ -12,7 +13,8 @@ export const PREVIEW_FRACTION = 0.25;
 
 /**
  * The hair on the GPU: every wisp's strands in one strand texture (a run of
- * slots per wisp), drawn as instanced ribbons in one draw call. A new wisp
+ * slots per wisp) with a texture of per-point tangents and light beside it,
+ * drawn as instanced ribbons in one draw call. A new wisp
  * result rewrites that wisp's texture rows and nothing else.
  */
 export class HairStrands {
@@ -21,6 +23,8 @@ export class HairStrands {
   readonly previewMesh: Mesh<StrandGeometry, HairMaterial>;
   private readonly slots = new StrandSlots<WispId>();
   private readonly texture = new StrandTexture();
+  /** Tangents and light per point, derived from the strand texture. */
+  readonly frames: StrandFrames;
   private pointsPerStrand = 0;
   private slotList = new Float32Array(1024);
   private previewList = new Float32Array(1024);
@@ -33,6 +37,7 @@ export class HairStrands {
 
   constructor(shared: Record<string, IUniform> = {}) {
     this.ribbonUniforms = ribbonUniforms(this.texture.texture);
+    this.frames = new StrandFrames(this.ribbonUniforms);
     this.mesh = new Mesh(new StrandGeometry(2), new HairMaterial(this.ribbonUniforms, shared));
     this.mesh.name = 'hair';
     this.mesh.frustumCulled = false;
@@ -112,11 +117,21 @@ export class HairStrands {
     if (moved || beforeCount !== range.count) this.slotListDirty = true;
   }
 
-  /** Uploads what changed; call before drawing. */
+  /** Uploads what changed and works out its tangents and light; call before drawing. */
   prepare(renderer: WebGLRenderer): void {
     if (this.ribbonUniforms.uPoints!.value !== this.texture.texture) this.ribbonUniforms.uPoints!.value = this.texture.texture;
-    this.texture.upload(renderer);
+    const sent = this.texture.upload(renderer);
+    this.frames.resize(this.texture.rowCount);
+    this.ribbonUniforms.uFrames!.value = this.frames.texture;
+    // The light of new points comes from the maps as they are; the maps
+    // themselves are rebuilt when the studio is next idle.
+    if (sent) this.frames.update(renderer, sent.from, sent.to);
     if (this.slotListDirty) this.rebuildSlotList();
+  }
+
+  /** Looks up every point's light again: after the shadow maps changed. */
+  relight(renderer: WebGLRenderer): void {
+    this.frames.update(renderer);
   }
 
   /** The positions held for a wisp, or null (a copy, from the CPU mirror). */
@@ -138,7 +153,7 @@ export class HairStrands {
 
   /** GPU bytes held for the hair: strand texture, slot lists, base ribbons. */
   get gpuBytes(): number {
-    return this.texture.bytes + this.mesh.geometry.bytes + this.previewMesh.geometry.bytes;
+    return this.texture.bytes + this.frames.bytes + this.mesh.geometry.bytes + this.previewMesh.geometry.bytes;
   }
 
   /** Bytes uploaded since the last call (tests check that an edit stays local). */
@@ -151,6 +166,7 @@ export class HairStrands {
     this.previewMesh.geometry.dispose();
     this.mesh.material.dispose();
     this.texture.dispose();
+    this.frames.dispose();
   }
 
   /** A new number of points per strand changes every slot's layout: start empty. */

@@ -62,14 +62,25 @@ export class StrandTexture {
     return this.data.slice(first * 3, (first + count) * 3);
   }
 
-  /** Sends what changed to the GPU: the whole texture after a resize, else only the dirty rows. */
-  upload(renderer: WebGLRenderer): void {
+  /** Rows the texture has. */
+  get rowCount(): number {
+    return this.rows;
+  }
+
+  /**
+   * Sends what changed to the GPU: the whole texture after a resize, else
+   * only the dirty rows. Returns the rows [from, to) sent, or null.
+   */
+  upload(renderer: WebGLRenderer): { from: number; to: number } | null {
+    let sent: { from: number; to: number } | null = null;
     if (this.fullUpload) {
+      sent = { from: 0, to: this.rows };
       this.texture.needsUpdate = true;
       renderer.initTexture(this.texture);
       this.uploaded += this.data.byteLength;
       this.fullUpload = false;
     } else if (this.dirtyTo > this.dirtyFrom) {
+      sent = { from: this.dirtyFrom, to: this.dirtyTo };
       // A CPU-side view of the same data; copyTextureToTexture uploads the
       // region from it with texSubImage2D (it is never itself uploaded).
       const source = new DataTexture(this.data, STRAND_TEXTURE_WIDTH, this.rows, RGBFormat, FloatType);
@@ -79,6 +90,7 @@ export class StrandTexture {
     }
     this.dirtyFrom = Infinity;
     this.dirtyTo = -Infinity;
+    return sent;
   }
 
   /** Bytes uploaded since the last call. */

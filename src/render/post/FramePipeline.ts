@@ -1,7 +1,6 @@
 import {
   BufferAttribute,
   BufferGeometry,
-  FramebufferTexture,
   GLSL3,
   HalfFloatType,
   LinearFilter,
@@ -9,7 +8,6 @@ import {
   OrthographicCamera,
   RawShaderMaterial,
   Scene,
-  ShaderMaterial,
   Vector2,
   Vector4,
   WebGLRenderTarget,
@@ -17,7 +15,6 @@ import {
   type Texture,
   type WebGLRenderer,
 } from 'three';
-import { FXAAShader } from 'three/addons/shaders/FXAAShader.js';
 import fullscreenVertex from '../../../shaders/post/fullscreen.vert?raw';
 import outputFragment from '../../../shaders/post/output.frag?raw';
 import type { PassTimer } from '../PassTimer';
@@ -35,7 +32,7 @@ export interface PixelRect {
   readonly height: number;
 }
 
-const KERNEL = { tap: 0, box: 1, gaussian: 2, down2: 3, down2Gaussian: 4 } as const;
+const KERNEL = { tap: 0, box: 1, gaussian: 2, down2: 3, down2Gaussian: 4, fxaa: 5 } as const;
 
 function fullscreenTriangle(): BufferGeometry {
   const geometry = new BufferGeometry();
@@ -58,28 +55,13 @@ export class FramePipeline {
   private readonly quad: Mesh;
   private readonly quadCamera = new OrthographicCamera(-1, 1, 1, -1, 0, 1);
   private readonly outputs = new Map<number, RawShaderMaterial>();
-  private readonly fxaa: ShaderMaterial;
   private readonly size = new Vector2();
-  private rectCopy: FramebufferTexture | null = null;
-  private readonly rectOrigin = new Vector2();
-  private readonly rectScene = new Scene();
-  private readonly rectQuad: Mesh;
   private readonly scissor = new Vector4();
 
   constructor() {
-    this.fxaa = new ShaderMaterial({ ...FXAAShader, uniforms: { tDiffuse: { value: null }, resolution: { value: new Vector2() } } });
-    this.fxaa.depthTest = false;
-    this.fxaa.depthWrite = false;
-    this.quad = new Mesh(fullscreenTriangle(), this.fxaa);
+    this.quad = new Mesh(fullscreenTriangle());
     this.quad.frustumCulled = false;
     this.quadScene.add(this.quad);
-    const rect = new BufferGeometry();
-    rect.setAttribute('position', new BufferAttribute(new Float32Array(12), 3));
-    rect.setAttribute('uv', new BufferAttribute(new Float32Array([0, 0, 1, 0, 0, 1, 1, 1]), 2));
-    rect.setIndex([0, 1, 2, 2, 1, 3]);
-    this.rectQuad = new Mesh(rect, this.fxaa);
-    this.rectQuad.frustumCulled = false;
-    this.rectScene.add(this.rectQuad);
   }
 
   /** The frame's scene texture (linear, before output): tests read it back. */
@@ -124,55 +106,19 @@ export class FramePipeline {
         return;
       case 'box':
       case 'gaussian':
-        this.output(renderer, source, KERNEL.tap, null);
-        if (hairRect) this.output(renderer, source, this.mode === 'box' ? KERNEL.box : KERNEL.gaussian, hairRect);
-        return;
       case 'fxaa':
-        // As the paper post-filters: the frame goes to the screen, then only
-        // the hair's rectangle is copied to a texture and filtered back.
+        // The frame goes to the screen, then the hair's rectangle is filtered
+        // over again from the frame's linear copy.
         this.output(renderer, source, KERNEL.tap, null);
-        if (hairRect) this.fxaaRect(renderer, hairRect);
+        if (hairRect) this.output(renderer, source, KERNEL[this.mode], hairRect);
         return;
     }
   }
 
   dispose(): void {
     this.scene?.dispose();
-    this.rectCopy?.dispose();
     for (const material of this.outputs.values()) material.dispose();
-    this.fxaa.dispose();
     this.quad.geometry.dispose();
-  }
-
-  private fxaaRect(renderer: WebGLRenderer, rect: PixelRect): void {
-    // Texture sizes rounded up, so an orbiting camera does not reallocate every frame.
-    const tw = Math.ceil(rect.width / 64) * 64;
-    const th = Math.ceil(rect.height / 64) * 64;
-    if (!this.rectCopy || this.rectCopy.image.width !== tw || this.rectCopy.image.height !== th) {
-      this.rectCopy?.dispose();
-      this.rectCopy = new FramebufferTexture(tw, th);
-      this.rectCopy.minFilter = LinearFilter;
-      this.rectCopy.magFilter = LinearFilter;
-    }
-    const x = Math.min(rect.x, this.size.x - tw);
-    const y = Math.min(rect.y, this.size.y - th);
-    const origin = this.rectOrigin.set(Math.max(0, x), Math.max(0, y));
-    renderer.copyFramebufferToTexture(this.rectCopy, origin);
-    // A quad over exactly the copied region, its uv spanning the copy.
-    const x0 = (origin.x / this.size.x) * 2 - 1;
-    const y0 = (origin.y / this.size.y) * 2 - 1;
-    const x1 = ((origin.x + tw) / this.size.x) * 2 - 1;
-    const y1 = ((origin.y + th) / this.size.y) * 2 - 1;
-    const position = this.rectQuad.geometry.getAttribute('position') as BufferAttribute;
-    position.array.set([x0, y0, 0, x1, y0, 0, x0, y1, 0, x1, y1, 0]);
-    position.needsUpdate = true;
-    this.fxaa.uniforms.tDiffuse!.value = this.rectCopy;
-    (this.fxaa.uniforms.resolution!.value as Vector2).set(1 / tw, 1 / th);
-    const autoClear = renderer.autoClear;
-    renderer.autoClear = false;
-    renderer.setRenderTarget(null);
-    renderer.render(this.rectScene, this.quadCamera);
-    renderer.autoClear = autoClear;
   }
 
   private output(renderer: WebGLRenderer, source: Texture, kernel: number, rect: PixelRect | null, into: WebGLRenderTarget | null = null): void {
@@ -194,9 +140,8 @@ export class FramePipeline {
     this.pass(renderer, material, source, rect, into);
   }
 
-  private pass(renderer: WebGLRenderer, material: RawShaderMaterial | ShaderMaterial, source: Texture, rect: PixelRect | null, into: WebGLRenderTarget | null = null): void {
+  private pass(renderer: WebGLRenderer, material: RawShaderMaterial, source: Texture, rect: PixelRect | null, into: WebGLRenderTarget | null = null): void {
     if (material.uniforms.uScene) material.uniforms.uScene.value = source;
-    if (material.uniforms.tDiffuse) material.uniforms.tDiffuse.value = source;
     this.quad.material = material;
     renderer.setRenderTarget(into);
     const autoClear = renderer.autoClear;

@@ -119,7 +119,7 @@ export class OpacityShadowMaps {
       return material;
     };
     const shared = { ...ribbonUniforms, ...layerUniforms };
-    const defines = { HAIR_TEXTURE_WIDTH: STRAND_TEXTURE_WIDTH };
+    const defines = { HAIR_TEXTURE_WIDTH: STRAND_TEXTURE_WIDTH, HAIR_FRAMES: 1 };
     this.mrtMaterial = additive(new RawShaderMaterial({ glslVersion: GLSL3, vertexShader: osmVertex, fragmentShader: osmFragment, uniforms: shared, defines: { ...defines, OSM_MRT: 1 } }));
     this.passMaterial = additive(new RawShaderMaterial({ glslVersion: GLSL3, vertexShader: osmVertex, fragmentShader: osmFragment, uniforms: shared, defines }));
     this.nearestMaterial = new RawShaderMaterial({ glslVersion: GLSL3, vertexShader: osmVertex, fragmentShader: nearestFragment, uniforms: shared, defines });
