@@ -89,3 +89,17 @@ export async function openPreset(page: Page, id: string, densityScale: number): 
   await idle(page);
   return opened;
 }
+
+/** Fraction of pixels differing by more than `tolerance` inside a square of half-size r around (cx, cy), canvas pixels. */
+export function differingAround(a: PNG, b: PNG, cx: number, cy: number, r: number, tolerance = 8): number {
+  let differ = 0;
+  let n = 0;
+  for (let y = Math.max(0, Math.round(cy - r)); y < Math.min(a.height, Math.round(cy + r)); y++) {
+    for (let x = Math.max(0, Math.round(cx - r)); x < Math.min(a.width, Math.round(cx + r)); x++) {
+      const o = (y * a.width + x) * 4;
+      n++;
+      if ([0, 1, 2].some((k) => Math.abs(a.data[o + k]! - b.data[o + k]!) > tolerance)) differ++;
+    }
+  }
+  return n > 0 ? differ / n : 0;
+}

@@ -64,7 +64,7 @@ async function boot(): Promise<void> {
         .finally(end);
     };
     studio = new Studio(
-      { viewport: element('viewport'), toolbar: element('toolbar'), status: element('status'), panels: element('panels') },
+      { viewport: element('viewport'), toolbar: element('toolbar'), tools: element('tools'), status: element('status'), panels: element('panels') },
       head,
       initial.style,
       { presets, openPreset },

@@ -11,12 +11,24 @@ import { Viewport } from '../render/Viewport';
 import { StatusBar } from '../ui/StatusBar';
 import { Toolbar } from '../ui/Toolbar';
 import { HairClient } from '../worker/HairClient';
+import { Editor } from '../editor/Editor';
+import { AXIS_NAMES, EditorState } from '../editor/EditorState';
+import { EditSession } from '../editor/EditSession';
+import { densityAt } from '../model/density';
+import { setDensity, setHairParams } from '../model/ops';
+import { EditorOverlay } from '../render/EditorOverlay';
+import { HelpOverlay } from '../ui/HelpOverlay';
+import { Notice } from '../ui/Notice';
+import { WispPanel } from '../ui/WispPanel';
+import { editCommands } from './editCommands';
 import { IdleTracker } from './IdleTracker';
 import { StyleStore } from './StyleStore';
 
 export interface StudioElements {
   readonly viewport: HTMLElement;
   readonly toolbar: HTMLElement;
+  /** The styling tools' bar. */
+  readonly tools: HTMLElement;
   readonly status: HTMLElement;
   readonly panels: HTMLElement;
 }
@@ -54,6 +66,14 @@ export class Studio {
   readonly scene: StudioScene;
   private readonly renderPanel: RenderPanel;
   private readonly toolbar: Toolbar;
+  readonly editorState = new EditorState();
+  readonly session: EditSession;
+  readonly editor: Editor;
+  readonly notice: Notice;
+  private readonly toolsBar: Toolbar;
+  private readonly wispPanel: WispPanel;
+  private readonly help: HelpOverlay;
+  private readonly overlay = new EditorOverlay();
   private readonly status: StatusBar;
   private presetId = '';
 
@@ -70,6 +90,23 @@ export class Studio {
     this.viewport.afterDraw.push(() => this.showRenderStats());
 
     this.store = new StyleStore(style);
+    this.notice = new Notice(elements.viewport.parentElement ?? elements.viewport);
+    this.session = new EditSession(this.store, head, this.editorState, (m) => this.notice.show(m));
+    this.viewport.scene.add(this.overlay.group);
+    this.editor = new Editor(head, this.editorState, this.session, {
+      container: elements.viewport,
+      canvas: this.viewport.renderer.domElement,
+      camera: this.viewport.camera,
+      headModel: this.scene.headModel,
+      overlay: this.overlay,
+      redraw: () => this.viewport.frames.request(),
+      setInteracting: (on) => this.scene.setInteracting(on),
+    }, (m) => this.notice.show(m));
+    this.viewport.beforeDraw.push(() => this.overlay.fitToCamera(this.viewport.camera, this.viewport.renderer.domElement.clientHeight || 1));
+    // The gizmo's arrows keep their screen length as the camera moves.
+    this.viewport.controls.addEventListener('change', () => {
+      if (this.editorState.point !== null) this.editor.refresh();
+    });
     this.hairClient = new HairClient(head, this.idle, (wispId, strands) => {
       this.scene.hair.setWisp(wispId, strands);
       this.showStatus();
@@ -128,6 +165,31 @@ export class Studio {
       { id: 'view-top', label: 'Top', title: 'View the head from above', key: '7', run: () => this.setView('top') },
     ]);
 
+    this.help = new HelpOverlay(elements.viewport.parentElement ?? elements.viewport, () => [...this.toolbar.shortcuts(), ...this.toolsBar.shortcuts()]);
+    this.toolsBar = new Toolbar(elements.tools, 'Styling', editCommands(this.editor, () => this.help.toggle(), (m) => this.notice.show(m)));
+    this.wispPanel = new WispPanel(elements.panels, {
+      begin: (label) => this.session.begin(label),
+      end: () => this.session.commit(),
+      setWisp: (params) => {
+        const ids = [...this.editorState.wisps];
+        this.session.update((d) => ids.reduce((s, wispId) => setWispParams(s, { wispId, params }), d), ids);
+      },
+      setWispDensity: (density) => {
+        const ids = new Set(this.editorState.wisps);
+        this.session.update((d) => {
+          const triangles = d.wisps.filter((w) => ids.has(w.id)).flatMap((w) => w.triangles);
+          return triangles.length ? setDensity(d, { head, triangles, density }) : d;
+        });
+      },
+      setHair: (params) => this.session.update((d) => setHairParams(d, { params })),
+      setBrush: ({ radius, density }) => {
+        if (radius !== undefined) this.editorState.brushRadius = radius;
+        if (density !== undefined) this.editorState.brushDensity = density;
+        this.editorState.changed();
+      },
+    });
+    this.editorState.subscribe(() => this.showSelection());
+
     this.status = new StatusBar(elements.status);
     this.store.subscribe((next) => this.showStyle(next));
     this.showStyle(style);
@@ -137,6 +199,7 @@ export class Studio {
   openStyle(style: HairStyle, presetId = ''): void {
     this.presetId = presetId;
     this.store.set(style);
+    this.session.reset(style);
     this.toolbar.refresh();
   }
 
@@ -148,9 +211,10 @@ export class Studio {
 
   /** Sets the offset distribution of every wisp (one new document). */
   setDistribution(distribution: Distribution): void {
-    let style = this.store.current;
-    for (const wisp of style.wisps) style = setWispParams(style, { wispId: wisp.id, params: { distribution } });
-    this.store.set(style);
+    this.session.apply('Offset distribution', (style) => {
+      for (const wisp of style.wisps) style = setWispParams(style, { wispId: wisp.id, params: { distribution } });
+      return style;
+    });
     this.toolbar.refresh();
   }
 
@@ -196,6 +260,7 @@ export class Studio {
 
   private showStyle(style: HairStyle): void {
     this.toolbar.refresh();
+    this.showSelection();
     this.scene.hair.setColour(style.hair.colour);
     this.scene.hair.setStrandWidth(style.hair.strandWidth);
     this.hairClient.update(style);
@@ -215,14 +280,41 @@ export class Studio {
     });
   }
 
+  /** The selection changed (or the document under it): overlay, panels, toolbar, status. */
+  private showSelection(): void {
+    this.editor.refresh();
+    this.toolsBar.refresh();
+    const style = this.store.current;
+    const first = this.editorState.wisp ? style.wisps.find((w) => w.id === this.editorState.wisp) : undefined;
+    this.wispPanel.show({
+      wisp: first ? { ...first.params, density: densityAt(style.density, first.triangles[0]!) } : null,
+      hair: style.hair,
+      brush: { radius: this.editorState.brushRadius, density: this.editorState.brushDensity },
+    });
+    this.showStatus();
+  }
+
+  /** What is selected, in words: shown in the status bar. */
+  selectionSummary(): string {
+    const s = this.editorState;
+    const tool = { style: 'Style', scalp: 'Scalp', density: 'Density brush' }[s.tool];
+    const parts = [`${tool} tool`];
+    if (s.wisps.length === 1) parts.push(`wisp ${s.wisps[0]}`);
+    else if (s.wisps.length > 1) parts.push(`${s.wisps.length} wisps`);
+    if (s.point !== null) parts.push(`point ${s.point} · moves along the ${AXIS_NAMES[s.axis]}`);
+    if (s.triangles.size > 0) parts.push(`${s.triangles.size} triangles selected`);
+    if (s.symmetry) parts.push('symmetry on');
+    return parts.join(' · ');
+  }
+
   private showStatus(): void {
     const { head } = this;
     const counts = this.scene.hair.counts();
     const segments = counts.points - counts.strands;
     const style = this.store.current;
     this.status.show(
-      `${style.name || 'Untitled'} · ${style.wisps.length} wisps · ${counts.strands.toLocaleString('en')} strands, ` +
-        `${segments.toLocaleString('en')} segments · mannequin, ${(head.indices.length / 3).toLocaleString('en')} triangles`,
+      `${this.selectionSummary()} — ${style.name || 'Untitled'} · ${style.wisps.length} wisps · ${counts.strands.toLocaleString('en')} strands, ` +
+        `${segments.toLocaleString('en')} segments · ${head.id}, ${(head.indices.length / 3).toLocaleString('en')} triangles`,
     );
   }
 }

@@ -5,6 +5,7 @@ import { setHairParams, setWispParams } from '../model/ops';
 import { validateStyle } from '../model/validateStyle';
 import { benchHeadBuild, benchWispRoundtrip } from './benchInPage';
 import { renderBench as benchRender } from './renderBench';
+import { editorTestHandle, type EditorTestHandle } from './editorTestHandle';
 import { renderTestHandle, type RenderTestHandle } from './renderTestHandle';
 import type { Studio, StudioState } from './Studio';
 
@@ -39,6 +40,8 @@ export interface StudioTestHandle {
   wispPositionsOnMainThread(wispId: string): number[];
   /** Renderer probes: synthetic strands, read-backs, counters. */
   readonly render: RenderTestHandle;
+  /** Editor probes: selection, gizmo, screen positions. */
+  readonly editor: EditorTestHandle;
   /** Benchmarks run inside the page (`npm run bench`): times in ms. */
   readonly bench: {
     /** Builds the mannequin `runs` times; each build's duration. */
@@ -86,12 +89,10 @@ export function installTestHandle(ready: Promise<void>, studio: () => Studio | n
       return null;
     },
     setHair: (params) => {
-      const s = need();
-      s.store.set(setHairParams(s.store.current, { params }));
+      need().session.apply('Hair', (d) => setHairParams(d, { params }));
     },
     setWispParams: (wispId, params) => {
-      const s = need();
-      s.store.set(setWispParams(s.store.current, { wispId: wispId as WispId, params }));
+      need().session.apply('Wisp', (d) => setWispParams(d, { wispId: wispId as WispId, params }));
     },
     wispPositions: (wispId) => {
       const positions = need().scene.hair.wispPositions(wispId);
@@ -107,6 +108,7 @@ export function installTestHandle(ready: Promise<void>, studio: () => Studio | n
       return Array.from(mainThread.generateWisp(wisp, style.hair).positions);
     },
     render: renderTestHandle(need),
+    editor: editorTestHandle(need),
     bench: {
       headBuild: benchHeadBuild,
       firstFrameAt: () => studio()?.viewport.frames.firstFrameAt ?? null,

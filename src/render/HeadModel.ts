@@ -5,6 +5,10 @@ import { SkinMaterial } from './SkinMaterial';
 const SKIN = new Color('#d9c2ad');
 const SCALP_TINT = new Color('#8b5a3a');
 
+/** What a triangle is to the editor: painted over the skin (0 is nothing). */
+export const TRIANGLE_MARK = { none: 0, owned: 1, ownedBySelected: 2, selected: 3 } as const;
+const MARK_COLOURS = [null, new Color('#7d8f6a'), new Color('#4f9dde'), new Color('#ffb020')];
+
 /**
  * The head as the renderer draws it. Triangles are unshared (three vertices
  * each) so every triangle can carry its own colour: the scalp tint now, and
@@ -14,6 +18,7 @@ export class HeadModel {
   readonly mesh: Mesh<BufferGeometry, SkinMaterial>;
   private readonly colors: BufferAttribute;
   private scalpTinted = false;
+  private marks: Uint8Array | null = null;
 
   constructor(
     private readonly head: HeadMesh,
@@ -54,6 +59,12 @@ export class HeadModel {
     this.paint();
   }
 
+  /** Per-triangle marks (TRIANGLE_MARK), or null for none: selection and wisp ownership. */
+  setMarks(marks: Uint8Array | null): void {
+    this.marks = marks;
+    this.paint();
+  }
+
   dispose(): void {
     this.mesh.geometry.dispose();
     this.mesh.material.dispose();
@@ -64,8 +75,11 @@ export class HeadModel {
     const { scalpMask } = this.head;
     const skin = [SKIN.r, SKIN.g, SKIN.b].map((c) => Math.round(c * 255));
     const tint = [SCALP_TINT.r, SCALP_TINT.g, SCALP_TINT.b].map((c) => Math.round(c * 255));
+    const marked = MARK_COLOURS.map((c) => (c ? [c.r, c.g, c.b].map((v) => Math.round(v * 255)) : null));
+    const marks = this.marks;
     for (let t = 0; t < scalpMask.length; t++) {
-      const color = this.scalpTinted && scalpMask[t] ? tint : skin;
+      const mark = marks ? marked[marks[t]!] : null;
+      const color = mark ?? (this.scalpTinted && scalpMask[t] ? tint : skin);
       for (let corner = 0; corner < 3; corner++) rgb.set(color, t * 9 + corner * 3);
     }
     this.colors.needsUpdate = true;

@@ -4,8 +4,15 @@ export interface ToolbarCommand {
   readonly label: string;
   /** Shown as a tooltip: what the command does. */
   readonly title: string;
-  /** KeyboardEvent.key that runs the command (no modifiers). */
+  /**
+   * The shortcut: a KeyboardEvent.key, optionally after "mod+" (Ctrl, or Cmd
+   * on a Mac) and "shift+", e.g. "g", "Delete", "mod+shift+z".
+   */
   readonly key?: string;
+  /** More shortcuts for the same command (e.g. Ctrl+Y besides Ctrl+Shift+Z). */
+  readonly keys?: readonly string[];
+  /** Whether the command can run now (a disabled button otherwise). */
+  readonly enabled?: () => boolean;
   readonly run: () => void;
   /** For toggles: whether it is on now. */
   readonly pressed?: () => boolean;
@@ -55,11 +62,11 @@ export class Toolbar {
       const button = document.createElement('button');
       button.type = 'button';
       button.dataset.command = item.id;
-      button.title = item.key ? `${item.title} (${item.key.toUpperCase()})` : item.title;
+      button.title = item.key ? `${item.title} (${shortcutLabel(item.key)})` : item.title;
       button.textContent = item.label;
       if (item.key) {
         const kbd = document.createElement('kbd');
-        kbd.textContent = item.key.toUpperCase();
+        kbd.textContent = shortcutLabel(item.key);
         button.appendChild(kbd);
       }
       button.addEventListener('click', () => {
@@ -77,6 +84,7 @@ export class Toolbar {
   refresh(): void {
     for (const { button, command } of this.buttons.values()) {
       if (command.pressed) button.setAttribute('aria-pressed', String(command.pressed()));
+      if (command.enabled) button.disabled = !command.enabled();
     }
     for (const { select, choice } of this.choices.values()) {
       const options = choice.options();
@@ -120,17 +128,53 @@ export class Toolbar {
     this.root.replaceChildren();
   }
 
+  /** Every command with a shortcut: what the help overlay lists. */
+  shortcuts(): Array<{ keys: string[]; label: string; title: string }> {
+    return [...this.buttons.values()]
+      .filter(({ command }) => command.key)
+      .map(({ command }) => ({ keys: [command.key!, ...(command.keys ?? [])].map(shortcutLabel), label: command.label, title: command.title }));
+  }
+
   private readonly onKey = (event: KeyboardEvent): void => {
-    if (event.ctrlKey || event.metaKey || event.altKey || event.repeat) return;
+    if (event.altKey) return;
     const target = event.target as HTMLElement | null;
     if (target && (target.isContentEditable || target.tagName === 'INPUT' || target.tagName === 'TEXTAREA' || target.tagName === 'SELECT')) return;
     for (const { command } of this.buttons.values()) {
-      if (command.key && command.key.toLowerCase() === event.key.toLowerCase()) {
-        event.preventDefault();
-        command.run();
-        this.refresh();
-        return;
-      }
+      const specs = command.key ? [command.key, ...(command.keys ?? [])] : [];
+      if (!specs.some((spec) => matches(spec, event))) continue;
+      event.preventDefault();
+      // Held keys repeat: fine for undo, not for toggles and new wisps.
+      if (event.repeat && !specs.some((spec) => spec.startsWith('mod+'))) return;
+      if (command.enabled && !command.enabled()) return;
+      command.run();
+      this.refresh();
+      return;
     }
   };
+}
+
+const isMac = typeof navigator !== 'undefined' && /Mac|iPhone|iPad/.test(navigator.platform);
+
+/** Whether a key event is the shortcut `spec` ("mod+shift+z", "g", "?"). */
+function matches(spec: string, event: KeyboardEvent): boolean {
+  const parts = spec.split('+');
+  // A lone "+" is the plus key.
+  const key = spec.endsWith('++') || spec === '+' ? '+' : parts[parts.length - 1]!;
+  const mod = parts.includes('mod');
+  const shift = parts.slice(0, -1).includes('shift');
+  if (mod !== (event.ctrlKey || event.metaKey)) return false;
+  if (key.length === 1 && /[a-z]/i.test(key)) {
+    if (shift !== event.shiftKey) return false;
+    return event.key.toLowerCase() === key.toLowerCase();
+  }
+  return event.key === key;
+}
+
+/** How a shortcut is written on a button: "Ctrl+Shift+Z", "⌘Z" on a Mac. */
+export function shortcutLabel(spec: string): string {
+  if (spec === '+') return '+';
+  return spec
+    .split('+')
+    .map((part) => (part === 'mod' ? (isMac ? '⌘' : 'Ctrl') : part === 'shift' ? 'Shift' : part.length === 1 ? part.toUpperCase() : part === 'Delete' ? 'Del' : part))
+    .join('+');
 }

@@ -1,6 +1,7 @@
 import type { HeadMesh } from '../../src/geometry/head/HeadMesh';
 import { emptyStyle, type HairStyle, type Vec3, type WispId } from '../../src/model/HairStyle';
 import { createWisp } from '../../src/model/ops/createWisp';
+import { fromRootFrame, rootFrame } from '../../src/model/rootFrame';
 
 /** Freezes every object in a tree, already-frozen ones included, so a test catches any write into an op's input. */
 export function freezeAll<T>(value: T): T {
@@ -48,3 +49,27 @@ export function extremeScalpTriangle(head: HeadMesh, score: (c: Vec3) => number)
   }
   return best;
 }
+
+/**
+ * `style` with wisps[index]'s key strand replaced by `local` points given in
+ * its root frame ([along, across, normal], m; point 0 is taken as the root):
+ * a strand of known shape, e.g. straight out along the normal, well clear
+ * of the head so pasting it never pushes anything out.
+ */
+export function withLocalKeyStrand(head: HeadMesh, style: HairStyle, index: number, local: readonly Vec3[]): HairStyle {
+  const wisp = style.wisps[index]!;
+  const anchor = wisp.triangles[0]!;
+  const frame = rootFrame(head, anchor);
+  const root = centroid(head, anchor);
+  const wisps = style.wisps.slice();
+  wisps[index] = { ...wisp, keyStrand: local.map((p, i) => (i === 0 ? root : fromRootFrame(frame, root, p))) };
+  return freezeAll({ ...style, wisps });
+}
+
+/** Control points out along the normal, leaning a little, 2 cm apart: clear of any convex patch of scalp. */
+export const STRAIGHT_OUT: readonly Vec3[] = [
+  [0, 0, 0],
+  [0, 0, 0.02],
+  [0.004, -0.003, 0.04],
+  [0.012, 0.005, 0.06],
+];

@@ -4,11 +4,16 @@ import type { HeadMesh } from '../../../src/geometry/head/HeadMesh';
 import { buildMannequinHead } from '../../../src/geometry/head/mannequin';
 import { emptyStyle, type HairStyle, type Vec3 } from '../../../src/model/HairStyle';
 import {
+  copyKeyStrand,
   createWisp,
   deleteWisp,
+  duplicateWisp,
   insertControlPoint,
+  mirrorWisp,
   moveControlPoint,
   OpError,
+  pasteKeyStrand,
+  reflectOntoTwin,
   removeControlPoint,
   setDensity,
   setHairParams,
@@ -62,6 +67,11 @@ describe('ops', () => {
       (s) => setWispParams(s, { wispId: pick(s.wisps).id, params: { maxOffset: rand() * 0.06, lengthVariation: rand() } }),
       (s) => setHairParams(s, { params: { densityScale: rand() * 4.5, seed: Math.floor(rand() * 2 ** 32) } }),
       (s) => setDensity(s, { head, triangles: scalpRun(head, Math.floor(rand() * scalp), 20), density: pick([0, 150, 400, 1200]) }),
+      // One target, so at most one wisp changes per edit (checked below).
+      (s) => pasteKeyStrand(s, { head, shape: copyKeyStrand(s, head, pick(s.wisps).id), targets: [pick(s.wisps).id] }),
+      (s) => duplicateWisp(s, { head, wispId: pick(s.wisps).id, triangles: scalpRun(head, Math.floor(rand() * scalp), 1 + Math.floor(rand() * 6)) }),
+      (s) => mirrorWisp(s, { head, wispId: pick(s.wisps).id }),
+      (s) => reflectOntoTwin(s, { head, wispId: pick(s.wisps).id }),
     ];
     for (let step = 0; step < 400; step++) {
       const before = style;

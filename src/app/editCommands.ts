@@ -1,0 +1,237 @@
+import type { Editor } from '../editor/Editor';
+import type { ToolName } from '../editor/EditorState';
+import { insertionPoint, triangleOwners } from '../editor/ownership';
+import type { WispId } from '../model/HairStyle';
+import {
+  copyKeyStrand,
+  createWisp,
+  deleteWisp,
+  duplicateWisp,
+  insertControlPoint,
+  mirrorWisp,
+  pasteKeyStrand,
+  removeControlPoint,
+  setWispTriangles,
+  type KeyStrandShape,
+} from '../model/ops';
+import type { ToolbarItem } from '../ui/Toolbar';
+
+/**
+ * The styling commands: tools, wisps, control points, clipboard, mirror,
+ * undo. Each is a button with a tooltip and a shortcut; each changes the
+ * document through one op in the edit session (one undo step).
+ */
+export function editCommands(editor: Editor, showHelp: () => void, report: (message: string) => void): ToolbarItem[] {
+  const { state, session, head } = editor;
+  let clipboard: KeyStrandShape | null = null;
+  const doc = () => session.current;
+  const selectedWisp = () => (state.wisp ? doc().wisps.find((w) => w.id === state.wisp) : undefined);
+  /** Selected triangles no wisp grows on yet, in the order they were picked. */
+  const freeSelection = (): number[] => {
+    const owner = triangleOwners(doc(), head);
+    return [...state.triangles].filter((t) => owner[t]! < 0);
+  };
+  const tool = (name: ToolName, label: string, key: string, title: string): ToolbarItem => ({
+    id: `tool-${name}`,
+    label,
+    key,
+    title,
+    run: () => editor.setTool(name),
+    pressed: () => state.tool === name,
+  });
+  const afterCreate = (id: WispId | undefined): void => {
+    if (!id) return;
+    state.setTriangles([]);
+    state.selectWisps([id]);
+    editor.setTool('style');
+  };
+
+  return [
+    tool('style', 'Style', 'v', 'Style tool: click a wisp or its triangles to select it (Shift adds), click a control point, drag it along the red arrow; click an arrow to make it active; hold R and drag to turn the arrows'),
+    tool('scalp', 'Scalp', 's', 'Scalp tool: click or paint scalp triangles to select them (Shift adds, Alt removes); [ and ] change the brush'),
+    tool('density', 'Density', 'd', 'Density brush: paint the hair density set in the Wisp panel onto the scalp'),
+    'separator',
+    {
+      id: 'wisp-new',
+      label: 'New wisp',
+      key: 'g',
+      title: 'Grow a new wisp on the selected free scalp triangles (its key strand starts at the first one picked)',
+      enabled: () => state.triangles.size > 0,
+      run: () => {
+        const triangles = freeSelection();
+        if (triangles.length === 0) return report('Select free scalp triangles first (the Scalp tool, S): every selected triangle already has a wisp.');
+        let id: WispId | undefined;
+        session.apply('New wisp', (d) => {
+          const next = createWisp(d, { head, triangles });
+          id = next.wisps[next.wisps.length - 1]!.id;
+          return next;
+        });
+        afterCreate(id);
+      },
+    },
+    {
+      id: 'wisp-grow',
+      label: 'Grow',
+      key: '+',
+      keys: ['='],
+      title: "Add the selected free triangles to the selected wisp's root region",
+      enabled: () => !!state.wisp && state.triangles.size > 0,
+      run: () => {
+        const wisp = selectedWisp();
+        const extra = freeSelection();
+        if (!wisp || extra.length === 0) return report('Select a wisp (Style tool) and free scalp triangles next to it (Scalp tool) to grow it.');
+        session.apply('Grow wisp', (d) => setWispTriangles(d, { head, wispId: wisp.id, triangles: [...wisp.triangles, ...extra] }), [wisp.id]);
+        state.setTriangles([]);
+      },
+    },
+    {
+      id: 'wisp-shrink',
+      label: 'Shrink',
+      key: '-',
+      title: "Take the selected triangles out of the selected wisp's root region",
+      enabled: () => !!state.wisp && state.triangles.size > 0,
+      run: () => {
+        const wisp = selectedWisp();
+        if (!wisp) return report('Select a wisp to shrink.');
+        const kept = wisp.triangles.filter((t) => !state.triangles.has(t));
+        if (kept.length === wisp.triangles.length) return report('None of the selected triangles belongs to the selected wisp.');
+        if (kept.length === 0) return report('A wisp keeps at least one triangle: delete the wisp instead.');
+        session.apply('Shrink wisp', (d) => setWispTriangles(d, { head, wispId: wisp.id, triangles: kept }), [wisp.id]);
+        state.setTriangles([]);
+      },
+    },
+    {
+      id: 'wisp-duplicate',
+      label: 'Duplicate',
+      key: 'mod+d',
+      title: 'A copy of the selected wisp (its shape and settings) on the selected free triangles',
+      enabled: () => !!state.wisp,
+      run: () => {
+        const wisp = selectedWisp();
+        const triangles = freeSelection();
+        if (!wisp) return report('Select the wisp to duplicate.');
+        if (triangles.length === 0) return report('Select free scalp triangles for the copy (Scalp tool, S), then duplicate.');
+        let id: WispId | undefined;
+        session.apply('Duplicate wisp', (d) => {
+          const next = duplicateWisp(d, { head, wispId: wisp.id, triangles });
+          id = next.wisps[next.wisps.length - 1]!.id;
+          return next;
+        });
+        afterCreate(id);
+      },
+    },
+    {
+      id: 'wisp-mirror',
+      label: 'Mirror',
+      key: 'm',
+      title: "A mirror image of the selected wisp on the other side of the head",
+      enabled: () => !!state.wisp,
+      run: () => {
+        const wisp = selectedWisp();
+        if (!wisp) return report('Select the wisp to mirror.');
+        let id: WispId | undefined;
+        session.apply('Mirror wisp', (d) => {
+          const next = mirrorWisp(d, { head, wispId: wisp.id });
+          id = next.wisps[next.wisps.length - 1]!.id;
+          return next;
+        });
+        if (id) state.selectWisps([id]);
+      },
+    },
+    {
+      id: 'symmetry',
+      label: 'Symmetry',
+      key: 'l',
+      title: "Symmetry mode: every edit to a wisp is made to its mirror twin too",
+      run: () => {
+        state.symmetry = !state.symmetry;
+        state.changed();
+      },
+      pressed: () => state.symmetry,
+    },
+    {
+      id: 'wisp-delete',
+      label: 'Delete',
+      key: 'Delete',
+      keys: ['Backspace'],
+      title: 'Delete the selected wisps',
+      enabled: () => state.wisps.length > 0,
+      run: () => {
+        const ids = [...state.wisps];
+        if (ids.length === 0) return;
+        session.apply(ids.length > 1 ? 'Delete wisps' : 'Delete wisp', (d) => ids.reduce((s, wispId) => deleteWisp(s, { wispId }), d));
+        state.selectWisps([]);
+      },
+    },
+    'separator',
+    {
+      id: 'point-insert',
+      label: 'Add point',
+      key: 'i',
+      title: 'Insert a control point after the selected one (halfway to the next, or past the tip)',
+      enabled: () => !!state.wisp,
+      run: () => {
+        const wisp = selectedWisp();
+        if (!wisp) return report('Select a wisp first.');
+        const after = state.point ?? wisp.keyStrand.length - 1;
+        const position = insertionPoint(wisp.keyStrand, after);
+        if (session.apply('Add control point', (d) => insertControlPoint(d, { wispId: wisp.id, index: after + 1, position }), [wisp.id])) {
+          state.selectPoint(after + 1);
+        }
+      },
+    },
+    {
+      id: 'point-delete',
+      label: 'Remove point',
+      key: 'x',
+      title: 'Remove the selected control point (a key strand keeps at least two)',
+      enabled: () => state.point !== null && state.point > 0,
+      run: () => {
+        const wisp = selectedWisp();
+        const index = state.point;
+        if (!wisp || index === null) return report('Select a control point first.');
+        if (session.apply('Remove control point', (d) => removeControlPoint(d, { wispId: wisp.id, index }), [wisp.id])) {
+          state.selectPoint(Math.min(index, wisp.keyStrand.length - 2));
+        }
+      },
+    },
+    'separator',
+    {
+      id: 'copy',
+      label: 'Copy',
+      key: 'mod+c',
+      title: "Copy the selected wisp's key strand shape",
+      enabled: () => !!state.wisp,
+      run: () => {
+        const wisp = selectedWisp();
+        if (!wisp) return report('Select the wisp whose shape to copy.');
+        clipboard = copyKeyStrand(doc(), head, wisp.id);
+      },
+    },
+    {
+      id: 'paste',
+      label: 'Paste',
+      key: 'mod+v',
+      title: 'Give every selected wisp the copied key strand shape, turned to each root',
+      enabled: () => clipboard !== null && state.wisps.length > 0,
+      run: () => {
+        const shape = clipboard;
+        if (!shape) return report('Copy a key strand first (Ctrl+C on a selected wisp).');
+        const targets = [...state.wisps];
+        if (targets.length === 0) return report('Select the wisps to paste onto (Shift+click adds).');
+        session.apply('Paste key strand', (d) => pasteKeyStrand(d, { head, shape, targets }), targets);
+      },
+    },
+    'separator',
+    { id: 'undo', label: 'Undo', key: 'mod+z', title: 'Undo the last change', enabled: () => session.history.canUndo, run: () => session.undo() },
+    { id: 'redo', label: 'Redo', key: 'mod+shift+z', keys: ['mod+y'], title: 'Redo what was undone', enabled: () => session.history.canRedo, run: () => session.redo() },
+    { id: 'brush-smaller', label: '−', key: '[', title: 'Smaller brush', run: () => setBrush(state, 1 / 1.25) },
+    { id: 'brush-larger', label: '+', key: ']', title: 'Larger brush', run: () => setBrush(state, 1.25) },
+    { id: 'help', label: '?', key: '?', title: 'Show every shortcut', run: showHelp },
+  ];
+}
+
+function setBrush(state: Editor['state'], factor: number): void {
+  state.brushRadius = Math.min(0.05, Math.max(0.0005, state.brushRadius * factor));
+  state.changed();
+}

@@ -1,0 +1,127 @@
+import type { StyleStore } from '../app/StyleStore';
+import type { HeadMesh } from '../geometry/head/HeadMesh';
+import type { HairStyle, WispId } from '../model/HairStyle';
+import { OpError, reflectOntoTwin } from '../model/ops';
+import type { EditorState } from './EditorState';
+import { History } from './History';
+
+/** An edit: an op (or several) applied to the current document. */
+export type Edit = (style: HairStyle) => HairStyle;
+
+/**
+ * Where edits meet the document: each goes through the undo history (one
+ * step per gesture) into the style store, mirrored onto the wisp's twin in
+ * symmetry mode. An op that refuses (OpError) changes nothing and its
+ * message is shown.
+ */
+export class EditSession {
+  readonly history: History<HairStyle>;
+
+  constructor(
+    private readonly store: StyleStore,
+    private readonly head: HeadMesh,
+    private readonly state: EditorState,
+    private readonly report: (message: string) => void,
+  ) {
+    this.history = new History(store.current, 500);
+  }
+
+  get current(): HairStyle {
+    return this.store.current;
+  }
+
+  /** A whole edit outside a gesture: one undo step. `wisps` are the wisps it shapes (mirrored in symmetry mode). */
+  apply(label: string, edit: Edit, wisps: readonly WispId[] = []): boolean {
+    const next = this.run(edit, wisps);
+    if (!next) return false;
+    this.history.push(next, label);
+    this.store.set(next);
+    return true;
+  }
+
+  /** Pointer down or a slider grabbed: what follows until `commit` is one step. */
+  begin(label: string): void {
+    this.history.begin(label);
+    this.base = this.store.current;
+  }
+
+  /** During a gesture: `edit` applied to the document as it was when the gesture began (start + delta, never accumulated). */
+  update(edit: Edit, wisps: readonly WispId[] = []): boolean {
+    const next = this.run(edit, wisps, this.base ?? this.store.current);
+    if (!next) return false;
+    if (this.base) this.history.update(next);
+    else this.history.push(next);
+    this.store.set(next);
+    return true;
+  }
+
+  /** The document as it was when the gesture began, or null outside one. */
+  get gestureStart(): HairStyle | null {
+    return this.base;
+  }
+
+  commit(): void {
+    this.history.commit();
+    this.base = null;
+  }
+
+  cancel(): void {
+    this.history.cancel();
+    this.base = null;
+    this.store.set(this.history.current);
+  }
+
+  undo(): boolean {
+    if (this.base) this.commit();
+    const doc = this.history.undo();
+    if (!doc) return false;
+    this.store.set(doc);
+    this.dropStaleSelection(doc);
+    return true;
+  }
+
+  redo(): boolean {
+    if (this.base) this.commit();
+    const doc = this.history.redo();
+    if (!doc) return false;
+    this.store.set(doc);
+    this.dropStaleSelection(doc);
+    return true;
+  }
+
+  /** Another style opened: history starts again from it. */
+  reset(style: HairStyle): void {
+    this.base = null;
+    this.history.reset(style);
+    this.dropStaleSelection(style);
+  }
+
+  private base: HairStyle | null = null;
+
+  private run(edit: Edit, wisps: readonly WispId[], from = this.store.current): HairStyle | null {
+    try {
+      let next = edit(from);
+      if (this.state.symmetry) {
+        for (const wispId of wisps) {
+          if (next.wisps.some((w) => w.id === wispId)) next = reflectOntoTwin(next, { head: this.head, wispId });
+        }
+      }
+      return next;
+    } catch (error) {
+      if (error instanceof OpError) {
+        this.report(error.message);
+        return null;
+      }
+      throw error;
+    }
+  }
+
+  private dropStaleSelection(doc: HairStyle): void {
+    const ids = new Set(doc.wisps.map((w) => w.id));
+    const kept = this.state.wisps.filter((w) => ids.has(w));
+    if (kept.length !== this.state.wisps.length) this.state.selectWisps(kept);
+    const first = kept[0] ? doc.wisps.find((w) => w.id === kept[0]) : undefined;
+    if (this.state.point !== null && (!first || this.state.point >= first.keyStrand.length)) this.state.selectPoint(null);
+    this.state.changed();
+  }
+}

@@ -1,0 +1,73 @@
+import type { WispId } from '../model/HairStyle';
+import { IDENTITY_ROTATION, type FrameRotation } from './stylingFrame';
+
+/** What the pointer does on the head: shape wisps, select scalp triangles, or paint density. */
+export type ToolName = 'style' | 'scalp' | 'density';
+
+/** The styling directions at a control point: curve tangent, scalp normal, their perpendicular. */
+export type Axis = 0 | 1 | 2;
+export const AXIS_NAMES = ['tangent', 'normal', 'perpendicular'] as const;
+
+export type EditorListener = () => void;
+
+/**
+ * The editor's view state: which tool is active and what is selected. None of
+ * it is in the document, so selecting never touches undo history.
+ */
+export class EditorState {
+  tool: ToolName = 'style';
+  /** Scalp triangles picked with the scalp tool, in the order picked (the first anchors a new wisp). */
+  readonly triangles = new Set<number>();
+  /** Selected wisps; the first is the one whose key strand shows its control points. */
+  wisps: WispId[] = [];
+  /** The selected control point of the first selected wisp, or null. */
+  point: number | null = null;
+  axis: Axis = 0;
+  /** Per key strand: how the user turned its styling frame. */
+  readonly rotations = new Map<WispId, FrameRotation>();
+  /** m: radius of the scalp and density brushes. */
+  brushRadius = 0.008;
+  /** Strands per cm² the density brush paints. */
+  brushDensity = 150;
+  /** Every edit to a wisp is applied to its mirror twin too. */
+  symmetry = false;
+  private readonly listeners = new Set<EditorListener>();
+
+  get wisp(): WispId | null {
+    return this.wisps[0] ?? null;
+  }
+
+  rotation(wisp: WispId): FrameRotation {
+    return this.rotations.get(wisp) ?? IDENTITY_ROTATION;
+  }
+
+  selectWisps(wisps: readonly WispId[]): void {
+    const same = wisps.length === this.wisps.length && wisps.every((w, i) => w === this.wisps[i]);
+    if (same) return;
+    this.wisps = [...wisps];
+    this.point = null;
+    this.changed();
+  }
+
+  selectPoint(point: number | null): void {
+    if (this.point === point) return;
+    this.point = point;
+    this.changed();
+  }
+
+  setTriangles(triangles: Iterable<number>): void {
+    this.triangles.clear();
+    for (const t of triangles) this.triangles.add(t);
+    this.changed();
+  }
+
+  subscribe(listener: EditorListener): () => void {
+    this.listeners.add(listener);
+    return () => this.listeners.delete(listener);
+  }
+
+  /** Tells the views (overlay, panels, status) that something here changed. */
+  changed(): void {
+    for (const listener of this.listeners) listener();
+  }
+}

@@ -1,0 +1,186 @@
+import { KEY_STRAND_CLEARANCE } from '../../model/defaultKeyStrand';
+import type { HairStyle, Vec3, WispId } from '../../model/HairStyle';
+import { moveControlPoint } from '../../model/ops';
+import type { Axis } from '../EditorState';
+import { keyStrandSamples, triangleOwners } from '../ownership';
+import { distanceToSegment, type PointerInfo } from '../ScreenSpace';
+import { dragAlongAxis, keepOutsideHead, rotateFrameAbout, type FrameRotation } from '../stylingFrame';
+import type { Tool, ToolContext } from './Tool';
+
+/** Pixels around a handle that still hit it (the paper's hit region). */
+const HIT_PX = 9;
+/** Radians the frame turns per pixel of a rotate drag. */
+const TURN_PER_PX = 0.01;
+
+type State =
+  | { kind: 'idle' }
+  | { kind: 'dragging'; wisp: WispId; index: number; start: Vec3; axis: Vec3; x: number; y: number; moved: boolean }
+  | { kind: 'rotating'; wisp: WispId; axis: Axis; start: FrameRotation; x: number };
+
+/**
+ * Shaping key strands: click a wisp's hair or triangles to select it
+ * (shift adds or removes), click a control point to select it, click an
+ * arrow of the gizmo to make it the active styling direction, drag a point
+ * to move it along the active direction only, hold R and drag to turn the
+ * styling frame about the active arrow.
+ */
+export class StyleTool implements Tool {
+  private state: State = { kind: 'idle' };
+
+  constructor(private readonly c: ToolContext) {}
+
+  down(p: PointerInfo): boolean {
+    const { state } = this.c;
+    const doc = this.c.session.current;
+    const wisp = state.wisp ? doc.wisps.find((w) => w.id === state.wisp) : undefined;
+    const gizmo = this.c.gizmo();
+    if (wisp && state.point !== null && gizmo && this.c.rotating()) {
+      this.state = { kind: 'rotating', wisp: wisp.id, axis: state.axis, start: state.rotation(wisp.id), x: p.x };
+      return true;
+    }
+    // Control points first: arrows seen end-on shrink onto their point.
+    if (wisp) {
+      const point = this.controlPointAt(p, wisp.keyStrand);
+      if (point !== null) {
+        state.selectPoint(point);
+        if (point > 0) this.startDrag(p, wisp.id, point, doc);
+        return true;
+      }
+    }
+    if (wisp && gizmo) {
+      const arrow = this.arrowAt(p, gizmo.at, gizmo.axes, gizmo.length);
+      if (arrow !== null) {
+        state.axis = arrow;
+        state.changed();
+        this.startDrag(p, wisp.id, state.point!, doc);
+        return true;
+      }
+    }
+    const hit = this.wispAt(p, doc);
+    if (hit) {
+      if (p.shift) state.selectWisps(state.wisps.includes(hit) ? state.wisps.filter((w) => w !== hit) : [...state.wisps, hit]);
+      else state.selectWisps([hit]);
+      return true;
+    }
+    return false;
+  }
+
+  move(p: PointerInfo): void {
+    const s = this.state;
+    if (s.kind === 'rotating') {
+      this.c.state.rotations.set(s.wisp, rotateFrameAbout(s.start, s.axis, (p.x - s.x) * TURN_PER_PX));
+      this.c.state.changed();
+      return;
+    }
+    if (s.kind !== 'dragging') return;
+    if (!s.moved) {
+      if (Math.hypot(p.x - s.x, p.y - s.y) < 2) return;
+      s.moved = true;
+      this.c.session.begin('Move control point');
+      this.c.setInteracting(true);
+    }
+    const project = (q: Vec3): readonly [number, number] => {
+      const r = this.c.screen.project(q);
+      return [r.x, r.y];
+    };
+    const wanted = dragAlongAxis(s.start, s.axis, [p.x - s.x, p.y - s.y], project);
+    // The point may not enter the head: it stops at the clearance above the skin.
+    const position = keepOutsideHead(this.c.head.distance, s.start, wanted, KEY_STRAND_CLEARANCE);
+    this.c.session.update((doc) => moveControlPoint(doc, { wispId: s.wisp, index: s.index, position }), [s.wisp]);
+  }
+
+  up(): void {
+    if (this.state.kind === 'dragging' && this.state.moved) {
+      this.c.session.commit();
+      this.c.setInteracting(false);
+    }
+    this.state = { kind: 'idle' };
+  }
+
+  hover(): void {}
+
+  cancel(): void {
+    if (this.state.kind === 'dragging' && this.state.moved) {
+      this.c.session.cancel();
+      this.c.setInteracting(false);
+    }
+    if (this.state.kind === 'rotating') {
+      this.c.state.rotations.set(this.state.wisp, this.state.start);
+      this.c.state.changed();
+    }
+    this.state = { kind: 'idle' };
+  }
+
+  /** Whether a drag is under way (a control point or the frame). */
+  get busy(): boolean {
+    return this.state.kind !== 'idle';
+  }
+
+  private startDrag(p: PointerInfo, wisp: WispId, index: number, doc: HairStyle): void {
+    const gizmo = this.c.gizmo();
+    const strand = doc.wisps.find((w) => w.id === wisp)!.keyStrand;
+    if (!gizmo || index === 0) return;
+    // The arrow is taken at pointer-down and held for the whole drag.
+    this.state = { kind: 'dragging', wisp, index, start: strand[index]!, axis: gizmo.axes[this.c.state.axis], x: p.x, y: p.y, moved: false };
+  }
+
+  private arrowAt(p: PointerInfo, at: Vec3, axes: readonly [Vec3, Vec3, Vec3], length: number): Axis | null {
+    const { screen } = this.c;
+    const origin = screen.project(at);
+    let best: Axis | null = null;
+    let bestDistance = HIT_PX;
+    axes.forEach((axis, k) => {
+      const tip = screen.project([at[0] + axis[0] * length, at[1] + axis[1] * length, at[2] + axis[2] * length]);
+      // The shaft near the point belongs to the control point: only the outer 80 % is the arrow.
+      const from = { x: origin.x + (tip.x - origin.x) * 0.2, y: origin.y + (tip.y - origin.y) * 0.2 };
+      const d = distanceToSegment(p.x, p.y, from, tip);
+      // Within the control point's own disc the point is meant, not an arrow.
+      if (Math.hypot(p.x - origin.x, p.y - origin.y) < HIT_PX) return;
+      if (d < bestDistance) {
+        bestDistance = d;
+        best = k as Axis;
+      }
+    });
+    return best;
+  }
+
+  /** The front-most control point within the hit region. */
+  private controlPointAt(p: PointerInfo, strand: readonly Vec3[]): number | null {
+    let best: number | null = null;
+    let bestDepth = Infinity;
+    strand.forEach((q, i) => {
+      const s = this.c.screen.project(q);
+      if (s.inFront && Math.hypot(s.x - p.x, s.y - p.y) <= HIT_PX && s.depth < bestDepth) {
+        bestDepth = s.depth;
+        best = i;
+      }
+    });
+    return best;
+  }
+
+  /** A wisp whose key strand passes under the pointer, else the wisp whose triangle is there. */
+  private wispAt(p: PointerInfo, doc: HairStyle): WispId | null {
+    const { screen } = this.c;
+    let best: WispId | null = null;
+    let bestScore = Infinity;
+    for (const wisp of doc.wisps) {
+      const points = keyStrandSamples(wisp).map((q) => screen.project(q));
+      for (let i = 1; i < points.length; i++) {
+        const d = distanceToSegment(p.x, p.y, points[i - 1]!, points[i]!);
+        if (d > HIT_PX) continue;
+        // Nearest on screen first, then nearest to the camera.
+        const score = d * 1000 + points[i]!.depth;
+        if (score < bestScore) {
+          bestScore = score;
+          best = wisp.id;
+        }
+      }
+    }
+    if (best) return best;
+    const { origin, direction } = screen.ray(p.x, p.y);
+    const hit = this.c.picker.pick(origin, direction);
+    if (!hit) return null;
+    const owner = triangleOwners(doc, this.c.head)[hit.triangle]!;
+    return owner >= 0 ? doc.wisps[owner]!.id : null;
+  }
+}

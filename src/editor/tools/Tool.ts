@@ -1,0 +1,43 @@
+import type { HeadMesh } from '../../geometry/head/HeadMesh';
+import type { Vec3 } from '../../model/HairStyle';
+import type { EditorState } from '../EditorState';
+import type { EditSession } from '../EditSession';
+import type { ScalpPicker } from '../ScalpPicker';
+import type { PointerInfo, ScreenSpace } from '../ScreenSpace';
+
+/** The styling-direction gizmo where it stands now: at the selected control point. */
+export interface GizmoPose {
+  readonly at: Vec3;
+  readonly axes: readonly [Vec3, Vec3, Vec3];
+  /** Screen length of the arrows, metres. */
+  readonly length: number;
+}
+
+/** What every tool works with. */
+export interface ToolContext {
+  readonly head: HeadMesh;
+  readonly state: EditorState;
+  readonly session: EditSession;
+  readonly picker: ScalpPicker;
+  readonly screen: ScreenSpace;
+  /** Whether the rotate key (R) is held: a drag turns the styling frame. */
+  readonly rotating: () => boolean;
+  readonly gizmo: () => GizmoPose | null;
+  /** Preview quality while something moves. */
+  readonly setInteracting: (on: boolean) => void;
+  readonly report: (message: string) => void;
+}
+
+/**
+ * A tool: a small state machine fed pointer events. `down` returns whether
+ * the tool takes the gesture; if not, the camera orbits instead.
+ */
+export interface Tool {
+  down(p: PointerInfo): boolean;
+  move(p: PointerInfo): void;
+  up(p: PointerInfo): void;
+  /** The pointer moves with no button down. */
+  hover(p: PointerInfo | null): void;
+  /** Escape, or the pointer was lost: undo what the gesture did so far. */
+  cancel(): void;
+}

@@ -1,0 +1,172 @@
+import {
+  BufferAttribute,
+  BufferGeometry,
+  Color,
+  ConeGeometry,
+  CylinderGeometry,
+  Group,
+  Line,
+  LineBasicMaterial,
+  LineLoop,
+  Mesh,
+  MeshBasicMaterial,
+  SphereGeometry,
+  Vector3,
+  type Camera,
+} from 'three';
+import { centripetalCatmullRom, curveEnd, evaluateCurve } from '../geometry/spline/catmullRom';
+import type { Vec3 } from '../model/HairStyle';
+
+/** Drawn after the hair, over everything: handles must stay visible and pickable behind hair. */
+const ORDER = 100;
+const CURVE_SAMPLES = 48;
+const ACTIVE = new Color('#ff3b30');
+const INACTIVE = new Color('#ffd60a');
+const POINT = new Color('#9fd3ff');
+const POINT_SELECTED = new Color('#ffffff');
+const CURVE = new Color('#e8f1ff');
+const CURVE_OTHER = new Color('#8aa0b8');
+
+function overlayMaterial<T extends MeshBasicMaterial | LineBasicMaterial>(material: T): T {
+  material.depthTest = false;
+  material.depthWrite = false;
+  material.transparent = true;
+  material.toneMapped = false;
+  return material;
+}
+
+/** An arrow along +y of unit length: a shaft and a cone, scaled and turned into place. */
+function arrow(): Group {
+  const group = new Group();
+  const material = overlayMaterial(new MeshBasicMaterial({ color: INACTIVE }));
+  const shaft = new Mesh(new CylinderGeometry(0.035, 0.035, 0.78, 8), material);
+  shaft.position.y = 0.39;
+  const head = new Mesh(new ConeGeometry(0.1, 0.22, 12), material);
+  head.position.y = 0.89;
+  group.add(shaft, head);
+  for (const m of [shaft, head]) m.renderOrder = ORDER + 2;
+  return group;
+}
+
+/**
+ * What the editor shows over the head: the selected wisps' key strands, the
+ * control points of the first, the styling-direction gizmo at the selected
+ * control point (active arrow red, the others yellow) and the brush ring.
+ * Sizes follow the camera distance so handles keep their size on screen.
+ */
+export class EditorOverlay {
+  readonly group = new Group();
+  private readonly curves: Line[] = [];
+  private readonly points: Mesh[] = [];
+  private readonly arrows: Group[] = [arrow(), arrow(), arrow()];
+  private readonly gizmo = new Group();
+  private readonly brush: LineLoop;
+  private readonly pointGeometry = new SphereGeometry(1, 12, 8);
+  private gizmoAt: Vector3 | null = null;
+
+  constructor() {
+    this.group.name = 'editor overlay';
+    this.gizmo.add(...this.arrows);
+    this.gizmo.visible = false;
+    const ring = new Float32Array(64 * 3);
+    for (let i = 0; i < 64; i++) {
+      const a = (i / 64) * Math.PI * 2;
+      ring.set([Math.cos(a), Math.sin(a), 0], i * 3);
+    }
+    const ringGeometry = new BufferGeometry();
+    ringGeometry.setAttribute('position', new BufferAttribute(ring, 3));
+    this.brush = new LineLoop(ringGeometry, overlayMaterial(new LineBasicMaterial({ color: '#ffffff', opacity: 0.8 })));
+    this.brush.renderOrder = ORDER;
+    this.brush.visible = false;
+    this.group.add(this.gizmo, this.brush);
+  }
+
+  /** Key strands to draw; the first with its control points, `selected` highlighted. */
+  showKeyStrands(strands: readonly (readonly Vec3[])[], selected: number | null): void {
+    while (this.curves.length < strands.length) {
+      const line = new Line(new BufferGeometry(), overlayMaterial(new LineBasicMaterial({ color: CURVE })));
+      line.renderOrder = ORDER;
+      line.frustumCulled = false;
+      this.curves.push(line);
+      this.group.add(line);
+    }
+    this.curves.forEach((line, i) => {
+      const strand = strands[i];
+      line.visible = !!strand;
+      if (!strand) return;
+      line.geometry.setAttribute('position', new BufferAttribute(sampleCurve(strand), 3));
+      (line.material as LineBasicMaterial).color.copy(i === 0 ? CURVE : CURVE_OTHER);
+    });
+    const first = strands[0] ?? [];
+    while (this.points.length < first.length) {
+      const m = new Mesh(this.pointGeometry, overlayMaterial(new MeshBasicMaterial({ color: POINT })));
+      m.renderOrder = ORDER + 1;
+      m.frustumCulled = false;
+      this.points.push(m);
+      this.group.add(m);
+    }
+    this.points.forEach((m, i) => {
+      const p = first[i];
+      m.visible = !!p;
+      if (!p) return;
+      m.position.set(p[0], p[1], p[2]);
+      (m.material as MeshBasicMaterial).color.copy(i === selected ? POINT_SELECTED : POINT);
+    });
+  }
+
+  /** The gizmo's three arrows at `at` (null hides it); arrow `active` red. */
+  showGizmo(at: Vec3 | null, axes: readonly [Vec3, Vec3, Vec3] | null, active: number): void {
+    this.gizmo.visible = !!at && !!axes;
+    if (!at || !axes) {
+      this.gizmoAt = null;
+      return;
+    }
+    this.gizmoAt = new Vector3(...at);
+    this.gizmo.position.copy(this.gizmoAt);
+    const up = new Vector3(0, 1, 0);
+    this.arrows.forEach((a, k) => {
+      a.quaternion.setFromUnitVectors(up, new Vector3(...axes[k]!));
+      for (const child of a.children) ((child as Mesh).material as MeshBasicMaterial).color.copy(k === active ? ACTIVE : INACTIVE);
+    });
+  }
+
+  /** The brush ring at a scalp point, facing along `normal` (null hides it). */
+  showBrush(at: Vec3 | null, normal: Vec3 | null, radius: number): void {
+    this.brush.visible = !!at && !!normal;
+    if (!at || !normal) return;
+    this.brush.position.set(...at);
+    this.brush.quaternion.setFromUnitVectors(new Vector3(0, 0, 1), new Vector3(...normal));
+    this.brush.scale.setScalar(radius);
+  }
+
+  /** Metres per screen pixel at the gizmo, so arrows can be measured in pixels. */
+  static metresPerPixel(camera: Camera & { fov?: number }, at: Vector3, heightPx: number): number {
+    const distance = camera.position.distanceTo(at);
+    const fov = ((camera.fov ?? 30) * Math.PI) / 180;
+    return (2 * distance * Math.tan(fov / 2)) / heightPx;
+  }
+
+  /** Sizes handles for the camera: arrows ~70 px long, points ~5 px in radius. */
+  fitToCamera(camera: Camera, heightPx: number): void {
+    for (const m of this.points) {
+      if (m.visible) m.scale.setScalar(EditorOverlay.metresPerPixel(camera, m.position, heightPx) * 5);
+    }
+    if (this.gizmoAt) this.gizmo.scale.setScalar(EditorOverlay.metresPerPixel(camera, this.gizmoAt, heightPx) * GIZMO_PIXELS);
+  }
+}
+
+/** Screen length of a gizmo arrow, px. */
+export const GIZMO_PIXELS = 70;
+
+function sampleCurve(strand: readonly Vec3[]): Float32Array {
+  const out = new Float32Array(CURVE_SAMPLES * 3);
+  if (strand.length < 2) return out;
+  const curve = centripetalCatmullRom(strand.flat());
+  const end = curveEnd(curve);
+  const p = new Float64Array(3);
+  for (let i = 0; i < CURVE_SAMPLES; i++) {
+    evaluateCurve(curve, (i / (CURVE_SAMPLES - 1)) * end, p);
+    out.set(p, i * 3);
+  }
+  return out;
+}

@@ -1,0 +1,65 @@
+/** The shortcuts overlay (`?`): every command with its keys, plus the pointer gestures. */
+export class HelpOverlay {
+  private readonly element: HTMLElement;
+
+  constructor(
+    parent: HTMLElement,
+    private readonly shortcuts: () => Array<{ keys: string[]; label: string; title: string }>,
+  ) {
+    this.element = document.createElement('div');
+    this.element.id = 'help';
+    this.element.className = 'message help';
+    this.element.setAttribute('role', 'dialog');
+    this.element.setAttribute('aria-label', 'Shortcuts');
+    this.element.hidden = true;
+    this.element.addEventListener('click', (e) => {
+      if (e.target === this.element || (e.target as HTMLElement).dataset.close !== undefined) this.hide();
+    });
+    window.addEventListener('keydown', (e) => {
+      if (e.key === 'Escape' && !this.element.hidden) this.hide();
+    });
+    parent.appendChild(this.element);
+  }
+
+  get visible(): boolean {
+    return !this.element.hidden;
+  }
+
+  toggle(): void {
+    if (this.element.hidden) this.show();
+    else this.hide();
+  }
+
+  show(): void {
+    const heading = document.createElement('h1');
+    heading.textContent = 'Shortcuts';
+    const table = document.createElement('table');
+    const rows: Array<[string, string]> = [
+      ...this.shortcuts().map(({ keys, title }): [string, string] => [keys.join(' or '), title]),
+      ['Drag on the background', 'Orbit the camera (right drag pans, wheel zooms)'],
+      ['R + drag', 'Turn the styling arrows about the active (red) arrow'],
+      ['Shift + click', 'Add a wisp to the selection, or triangles to the scalp selection'],
+      ['Alt + drag', 'Remove triangles from the scalp selection'],
+      ['Esc', 'Cancel a drag, or clear the selection'],
+    ];
+    for (const [keys, what] of rows) {
+      const tr = document.createElement('tr');
+      const k = document.createElement('th');
+      k.textContent = keys;
+      const d = document.createElement('td');
+      d.textContent = what;
+      tr.append(k, d);
+      table.appendChild(tr);
+    }
+    const close = document.createElement('button');
+    close.type = 'button';
+    close.textContent = 'Close';
+    close.dataset.close = '';
+    this.element.replaceChildren(heading, table, close);
+    this.element.hidden = false;
+  }
+
+  hide(): void {
+    this.element.hidden = true;
+  }
+}

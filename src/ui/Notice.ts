@@ -1,0 +1,25 @@
+/** A short message over the view that goes away by itself: why an edit was refused, what to do instead. */
+export class Notice {
+  private readonly element: HTMLElement;
+  private timer: ReturnType<typeof setTimeout> | null = null;
+
+  constructor(parent: HTMLElement) {
+    this.element = document.createElement('div');
+    this.element.id = 'notice';
+    this.element.className = 'panel notice';
+    this.element.setAttribute('role', 'status');
+    this.element.hidden = true;
+    parent.appendChild(this.element);
+  }
+
+  show(text: string): void {
+    this.element.textContent = text;
+    this.element.hidden = false;
+    if (this.timer) clearTimeout(this.timer);
+    this.timer = setTimeout(() => (this.element.hidden = true), 6000);
+  }
+
+  get text(): string | null {
+    return this.element.hidden ? null : this.element.textContent;
+  }
+}

@@ -1,0 +1,122 @@
+import GUI, { type Controller } from 'lil-gui';
+import type { Distribution, HairParams, WispParams } from '../model/HairStyle';
+
+/** What the panel shows: the first selected wisp's settings, the style's hair, the brushes. */
+export interface WispPanelValues {
+  readonly wisp: (WispParams & { density: number }) | null;
+  readonly hair: HairParams;
+  readonly brush: { radius: number; density: number };
+}
+
+/** What the panel asks of the app; `begin`/`end` bracket a slider drag so it is one undo step. */
+export interface WispPanelActions {
+  begin(label: string): void;
+  end(): void;
+  setWisp(params: Partial<WispParams>): void;
+  setWispDensity(density: number): void;
+  setHair(params: Partial<HairParams>): void;
+  setBrush(brush: { radius?: number; density?: number }): void;
+}
+
+/**
+ * Parameters (lil-gui): per wisp — density, how fuzzy (initial offset), how
+ * the offset grows, length variation, distribution; for the whole style —
+ * colour, strand width, points per strand; and the brushes. Values are shown
+ * in the units people think in (mm, µm) and converted at the edge.
+ */
+export class WispPanel {
+  private readonly gui: GUI;
+  private readonly wispFolder: GUI;
+  private readonly model = {
+    density: 150,
+    fuzz: 4,
+    growth: 1.5,
+    lengthVariation: 0.15,
+    distribution: 'linear-offset' as Distribution,
+    colour: '#4b3221',
+    width: 80,
+    points: 24,
+    brushRadius: 8,
+    brushDensity: 150,
+  };
+  private readonly controllers: Controller[] = [];
+  private dragging = false;
+
+  constructor(container: HTMLElement, private readonly actions: WispPanelActions) {
+    this.gui = new GUI({ container, title: 'Wisp' });
+    this.gui.domElement.id = 'wisp-panel';
+    if (window.innerWidth < 800) this.gui.close();
+    const m = this.model;
+    this.wispFolder = this.gui.addFolder('Selected wisp');
+    this.slider(this.wispFolder.add(m, 'density', 0, 400, 1).name('Density (/cm²)'), 'Wisp density', (v) => actions.setWispDensity(v));
+    this.slider(this.wispFolder.add(m, 'fuzz', 0, 20, 0.1).name('Fuzz: offset (mm)'), 'Wisp offset', (v) => actions.setWisp({ maxOffset: v / 1000 }));
+    this.slider(this.wispFolder.add(m, 'growth', 0, 10, 0.1).name('Offset growth'), 'Offset growth', (v) => actions.setWisp({ offsetGrowth: v }));
+    this.slider(this.wispFolder.add(m, 'lengthVariation', 0, 0.95, 0.01).name('Length variation'), 'Length variation', (v) => actions.setWisp({ lengthVariation: v }));
+    this.controllers.push(
+      this.wispFolder
+        .add(m, 'distribution', { 'Linear (paper)': 'linear-offset', 'Choe & Ko': 'choe-ko' })
+        .name('Distribution')
+        .onChange((v: Distribution) => this.once('Distribution', () => actions.setWisp({ distribution: v }))),
+    );
+    const hair = this.gui.addFolder('Hair');
+    this.controllers.push(hair.addColor(m, 'colour').name('Colour').onChange((v: string) => this.drag('Hair colour', () => actions.setHair({ colour: v }))).onFinishChange(() => this.finish()));
+    this.slider(hair.add(m, 'width', 20, 300, 1).name('Strand width (µm)'), 'Strand width', (v) => actions.setHair({ strandWidth: v * 1e-6 }));
+    this.slider(hair.add(m, 'points', 4, 64, 1).name('Points per strand'), 'Points per strand', (v) => actions.setHair({ pointsPerStrand: Math.round(v) }));
+    const brush = this.gui.addFolder('Brush');
+    this.controllers.push(
+      brush.add(m, 'brushRadius', 0.5, 50, 0.5).name('Radius (mm)').onChange((v: number) => actions.setBrush({ radius: v / 1000 })),
+      brush.add(m, 'brushDensity', 0, 400, 1).name('Paint density (/cm²)').onChange((v: number) => actions.setBrush({ density: v })),
+    );
+  }
+
+  /** Shows the current values (after a selection, an edit, an undo). */
+  show(values: WispPanelValues): void {
+    if (this.dragging) return;
+    const m = this.model;
+    if (values.wisp) {
+      m.density = values.wisp.density;
+      m.fuzz = values.wisp.maxOffset * 1000;
+      m.growth = values.wisp.offsetGrowth;
+      m.lengthVariation = values.wisp.lengthVariation;
+      m.distribution = values.wisp.distribution;
+    }
+    for (const c of this.wispFolder.controllers) c.enable(values.wisp !== null);
+    this.wispFolder.title(values.wisp ? 'Selected wisp' : 'Selected wisp (none)');
+    m.colour = values.hair.colour;
+    m.width = Math.round(values.hair.strandWidth * 1e6);
+    m.points = values.hair.pointsPerStrand;
+    m.brushRadius = values.brush.radius * 1000;
+    m.brushDensity = values.brush.density;
+    for (const c of this.gui.controllersRecursive()) c.updateDisplay();
+  }
+
+  dispose(): void {
+    this.gui.destroy();
+  }
+
+  /** A slider whose whole drag is one undo step. */
+  private slider(controller: Controller, label: string, apply: (value: number) => void): void {
+    controller.onChange((v: number) => this.drag(label, () => apply(v))).onFinishChange(() => this.finish());
+    this.controllers.push(controller);
+  }
+
+  private drag(label: string, apply: () => void): void {
+    if (!this.dragging) {
+      this.dragging = true;
+      this.actions.begin(label);
+    }
+    apply();
+  }
+
+  private finish(): void {
+    if (!this.dragging) return;
+    this.dragging = false;
+    this.actions.end();
+  }
+
+  private once(label: string, apply: () => void): void {
+    this.actions.begin(label);
+    apply();
+    this.actions.end();
+  }
+}
