@@ -32,6 +32,8 @@ const notes: Record<string, string> = {
   'model.wisp1k_ms': 'one wisp regenerated after a control-point move, median of 40; goal <= 2',
   'worker.wisp1k_strands': 'strands in the wisp sent through the worker (count)',
   'worker.wisp1k_roundtrip_ms': 'the same through the real worker in Chromium, transfer included, median of 40; goal <= 5',
+  'edit.wisp_strands': 'strands in the wisp whose control point is dragged (count)',
+  'edit.update_ms': 'pointer-move on its control point to its new strands uploaded, drawing excluded, median of 20; goal <= 16',
   'render.paper_strands': 'strands drawn at the paper scale, 23 points each (count)',
   'render.naive_lines_ms': 'three.js LineSegments + LineBasicMaterial, same strands: the floor',
   'render.fat_lines_ms': 'three.js LineSegments2 / LineMaterial at 1 px',

@@ -326,3 +326,75 @@ test.describe('undo and redo', () => {
     expect(await docText(page)).toBe(docs[docs.length - 2]);
   });
 });
+
+test.describe('panels, brushes and help', () => {
+  test('a whole slider drag is one undo step', async ({ page }) => {
+    await openStudio(page, '/?style=empty');
+    await page.evaluate(() => window.__hair!.setView('side'));
+    await idle(page);
+    const box = (await page.locator('#viewport canvas').boundingBox())!;
+    const id = await wispAt(page, box.x + box.width * 0.5, box.y + box.height * 0.28);
+    const original = await docText(page);
+    const panel = page.locator('#wisp-panel');
+    await panel.locator('.lil-title').first().click();
+    const slider = panel.locator('.lil-controller', { hasText: 'Fuzz' }).locator('.lil-slider');
+    // The panel slides open: wait until the slider stays put.
+    await slider.waitFor();
+    let s = (await slider.boundingBox())!;
+    for (let settled = false; !settled; ) {
+      await page.evaluate(() => new Promise(requestAnimationFrame));
+      const now = (await slider.boundingBox())!;
+      settled = now.x === s.x && now.y === s.y && now.width === s.width;
+      s = now;
+    }
+    await drag(page, { x: s.x + s.width * 0.2, y: s.y + s.height / 2 }, { x: s.x + s.width * 0.8, y: s.y + s.height / 2 }, 10);
+    const offset = (await doc(page)).wisps.find((w) => w.id === id)!.params.maxOffset;
+    expect(offset).toBeGreaterThan(0.01);
+    await press(page, 'Control+z');
+    expect(await docText(page)).toBe(original);
+    await press(page, 'Control+z');
+    expect((await doc(page)).wisps).toHaveLength(0); // the step before was growing the wisp
+  });
+
+  test('a wisp is selected by clicking its triangles; the density brush paints the scalp', async ({ page }) => {
+    await openStudio(page, '/?style=empty');
+    await page.evaluate(() => window.__hair!.setView('top'));
+    await idle(page);
+    const box = (await page.locator('#viewport canvas').boundingBox())!;
+    const at = { x: box.x + box.width * 0.5, y: box.y + box.height * 0.5 };
+    const id = await wispAt(page, at.x, at.y);
+    await press(page, 'Escape');
+    expect((await editorState(page)).wisps).toEqual([]);
+    // Seen from above the wisp's hair runs off sideways; its triangles are where it was grown.
+    const root = (await doc(page)).wisps[0]!.triangles[0]!;
+    const near = await toPage(page, (await page.evaluate((t) => window.__hair!.editor.centroid(t), root)) as V3);
+    await click(page, near);
+    expect((await editorState(page)).wisps).toEqual([id]);
+    const strandsBefore = await page.evaluate(() => window.__hair!.state()!.hair.strands);
+    await press(page, 'd');
+    await page.evaluate(() => window.__hair!.editor.state()); // tool switched
+    await page.locator('#wisp-panel .lil-title').first().click();
+    const paint = page.locator('#wisp-panel .lil-controller', { hasText: 'Paint density' }).locator('input');
+    await paint.fill('400');
+    await paint.press('Enter');
+    await drag(page, { x: at.x - 15, y: at.y }, { x: at.x + 15, y: at.y });
+    const style = await doc(page);
+    expect(style.density.overrides.length).toBeGreaterThan(3);
+    expect(style.density.overrides.every(([, d]) => d === 400)).toBe(true);
+    expect(await page.evaluate(() => window.__hair!.state()!.hair.strands)).toBeGreaterThan(strandsBefore * 1.5);
+    await press(page, 'Control+z');
+    expect((await doc(page)).density.overrides).toEqual([]);
+  });
+
+  test('? shows every shortcut; the tools say what they do', async ({ page }) => {
+    await openStudio(page, '/?style=empty');
+    await expect(page.getByRole('button', { name: /^New wisp/ })).toHaveAttribute('title', /Grow a new wisp/);
+    await press(page, '?');
+    const help = page.getByRole('dialog', { name: 'Shortcuts' });
+    await expect(help).toBeVisible();
+    for (const text of ['Ctrl+Z', 'Ctrl+Shift+Z', 'Ctrl+C', 'Ctrl+V', 'R + drag', 'Del']) await expect(help).toContainText(text);
+    await press(page, 'Escape');
+    await expect(help).toBeHidden();
+    expect((await editorState(page)).summary).toContain('Style tool');
+  });
+});

@@ -33,6 +33,14 @@ export async function benchInBrowser(): Promise<BenchResults> {
     const roundtrip = await page.evaluate(() => window.__hair!.bench.wispRoundtrip(40));
     await page.close();
 
+    // A control point dragged by pointer events, its wisp's strands regenerated and uploaded.
+    const edit = await browser.newPage({ viewport: { width: 1024, height: 768 }, deviceScaleFactor: 1 });
+    await edit.goto(`http://127.0.0.1:${PORT}/?style=empty`);
+    await edit.waitForFunction(() => window.__hair !== undefined);
+    await edit.evaluate(() => window.__hair!.ready);
+    const editUpdate = await edit.evaluate(() => window.__hair!.bench.editUpdate(20));
+    await edit.close();
+
     // Rendering at the paper's scale (16,215 strands x 23 points), then a full head.
     const render = await browser.newPage({ viewport: { width: 1024, height: 768 }, deviceScaleFactor: 1 });
     render.setDefaultTimeout(600_000);
@@ -64,6 +72,8 @@ export async function benchInBrowser(): Promise<BenchResults> {
       'head.build_browser_ms': median(headBuilds),
       'worker.wisp1k_strands': roundtrip.strands,
       'worker.wisp1k_roundtrip_ms': median(roundtrip.times),
+      'edit.wisp_strands': editUpdate.strands,
+      'edit.update_ms': median(editUpdate.times),
       'render.paper_strands': paperStrands,
       ...paper,
       'render.full100k_strands': fullStrands,

@@ -76,6 +76,8 @@ export class Studio {
   private readonly overlay = new EditorOverlay();
   private readonly status: StatusBar;
   private presetId = '';
+  /** Called as each wisp's new strands reach the renderer (benchmarks wait on it). */
+  readonly strandsArrived = new Set<(wispId: string) => void>();
 
   constructor(
     elements: StudioElements,
@@ -109,6 +111,7 @@ export class Studio {
     });
     this.hairClient = new HairClient(head, this.idle, (wispId, strands) => {
       this.scene.hair.setWisp(wispId, strands);
+      for (const listener of this.strandsArrived) listener(wispId);
       this.showStatus();
       this.viewport.frames.request();
     });

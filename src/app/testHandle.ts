@@ -4,6 +4,7 @@ import type { HairParams, HairStyle, WispId, WispParams } from '../model/HairSty
 import { setHairParams, setWispParams } from '../model/ops';
 import { validateStyle } from '../model/validateStyle';
 import { benchHeadBuild, benchWispRoundtrip } from './benchInPage';
+import { benchEditUpdate } from './editBench';
 import { renderBench as benchRender } from './renderBench';
 import { editorTestHandle, type EditorTestHandle } from './editorTestHandle';
 import { renderTestHandle, type RenderTestHandle } from './renderTestHandle';
@@ -50,6 +51,8 @@ export interface StudioTestHandle {
     firstFrameAt(): number | null;
     /** A 1,000-strand wisp regenerated through the real worker after each move: times in ms. */
     wispRoundtrip(runs: number): Promise<{ times: number[]; strands: number }>;
+    /** A control point of a 1,000-strand wisp dragged by pointer events: ms from each move to its strands on the GPU. */
+    editUpdate(moves: number): Promise<{ times: number[]; strands: number }>;
     /** Frame and pass times of the hair shown now (see renderBench). */
     render(frames: number, withBaselines: boolean, fullOnly?: boolean): Record<string, number>;
   };
@@ -113,6 +116,7 @@ export function installTestHandle(ready: Promise<void>, studio: () => Studio | n
       headBuild: benchHeadBuild,
       firstFrameAt: () => studio()?.viewport.frames.firstFrameAt ?? null,
       wispRoundtrip: (runs) => benchWispRoundtrip(need().head, runs),
+      editUpdate: (moves) => benchEditUpdate(need(), moves),
       render: (frames, withBaselines, fullOnly) => benchRender(need(), frames, withBaselines, fullOnly),
     },
   };

@@ -36,7 +36,7 @@ export class Editor {
   private active: Tool | null = null;
   private pointerId: number | null = null;
   private rotateHeld = false;
-  private marksFor: { doc: HairStyle; version: number; tool: ToolName } | null = null;
+  private marksFor: { triangles: ReadonlyArray<readonly number[]>; version: number; tool: ToolName } | null = null;
   private version = 0;
 
   constructor(
@@ -123,9 +123,13 @@ export class Editor {
     );
     const gizmo = this.gizmo();
     view.overlay.showGizmo(gizmo?.at ?? null, gizmo?.axes ?? null, state.axis);
-    if (!this.marksFor || this.marksFor.doc !== doc || this.marksFor.version !== this.version || this.marksFor.tool !== state.tool) {
+    // Repainting the head's 44k triangles is the costly part: only when ownership or the selection changed, not while a key strand moves.
+    const triangles = doc.wisps.map((w) => w.triangles);
+    const m = this.marksFor;
+    const same = m && m.version === this.version && m.tool === state.tool && m.triangles.length === triangles.length && m.triangles.every((t, i) => t === triangles[i]);
+    if (!same) {
       view.headModel.setMarks(this.marks(doc));
-      this.marksFor = { doc, version: this.version, tool: state.tool };
+      this.marksFor = { triangles, version: this.version, tool: state.tool };
     }
     view.redraw();
   }
@@ -161,7 +165,11 @@ export class Editor {
     e.preventDefault();
     this.active = tool;
     this.pointerId = e.pointerId;
-    this.view.canvas.setPointerCapture?.(e.pointerId);
+    try {
+      this.view.canvas.setPointerCapture?.(e.pointerId);
+    } catch {
+      // A pointer the browser does not know (a synthetic event): the container still routes its moves.
+    }
   };
 
   private readonly onMove = (e: PointerEvent): void => {

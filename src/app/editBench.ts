@@ -1,0 +1,69 @@
+import { emptyStyle } from '../model/HairStyle';
+import { createWisp } from '../model/ops';
+import type { Studio } from './Studio';
+
+function median(values: number[]): number {
+  const sorted = [...values].sort((a, b) => a - b);
+  const mid = sorted.length >> 1;
+  return sorted.length % 2 ? sorted[mid]! : (sorted[mid - 1]! + sorted[mid]!) / 2;
+}
+
+/**
+ * `edit.update_ms`: a control point of a 1,000-strand wisp dragged with
+ * pointer events on the canvas, through the real tool, op, worker and
+ * upload: from each pointer-move to that wisp's new strands sent to the GPU
+ * (and their per-point frames worked out), drawing excluded.
+ */
+export async function benchEditUpdate(studio: Studio, moves: number): Promise<{ times: number[]; strands: number }> {
+  const head = studio.head;
+  const triangles: number[] = [];
+  const base = emptyStyle(head, 'bench');
+  for (let i = 5000, expected = 0; expected < 1000; i++) {
+    const t = head.scalpTriangles[i]!;
+    triangles.push(t);
+    expected += base.density.default * 1e4 * head.topology.areas[t]!;
+  }
+  const style = createWisp({ ...base, hair: { ...base.hair, pointsPerStrand: 32 } }, { head, triangles });
+  const wispId = style.wisps[0]!.id;
+  studio.openStyle(style);
+  await studio.idle.whenIdle();
+  const canvas = studio.viewport.renderer.domElement;
+  const rect = canvas.getBoundingClientRect();
+  const point = 3;
+  studio.editorState.selectWisps([wispId]);
+  studio.editorState.selectPoint(point);
+  studio.editorState.axis = 1;
+  studio.editor.refresh();
+  const at = studio.editor.screen.project(studio.store.current.wisps[0]!.keyStrand[point]!);
+  const fire = (type: string, x: number, y: number): void => {
+    canvas.dispatchEvent(new PointerEvent(type, { clientX: rect.left + x, clientY: rect.top + y, pointerId: 7, button: 0, buttons: type === 'pointerup' ? 0 : 1, bubbles: true, cancelable: true, isPrimary: true }));
+  };
+  const renderer = studio.viewport.renderer;
+  const gl = renderer.getContext();
+  const times: number[] = [];
+  fire('pointerdown', at.x, at.y);
+  // Past the tool's 2-pixel dead zone, so every timed move is a real edit.
+  fire('pointermove', at.x + 3, at.y - 3);
+  await studio.idle.whenIdle();
+  for (let i = 1; i <= moves; i++) {
+    const arrived = new Promise<void>((resolve) => {
+      const listener = (id: string): void => {
+        if (id !== wispId) return;
+        studio.strandsArrived.delete(listener);
+        resolve();
+      };
+      studio.strandsArrived.add(listener);
+    });
+    const start = performance.now();
+    fire('pointermove', at.x + 3 + i, at.y - 3 - 2 * i);
+    await arrived;
+    studio.scene.hair.prepare(renderer);
+    gl.finish();
+    times.push(performance.now() - start);
+    // The next move waits for the frame the studio draws meanwhile, as a hand would.
+    await studio.idle.whenIdle();
+  }
+  fire('pointerup', at.x + 3 + moves, at.y - 3 - 2 * moves);
+  await studio.idle.whenIdle();
+  return { times, strands: studio.scene.hair.counts().strands };
+}
