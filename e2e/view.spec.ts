@@ -57,7 +57,7 @@ test('the scalp toggle tints the triangles hair grows on', async ({ page }) => {
   await page.keyboard.press('t');
   await idle(page);
   expect((await studioState(page)).scalpTint).toBe(true);
-  await expect(page.getByRole('button', { name: /Scalp/ })).toHaveAttribute('aria-pressed', 'true');
+  await expect(page.getByRole('button', { name: /^Tint/ })).toHaveAttribute('aria-pressed', 'true');
   const after = await canvasPixels(page);
   // The crown turns brown (red well above blue, darker); the chin stays skin.
   const [r0, , b0] = crown(before);
@@ -67,7 +67,7 @@ test('the scalp toggle tints the triangles hair grows on', async ({ page }) => {
   const chinBefore = chin(before);
   const chinAfter = chin(after);
   for (let c = 0; c < 3; c++) expect(Math.abs(chinAfter[c]! - chinBefore[c]!)).toBeLessThan(2);
-  await page.getByRole('button', { name: /Scalp/ }).click();
+  await page.getByRole('button', { name: /^Tint/ }).click();
   await idle(page);
   expect(differingFraction(before, await canvasPixels(page), 1)).toBe(0);
 });

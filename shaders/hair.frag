@@ -5,42 +5,36 @@
 precision highp float;
 precision highp int;
 
-#include <hair_hash>
 #include <hair_kajiya_kay>
 #include <hair_marschner>
 
-uniform vec3 cameraPosition;
 uniform vec3 uLightDirection;   // unit, toward the light
 uniform vec3 uLightColour;
 uniform vec3 uAmbient;
-uniform vec3 uHairColour;       // linear RGB
 uniform float uCoverageScale;   // > 1 while a subset of the strands stands in for all
 
 in vec3 vTangent;
-in vec3 vWorld;
-in float vCoverage;
-in float vAlong;
-flat in uint vStrand;
-in float vShadow;
+in vec3 vToEye;
+in vec3 vColour;
+in vec2 vCoverageLight;
+flat in float vVariation;
 
 layout(location = 0) out vec4 fragColour;
 
 void main() {
   vec3 T = normalize(vTangent);
-  vec3 E = normalize(cameraPosition - vWorld);
+  vec3 E = normalize(vToEye);
   vec3 N = normalize(E - dot(E, T) * T);
-  float r1 = hair_hash(vStrand);
-  float r2 = hair_hash(vStrand + 7919u);
-  // Slight per-strand colour jitter, lighter toward the tips.
-  vec3 colour = uHairColour * (0.85 + 0.3 * r1) * mix(0.9, 1.12, vAlong);
+  vec3 colour = vColour;
+  float r2 = vVariation;
 #ifdef HAIR_MARSCHNER
   // Cuticle tilt varies a little from strand to strand, as the highlight shift does below.
   vec3 lit = marschner(T, uLightDirection, E, colour, MARSCHNER_ROUGHNESS, (r2 - 0.5) * 0.02);
 #else
   vec3 lit = kajiya_kay(T, N, uLightDirection, E, colour, (r2 - 0.5) * 0.12, r2);
 #endif
-  float shadow = vShadow;
+  float shadow = vCoverageLight.y;
   // Ambient light is dimmed a little by the hair around a strand too (deep hair is dark).
   float occlusion = mix(0.55, 1.0, shadow);
-  fragColour = vec4(uAmbient * colour * occlusion + uLightColour * lit * shadow, min(1.0, vCoverage * uCoverageScale));
+  fragColour = vec4(uAmbient * colour * occlusion + uLightColour * lit * shadow, min(1.0, vCoverageLight.x * uCoverageScale));
 }

@@ -31,7 +31,8 @@ void main() {
   // Look the shadow up a little off the skin, more where the light grazes it, so
   // the head's own depth map does not shadow the surface it was made from.
   float grazing = 1.0 - max(dot(N, uLightDirection), 0.0);
-  float shadow = hair_shadow(vWorld + N * (0.0015 + 0.005 * grazing));
+  // Skin turned away from the key light gets none of it: no shadow to look up.
+  float shadow = key > 0.0 ? hair_shadow(vWorld + N * (0.0015 + 0.005 * grazing)) : 1.0;
   // Skin reflects less than its albedo colour suggests under a strong key.
   vec3 albedo = vAlbedo * 0.8;
   vec3 colour = albedo * (ambient + uFillColour * fill + uLightColour * key * shadow) + uLightColour * sheen * shadow;

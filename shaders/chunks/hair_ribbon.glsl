@@ -31,6 +31,7 @@ struct HairRibbon {
   vec3 tangent;    // unit, toward the tip
   float coverage;  // true width / drawn width, 0…1
   float along;     // 0 at the root, 1 at the tip
+  float light;     // light reaching the point (HAIR_FRAMES), else 1
 };
 
 HairRibbon hair_ribbon(vec2 corner, float slot, vec3 viewDirection, vec3 eye, mat4 viewProjection, float projectionScale, vec2 viewport) {
@@ -39,8 +40,11 @@ HairRibbon hair_ribbon(vec2 corner, float slot, vec3 viewDirection, vec3 eye, ma
   int base = int(slot) * P;
   vec3 p = hair_point(base + j);
 #ifdef HAIR_FRAMES
-  vec3 tangent = hair_frame(base + j).xyz;
+  vec4 frame = hair_frame(base + j);
+  vec3 tangent = frame.xyz;
+  float light = frame.w;
 #else
+  float light = 1.0;
   vec3 before = hair_point(base + max(j - 1, 0));
   vec3 after = hair_point(base + min(j + 1, P - 1));
   vec3 tangent = after - before;
@@ -64,6 +68,7 @@ HairRibbon hair_ribbon(vec2 corner, float slot, vec3 viewDirection, vec3 eye, ma
   r.tangent = tangent;
   r.coverage = pixels / drawn;
   r.along = along;
+  r.light = light;
   r.clip = viewProjection * vec4(p + side * (corner.y * 0.5 * drawn / pixelsPerMetre), 1.0);
   return r;
 }

@@ -3,7 +3,9 @@
 // branch-free formula (1):  Ω(z) = Σ Ω_i · max(0, 1 − |z − z_i| / dz),
 // transmittance exp(−κ Ω); the head's own shadow from its depth map.
 // use: hair_shadow(world) -> 0 (dark) … 1 (lit)
-// options: HAIR_SHADOWS (else 1), OSM_DEEP
+// options: HAIR_SHADOWS (else 1), OSM_DEEP, HEAD_SHADOW_SHARP (one bilinear
+//   comparison for the head's shadow instead of four: for strand points, which
+//   are many and thin, where the skin wants a soft edge)
 #ifndef HAIR_SHADOW
 #define HAIR_SHADOW
 
@@ -49,6 +51,9 @@ float head_lit_at(vec2 uv, float depth) {
 
 // Four of those a texel and a half apart: a soft-edged head shadow.
 float head_lit(vec2 uv, float depth) {
+#ifdef HEAD_SHADOW_SHARP
+  return head_lit_at(uv, depth);
+#endif
   vec2 o = 1.5 / uShadowMapSize;
   return 0.25 * (head_lit_at(uv + vec2(-o.x, -o.y), depth) + head_lit_at(uv + vec2(o.x, -o.y), depth)
                + head_lit_at(uv + vec2(-o.x, o.y), depth) + head_lit_at(uv + vec2(o.x, o.y), depth));

@@ -147,7 +147,7 @@ export class Studio {
       'separator',
       {
         id: 'scalp',
-        label: 'Scalp',
+        label: 'Tint',
         title: 'Tint the scalp: the triangles hair can grow on',
         key: 't',
         run: () => this.setScalpTint(!this.scene.headModel.showsScalp),

@@ -11,6 +11,7 @@ import {
   mirrorWisp,
   pasteKeyStrand,
   removeControlPoint,
+  OpError,
   setWispTriangles,
   type KeyStrandShape,
 } from '../model/ops';
@@ -124,19 +125,38 @@ export function editCommands(editor: Editor, showHelp: () => void, report: (mess
       id: 'wisp-mirror',
       label: 'Mirror',
       key: 'm',
-      title: "A mirror image of the selected wisp on the other side of the head",
-      enabled: () => !!state.wisp,
+      title: 'A mirror image of each selected wisp on the other side of the head',
+      enabled: () => state.wisps.length > 0,
       run: () => {
-        const wisp = selectedWisp();
-        if (!wisp) return report('Select the wisp to mirror.');
-        let id: WispId | undefined;
-        session.apply('Mirror wisp', (d) => {
-          const next = mirrorWisp(d, { head, wispId: wisp.id });
-          id = next.wisps[next.wisps.length - 1]!.id;
-          return next;
+        const ids = [...state.wisps];
+        if (ids.length === 0) return report('Select the wisps to mirror.');
+        let made: WispId[] = [];
+        const refused: string[] = [];
+        session.apply(ids.length > 1 ? 'Mirror wisps' : 'Mirror wisp', (d) => {
+          made = [];
+          for (const wispId of ids) {
+            try {
+              d = mirrorWisp(d, { head, wispId });
+              made.push(d.wisps[d.wisps.length - 1]!.id);
+            } catch (error) {
+              // With one wisp the reason is the message; with many, the others still mirror.
+              if (ids.length === 1 || !(error instanceof OpError)) throw error;
+              refused.push(error.message);
+            }
+          }
+          return d;
         });
-        if (id) state.selectWisps([id]);
+        if (made.length) state.selectWisps(made);
+        if (refused.length) report(`Mirrored ${made.length} of ${ids.length} wisps; ${refused.length} could not be: ${refused[0]}${refused.length > 1 ? ' …' : ''}`);
       },
+    },
+    {
+      id: 'select-all',
+      label: 'Select all',
+      key: 'mod+a',
+      title: 'Select every wisp (to paste a shape onto all of them, or mirror them)',
+      enabled: () => doc().wisps.length > 0,
+      run: () => state.selectWisps(doc().wisps.map((w) => w.id)),
     },
     {
       id: 'symmetry',

@@ -2,7 +2,6 @@ import { BufferAttribute, BufferGeometry, LineBasicMaterial, LineSegments, Scene
 import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
 import { LineSegments2 } from 'three/addons/lines/LineSegments2.js';
 import { LineSegmentsGeometry } from 'three/addons/lines/LineSegmentsGeometry.js';
-import type { AntiAliasing } from '../render/post/FramePipeline';
 import type { Studio } from './Studio';
 
 function median(values: number[]): number {
@@ -57,6 +56,34 @@ function segmentPairs(studio: Studio): { pairs: Float32Array; points: number } {
   return { pairs, points: segments + parts.reduce((n, p) => n + p.length / 3 / P, 0) };
 }
 
+/** One timed configuration: `setup` puts it in place, `run` is what is timed. */
+interface Row {
+  readonly key: string;
+  readonly setup: () => void;
+  readonly run: () => void;
+}
+
+/**
+ * Times rows in interleaved rounds (each round: every row once, after an
+ * untimed warm-up frame of its own), so the slow drifts of a shared machine
+ * fall on all rows alike and the ratios between rows hold; medians per row.
+ */
+function timeInterleaved(studio: Studio, rounds: number, rows: readonly Row[]): Record<string, number> {
+  const times = new Map<string, number[]>(rows.map((r) => [r.key, []]));
+  for (let round = 0; round < rounds; round++) {
+    for (const row of rows) {
+      row.setup();
+      row.run();
+      finish(studio);
+      const start = performance.now();
+      row.run();
+      finish(studio);
+      times.get(row.key)!.push(performance.now() - start);
+    }
+  }
+  return Object.fromEntries([...times].map(([key, t]) => [key, median(t)]));
+}
+
 /**
  * Frame times (ms, medians) of the hair as the studio shows it, against
  * three.js's own ways of drawing the same strands, and the shadow-map
@@ -66,9 +93,20 @@ export function renderBench(studio: Studio, frames: number, withBaselines: boole
   const results: Record<string, number> = {};
   const viewport = studio.viewport;
   const scene = studio.scene;
+  const renderer = viewport.renderer;
   const draw = (): void => viewport.drawNow();
   const settings = scene.settings;
+  const full = { shadows: true, antiAliasing: 'fxaa', build: 'mrt', placement: 'uniform' } as const;
 
+  if (fullOnly) {
+    scene.apply(full);
+    results['render.full_cached_ms'] = timeFrames(studio, frames, draw);
+    scene.apply(settings);
+    return results;
+  }
+
+  const rows: Row[] = [];
+  let cleanUp = (): void => {};
   if (withBaselines) {
     // The floor and what a three.js user would pick: the same strands as lines.
     const { pairs } = segmentPairs(studio);
@@ -79,49 +117,44 @@ export function renderBench(studio: Studio, frames: number, withBaselines: boole
     naive.setAttribute('position', new BufferAttribute(pairs, 3));
     const naiveLines = new LineSegments(naive, new LineBasicMaterial({ color: '#4b3221' }));
     lineScene.add(naiveLines);
-    const renderer = viewport.renderer;
-    results['render.naive_lines_ms'] = timeFrames(studio, frames, () => renderer.render(lineScene, viewport.camera));
-    lineScene.remove(naiveLines);
-    naive.dispose();
+    rows.push({ key: 'render.naive_lines_ms', setup: () => {}, run: () => renderer.render(lineScene, viewport.camera) });
+    cleanUp = () => {
+      lineScene.remove(naiveLines);
+      naive.dispose();
+    };
+    // Fat lines take seconds a frame in software: timed on their own, not in every round.
     const fat = new LineSegmentsGeometry();
     fat.setPositions(pairs);
     const fatMaterial = new LineMaterial({ color: 0x4b3221, linewidth: 1, worldUnits: false });
     fatMaterial.resolution.set(renderer.domElement.width, renderer.domElement.height);
     const fatLines = new LineSegments2(fat, fatMaterial);
     lineScene.add(fatLines);
-    results['render.fat_lines_ms'] = timeFrames(studio, frames, () => renderer.render(lineScene, viewport.camera));
+    lineScene.remove(naiveLines);
+    results['render.fat_lines_ms'] = timeFrames(studio, Math.min(frames, 3), () => renderer.render(lineScene, viewport.camera));
     lineScene.remove(fatLines);
+    lineScene.add(naiveLines);
     fat.dispose();
     fatMaterial.dispose();
   }
-
-  scene.apply({ shadows: true, antiAliasing: 'fxaa', build: 'mrt', placement: 'uniform' });
-  results['render.full_cached_ms'] = timeFrames(studio, frames, draw);
-  if (fullOnly) {
-    scene.apply(settings);
-    return results;
-  }
-  scene.apply({ shadows: false, antiAliasing: 'none' });
-  results['render.ribbons_ms'] = timeFrames(studio, frames, draw);
-  scene.apply({ shadows: true, antiAliasing: 'fxaa' });
+  const frame = (key: string, changes: Parameters<typeof scene.apply>[0]): Row => ({ key, setup: () => scene.apply(changes), run: draw });
+  rows.push(
+    frame('render.ribbons_ms', { shadows: false, antiAliasing: 'none' }),
+    frame('render.full_cached_ms', full),
+    frame('render.aa_none_ms', { ...full, antiAliasing: 'none' }),
+    frame('render.aa_box_ms', { ...full, antiAliasing: 'box' }),
+    frame('render.aa_gauss_ms', { ...full, antiAliasing: 'gaussian' }),
+    frame('render.aa_fxaa_ms', { ...full, antiAliasing: 'fxaa' }),
+    { key: 'render.osm_mrt_ms', setup: () => scene.apply({ ...full, build: 'mrt' }), run: () => scene.buildShadowLayers(renderer) },
+    { key: 'render.osm_4pass_ms', setup: () => scene.apply({ ...full, build: 'four-pass' }), run: () => scene.buildShadowLayers(renderer) },
+  );
+  Object.assign(results, timeInterleaved(studio, frames, rows));
+  cleanUp();
+  scene.apply(full);
   results['render.full_recompute_ms'] = timeFrames(studio, frames, () => {
-    scene.rebuildShadows(viewport.renderer);
+    scene.rebuildShadows(renderer);
     draw();
   });
-  for (const build of ['mrt', 'four-pass'] as const) {
-    scene.apply({ build });
-    results[build === 'mrt' ? 'render.osm_mrt_ms' : 'render.osm_4pass_ms'] = timeFrames(studio, frames, () => scene.rebuildShadows(viewport.renderer));
-  }
-  scene.apply({ build: 'mrt' });
-  const modes: Array<[AntiAliasing, string]> = [
-    ['none', 'render.aa_none_ms'],
-    ['box', 'render.aa_box_ms'],
-    ['gaussian', 'render.aa_gauss_ms'],
-    ['fxaa', 'render.aa_fxaa_ms'],
-    ['ssaa2', 'render.aa_ssaa2_ms'],
-    ['msaa4', 'render.aa_msaa4_ms'],
-  ];
-  for (const [mode, key] of modes) {
+  for (const [mode, key] of [['ssaa2', 'render.aa_ssaa2_ms'], ['msaa4', 'render.aa_msaa4_ms']] as const) {
     scene.apply({ antiAliasing: mode });
     results[key] = timeFrames(studio, frames, draw);
   }

@@ -21,7 +21,7 @@ const normalize = (x: number, y: number, z: number): Vec3 => {
  * the hairline hair is swept up and back over the head rather than down
  * over the face; on the sides and the back gravity wins and hair falls.
  */
-function combDirection(n: Vec3): Vec3 {
+export function combDirection(n: Vec3): Vec3 {
   const facing = Math.max(0, n[2]);
   const back = 0.3 + 4 * facing * facing;
   const f: Vec3 = [0, -1, -back];

@@ -1,5 +1,6 @@
 import type { HeadMesh } from '../geometry/head/HeadMesh';
 import type { Vec3 } from './HairStyle';
+import { combDirection } from './defaultKeyStrand';
 import { anchorNormal } from './scalpAnchor';
 
 /**
@@ -10,7 +11,12 @@ import { anchorNormal } from './scalpAnchor';
 export interface RootFrame {
   /** Out of the scalp: anchorNormal of the anchor triangle. */
   readonly normal: Vec3;
-  /** "Downhill" along the scalp: gravity (−y) projected onto the tangent plane. */
+  /**
+   * The way hair is combed along the scalp there (combDirection: gravity
+   * plus a pull to the back, strongest at the hairline): down on the sides
+   * and the back, back over the crown, so a shape pasted anywhere on the
+   * scalp lies the way hair does.
+   */
   readonly along: Vec3;
   /** normal × along: sideways along the scalp. */
   readonly across: Vec3;
@@ -35,10 +41,9 @@ function tangent(v: Vec3, n: Vec3): Vec3 | null {
 /** The frame at the root of a wisp anchored on triangle `anchorTriangle`. */
 export function rootFrame(head: HeadMesh, anchorTriangle: number): RootFrame {
   const normal = anchorNormal(head, anchorTriangle);
-  // Gravity fails where the normal is vertical (straight down under a chin, or
-  // straight up at a crown); toward the back of the head (−z) is then
-  // perpendicular to the normal, so it cannot fail too.
-  const along = tangent([0, -1, 0], normal) ?? tangent([0, 0, -1], normal)!;
+  // Plain gravity has no direction at the crown, where the normal is vertical;
+  // the comb direction's pull to the back keeps one there.
+  const along = tangent(combDirection(normal), normal) ?? tangent([0, -1, 0], normal) ?? tangent([0, 0, -1], normal)!;
   const across: Vec3 = [
     normal[1] * along[2] - normal[2] * along[1],
     normal[2] * along[0] - normal[0] * along[2],
@@ -52,7 +57,8 @@ export function toRootFrame(frame: RootFrame, root: Vec3, p: Vec3): Vec3 {
   const d0 = p[0] - root[0];
   const d1 = p[1] - root[1];
   const d2 = p[2] - root[2];
-  const dot = (v: Vec3): number => d0 * v[0] + d1 * v[1] + d2 * v[2];
+  // + 0 turns −0 into 0, so a point on an axis reads back exactly as written.
+  const dot = (v: Vec3): number => d0 * v[0] + d1 * v[1] + d2 * v[2] + 0;
   return [dot(frame.along), dot(frame.across), dot(frame.normal)];
 }
 

@@ -126,12 +126,17 @@ export class StudioScene {
     return { bytes, perPoint: points > 0 ? bytes / points : 0 };
   }
 
-  /** Builds the shadow maps now, whatever the cache says (tests compare builds). */
+  /** Builds the shadow maps now, whatever the cache says (tests compare builds), and lights the strand points from them. */
   rebuildShadows(renderer: WebGLRenderer): void {
+    this.buildShadowLayers(renderer);
+    this.hair.relight(renderer);
+  }
+
+  /** Only the opacity layers and the head's depth map, not the strand points' light (the layer benchmarks time this). */
+  buildShadowLayers(renderer: WebGLRenderer): void {
     this.hair.prepare(renderer);
     this.sceneBounds.copy(this.headBounds).union(this.hair.bounds);
     this.shadows.update(renderer, this.lighting.direction, this.sceneBounds, this.hair.bounds);
-    this.hair.relight(renderer);
   }
 
   private beforeDraw(renderer: WebGLRenderer): void {

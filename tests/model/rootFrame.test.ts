@@ -4,6 +4,7 @@ import { buildMannequinHead } from '../../src/geometry/head/mannequin';
 import type { Vec3 } from '../../src/model/HairStyle';
 import { fromRootFrame, rootFrame, toRootFrame } from '../../src/model/rootFrame';
 import { anchorNormal } from '../../src/model/scalpAnchor';
+import { combDirection } from '../../src/model/defaultKeyStrand';
 import { centroid } from './styleFixtures';
 
 let head: HeadMesh;
@@ -24,7 +25,7 @@ function flatHead(n: Vec3): HeadMesh {
 }
 
 describe('rootFrame', () => {
-  it('is orthonormal and right-handed on every scalp triangle, with the anchor normal and a downhill "along"', () => {
+  it('is orthonormal and right-handed on every scalp triangle, with the anchor normal and "along" the comb direction', () => {
     let worst = 0;
     for (const t of head.scalpTriangles) {
       const { normal, along, across } = rootFrame(head, t);
@@ -33,9 +34,11 @@ describe('rootFrame', () => {
       const handed = cross(along, across);
       for (let k = 0; k < 3; k++) errors.push(handed[k]! - normal[k]!);
       worst = Math.max(worst, ...errors.map(Math.abs));
-      // Downhill: never up, and as far down as the tangent plane allows.
-      expect(along[1]).toBeLessThanOrEqual(0);
-      expect(-along[1]).toBeCloseTo(Math.sqrt(1 - normal[1] * normal[1]), 9);
+      // The way hair is combed there: down on the sides and the back, back over the crown.
+      const comb = combDirection(normal);
+      for (let k = 0; k < 3; k++) expect(along[k]).toBeCloseTo(comb[k]!, 9);
+      if (normal[2] < -0.5) expect(along[1]).toBeLessThan(0);
+      if (normal[1] > 0.95) expect(along[2]).toBeLessThan(0);
     }
     expect(worst).toBeLessThan(1e-12);
   });

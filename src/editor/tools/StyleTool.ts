@@ -144,14 +144,18 @@ export class StyleTool implements Tool {
     return best;
   }
 
-  /** The front-most control point within the hit region. */
+  /** The control point under the pointer: the nearest on screen within the hit region, the front-most where two coincide. */
   private controlPointAt(p: PointerInfo, strand: readonly Vec3[]): number | null {
     let best: number | null = null;
-    let bestDepth = Infinity;
+    let bestScore = Infinity;
     strand.forEach((q, i) => {
       const s = this.c.screen.project(q);
-      if (s.inFront && Math.hypot(s.x - p.x, s.y - p.y) <= HIT_PX && s.depth < bestDepth) {
-        bestDepth = s.depth;
+      const d = Math.hypot(s.x - p.x, s.y - p.y);
+      if (!s.inFront || d > HIT_PX) return;
+      // Whole pixels first, so points drawn on top of each other go to the nearer one.
+      const score = Math.round(d) * 1000 + s.depth;
+      if (score < bestScore) {
+        bestScore = score;
         best = i;
       }
     });

@@ -44,7 +44,7 @@ export class StrandFrames {
       glslVersion: GLSL3,
       vertexShader: fullscreenVertex,
       fragmentShader: framesFragment,
-      defines: { HAIR_TEXTURE_WIDTH: STRAND_TEXTURE_WIDTH },
+      defines: { HAIR_TEXTURE_WIDTH: STRAND_TEXTURE_WIDTH, HEAD_SHADOW_SHARP: 1 },
       uniforms: { uPoints: ribbonUniforms.uPoints!, uPointsPerStrand: ribbonUniforms.uPointsPerStrand! },
       depthTest: false,
       depthWrite: false,

@@ -1,0 +1,146 @@
+import { expect, test, type Page } from '@playwright/test';
+import { arrowPoint, click, doc, dragAlongArrow, editorState, press, toPage, type V3 } from './editing';
+import { idle, openStudio } from './studio';
+
+// The paper's figure 10 styles made the way a person would: with the tools, by mouse and keyboard.
+test.use({ viewport: { width: 760, height: 560 } });
+test.setTimeout(240_000);
+
+/** Covers the right half of the scalp with wisps: from each view, the Scalp tool clicks a grid of points and grows a wisp at each. */
+async function growRightHalf(page: Page): Promise<void> {
+  await press(page, 's');
+  // A brush of about 2.5 cm: a wisp the size of the paper's.
+  for (let i = 0; i < 5; i++) await press(page, ']');
+  const box = (await page.locator('#viewport canvas').boundingBox())!;
+  // The side view last: the wisp grown last, selected when the grid is done, falls down the side of the head.
+  for (const view of ['top', 'front', 'back', 'side'] as const) {
+    await page.evaluate((v) => window.__hair!.setView(v), view);
+    await idle(page);
+    for (let gy = 0.15; gy <= 0.76; gy += 0.12) {
+      for (let gx = 0.3; gx <= 0.71; gx += 0.1) {
+        const at = { x: box.x + box.width * gx, y: box.y + box.height * gy };
+        const t = await page.evaluate(([x, y]) => window.__hair!.editor.scalpAt(x, y), [at.x, at.y] as const);
+        if (t === null) continue;
+        const c = await page.evaluate((tt) => window.__hair!.editor.centroid(tt), t);
+        // This half, a brush's width from the parting (the other half comes by
+        // mirroring); where every triangle under the brush has a wisp already,
+        // New wisp just says so.
+        if (c[0] < 0.02) continue;
+        const owned = (await doc(page)).wisps.some((w) => w.triangles.includes(t));
+        if (owned) continue;
+        await press(page, 's');
+        await click(page, at);
+        await press(page, 'g');
+      }
+    }
+  }
+}
+
+/** The parting: wisps along x = 0 from above with a smaller brush (they straddle the plane, so they are not mirrored). */
+async function fillParting(page: Page): Promise<void> {
+  await page.evaluate(() => window.__hair!.setView('top'));
+  await idle(page);
+  await press(page, 's');
+  for (let i = 0; i < 3; i++) await press(page, '[');
+  for (let z = -0.1; z <= 0.08; z += 0.02) {
+    const at = await toPage(page, [0, 0.2, z]);
+    const t = await page.evaluate(([x, y]) => window.__hair!.editor.scalpAt(x, y), [at.x, at.y] as const);
+    if (t === null || (await doc(page)).wisps.some((w) => w.triangles.includes(t))) continue;
+    await press(page, 's');
+    await click(page, at);
+    await press(page, 'g');
+  }
+}
+
+async function selectPoint(page: Page, index: number): Promise<void> {
+  const id = (await editorState(page)).wisps[0]!;
+  const strand = (await doc(page)).wisps.find((w) => w.id === id)!.keyStrand;
+  const at = await toPage(page, strand[index] as V3);
+  await click(page, at);
+  if ((await editorState(page)).point !== index) {
+    await page.screenshot({ path: '/tmp/selpoint.png' });
+    console.log('at', JSON.stringify(at), JSON.stringify(await Promise.all(strand.map((q) => toPage(page, q as V3)))), JSON.stringify(await editorState(page)));
+  }
+  expect((await editorState(page)).point).toBe(index);
+}
+
+test('smooth medium length, made with the tools', async ({ page }) => {
+  await openStudio(page, '/?style=empty');
+  // Software rendering: a fifth of the strands, the same shapes.
+  await page.evaluate(() => window.__hair!.setHair({ densityScale: 0.2 }));
+  await growRightHalf(page);
+  const wisps = (await doc(page)).wisps.length;
+  expect(wisps).toBeGreaterThan(8);
+  // Shape one wisp: the tip pulled further down, so hair falls to the neck.
+  await press(page, 'v');
+  // The wisp grown last is still selected.
+  const shaped = (await editorState(page)).wisps[0]!;
+  const tip = async () => (await doc(page)).wisps.find((w) => w.id === shaped)!.keyStrand.at(-1) as V3;
+  // The first segment laid down onto the scalp (it stops at the clearance above the skin) …
+  await selectPoint(page, 1);
+  await click(page, await arrowPoint(page, 1));
+  const p1 = (await doc(page)).wisps.find((w) => w.id === shaped)!.keyStrand[1] as V3;
+  await dragAlongArrow(page, await toPage(page, p1), 1, -60);
+  // … and the tip pulled further down, so hair falls to the neck.
+  await selectPoint(page, 4);
+  await dragAlongArrow(page, await toPage(page, await tip()), 0, 45);
+  // Copy it, paste it onto every wisp, mirror them all.
+  await press(page, 'Control+c');
+  await press(page, 'Control+a');
+  await press(page, 'Control+v');
+  await press(page, 'm');
+  await press(page, 'Escape');
+  expect((await doc(page)).wisps.length).toBeGreaterThan(wisps * 1.8);
+  await fillParting(page);
+  await press(page, 'Control+a');
+  await press(page, 'Control+v');
+  await press(page, 'Escape');
+  for (const view of ['side', 'back'] as const) {
+    await page.evaluate((v) => window.__hair!.setView(v), view);
+    await idle(page);
+    await expect(page.locator('#viewport canvas')).toHaveScreenshot(`smooth-medium-by-tools-${view}.png`);
+  }
+});
+
+test('curly short, made with the tools', async ({ page }) => {
+  await openStudio(page, '/?style=empty');
+  await page.evaluate(() => window.__hair!.setHair({ densityScale: 0.2 }));
+  await growRightHalf(page);
+  const wisps = (await doc(page)).wisps.length;
+  await press(page, 'v');
+  const shaped = (await editorState(page)).wisps[0]!;
+  const strand = async () => (await doc(page)).wisps.find((w) => w.id === shaped)!.keyStrand;
+  // A curl: more control points, pushed alternately either way across the strand.
+  // From the tip back, so the points already placed keep their numbers.
+  for (const after of [3, 2, 1, 0]) {
+    await selectPoint(page, after);
+    await press(page, 'i');
+  }
+  const points = (await strand()).length;
+  expect(points).toBe(9);
+  for (let j = 2; j < points; j++) {
+    await selectPoint(page, j);
+    await dragAlongArrow(page, await arrowPoint(page, 2), 2, j % 2 ? 14 : -14);
+  }
+  // Short: the tip pulled back toward the root.
+  await selectPoint(page, points - 1);
+  await dragAlongArrow(page, await toPage(page, (await strand()).at(-1) as V3), 0, -20);
+  await press(page, 'Control+c');
+  await press(page, 'Control+a');
+  await press(page, 'Control+v');
+  await press(page, 'm');
+  await press(page, 'Escape');
+  await fillParting(page);
+  await press(page, 'Control+a');
+  await press(page, 'Control+v');
+  await press(page, 'Escape');
+  // Choe & Ko's offsets: curly wisps break up into curls.
+  await page.locator('select[data-choice="distribution"]').selectOption('choe-ko');
+  await idle(page);
+  expect((await doc(page)).wisps.length).toBeGreaterThan(wisps * 1.8);
+  for (const view of ['side', 'back'] as const) {
+    await page.evaluate((v) => window.__hair!.setView(v), view);
+    await idle(page);
+    await expect(page.locator('#viewport canvas')).toHaveScreenshot(`curly-short-by-tools-${view}.png`);
+  }
+});
