@@ -40,7 +40,7 @@ const notes: Record<string, string> = {
   'render.ribbons_ms': 'ours: ribbons, Kajiya-Kay, no shadows, no AA',
   'render.full_cached_ms': 'ours: Kajiya-Kay + 16-layer opacity maps (cached) + FXAA',
   'render.full_recompute_ms': 'the same with the maps rebuilt every frame',
-  'render.osm_mrt_ms': '16 layers in one MRT pass (with the head depth pass)',
+  'render.osm_mrt_ms': '16 layers in one MRT pass (the head depth pass and light fit left out)',
   'render.osm_4pass_ms': '16 layers in four passes',
   'render.aa_none_ms': 'full frame, no AA',
   'render.aa_box_ms': 'full frame, box filter',

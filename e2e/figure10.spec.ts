@@ -12,8 +12,8 @@ async function growRightHalf(page: Page): Promise<void> {
   // A brush of about 2.5 cm: a wisp the size of the paper's.
   for (let i = 0; i < 5; i++) await press(page, ']');
   const box = (await page.locator('#viewport canvas').boundingBox())!;
-  // The side view last: the wisp grown last, selected when the grid is done, falls down the side of the head.
-  for (const view of ['top', 'front', 'back', 'side'] as const) {
+  // The back view last: the wisp grown last, selected when the grid is done, falls down the back of the head.
+  for (const view of ['top', 'front', 'side', 'back'] as const) {
     await page.evaluate((v) => window.__hair!.setView(v), view);
     await idle(page);
     for (let gy = 0.15; gy <= 0.76; gy += 0.12) {
@@ -38,18 +38,25 @@ async function growRightHalf(page: Page): Promise<void> {
 
 /** The parting: wisps along x = 0 from above with a smaller brush (they straddle the plane, so they are not mirrored). */
 async function fillParting(page: Page): Promise<void> {
-  await page.evaluate(() => window.__hair!.setView('top'));
-  await idle(page);
   await press(page, 's');
   for (let i = 0; i < 3; i++) await press(page, '[');
-  for (let z = -0.1; z <= 0.08; z += 0.02) {
-    const at = await toPage(page, [0, 0.2, z]);
-    const t = await page.evaluate(([x, y]) => window.__hair!.editor.scalpAt(x, y), [at.x, at.y] as const);
-    if (t === null || (await doc(page)).wisps.some((w) => w.triangles.includes(t))) continue;
-    await press(page, 's');
-    await click(page, at);
-    await press(page, 'g');
+  const probes: V3[] = [];
+  for (let z = -0.1; z <= 0.08; z += 0.02) probes.push([0, 0.2, z]);
+  for (const [view, points] of [['top', probes], ['back', [0.12, 0.08, 0.04, 0, -0.04].map((y): V3 => [0, y, -0.2])]] as const) {
+    await page.evaluate((v) => window.__hair!.setView(v), view);
+    await idle(page);
+    for (const p of points) await partingWisp(page, p);
   }
+}
+
+/** A wisp where head-space point p appears on screen, unless that scalp already grows hair. */
+async function partingWisp(page: Page, p: V3): Promise<void> {
+  const at = await toPage(page, p);
+  const t = await page.evaluate(([x, y]) => window.__hair!.editor.scalpAt(x, y), [at.x, at.y] as const);
+  if (t === null || (await doc(page)).wisps.some((w) => w.triangles.includes(t))) return;
+  await press(page, 's');
+  await click(page, at);
+  await press(page, 'g');
 }
 
 async function selectPoint(page: Page, index: number): Promise<void> {

@@ -136,6 +136,10 @@ export function renderBench(studio: Studio, frames: number, withBaselines: boole
     fat.dispose();
     fatMaterial.dispose();
   }
+  const layersFor = (build: 'mrt' | 'four-pass'): void => {
+    scene.apply({ ...full, build });
+    scene.buildShadowLayers(renderer);
+  };
   const frame = (key: string, changes: Parameters<typeof scene.apply>[0]): Row => ({ key, setup: () => scene.apply(changes), run: draw });
   rows.push(
     frame('render.ribbons_ms', { shadows: false, antiAliasing: 'none' }),
@@ -144,8 +148,9 @@ export function renderBench(studio: Studio, frames: number, withBaselines: boole
     frame('render.aa_box_ms', { ...full, antiAliasing: 'box' }),
     frame('render.aa_gauss_ms', { ...full, antiAliasing: 'gaussian' }),
     frame('render.aa_fxaa_ms', { ...full, antiAliasing: 'fxaa' }),
-    { key: 'render.osm_mrt_ms', setup: () => scene.apply({ ...full, build: 'mrt' }), run: () => scene.buildShadowLayers(renderer) },
-    { key: 'render.osm_4pass_ms', setup: () => scene.apply({ ...full, build: 'four-pass' }), run: () => scene.buildShadowLayers(renderer) },
+    // The 16 layers alone: the head's depth pass and the light's fit are the same for both and done in setup.
+    { key: 'render.osm_mrt_ms', setup: () => layersFor('mrt'), run: () => scene.shadows.rebuildLayers(renderer) },
+    { key: 'render.osm_4pass_ms', setup: () => layersFor('four-pass'), run: () => scene.shadows.rebuildLayers(renderer) },
   );
   Object.assign(results, timeInterleaved(studio, frames, rows));
   cleanUp();

@@ -195,6 +195,36 @@ export class OpacityShadowMaps {
       renderer.render(this.scene, this.camera);
     }
 
+    this.renderLayers(renderer);
+    this.headProxy.visible = true;
+
+    renderer.setRenderTarget(previousTarget);
+    renderer.setClearColor(previousColour, previousAlpha);
+    renderer.autoClear = previousAutoClear;
+    this.rebuilds++;
+  }
+
+  /**
+   * Only the 16 opacity layers, for the light as last fitted (the layer
+   * benchmarks time this: one MRT pass against four passes). Leaves the
+   * head visible and the renderer's target and clear state as they were.
+   */
+  rebuildLayers(renderer: WebGLRenderer): void {
+    const previousTarget = renderer.getRenderTarget();
+    const previousColour = renderer.getClearColor(scratchColour).clone();
+    const previousAlpha = renderer.getClearAlpha();
+    const previousAutoClear = renderer.autoClear;
+    renderer.autoClear = false;
+    this.headProxy.visible = false;
+    this.hairProxy.visible = true;
+    this.renderLayers(renderer);
+    this.headProxy.visible = true;
+    renderer.setRenderTarget(previousTarget);
+    renderer.setClearColor(previousColour, previousAlpha);
+    renderer.autoClear = previousAutoClear;
+  }
+
+  private renderLayers(renderer: WebGLRenderer): void {
     renderer.setClearColor(0x000000, 0);
     if (this.build === 'mrt') {
       this.hairProxy.material = this.mrtMaterial;
@@ -214,12 +244,6 @@ export class OpacityShadowMaps {
       }
       this.pointAt(this.passTargets.map((t) => t.texture));
     }
-    this.headProxy.visible = true;
-
-    renderer.setRenderTarget(previousTarget);
-    renderer.setClearColor(previousColour, previousAlpha);
-    renderer.autoClear = previousAutoClear;
-    this.rebuilds++;
   }
 
   dispose(): void {
