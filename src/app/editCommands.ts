@@ -40,7 +40,14 @@ export function editCommands(editor: Editor, showHelp: () => void, report: (mess
     run: () => editor.setTool(name),
     pressed: () => state.tool === name,
   });
-  const afterCreate = (id: WispId | undefined): void => {
+  /** An edit that appends one wisp: on success the new wisp is selected, ready to shape. */
+  const addWisp = (label: string, edit: (d: typeof session.current) => typeof session.current): void => {
+    let id: WispId | undefined;
+    session.apply(label, (d) => {
+      const next = edit(d);
+      id = next.wisps[next.wisps.length - 1]!.id;
+      return next;
+    });
     if (!id) return;
     state.setTriangles([]);
     state.selectWisps([id]);
@@ -61,13 +68,7 @@ export function editCommands(editor: Editor, showHelp: () => void, report: (mess
       run: () => {
         const triangles = freeSelection();
         if (triangles.length === 0) return report('Select free scalp triangles first (the Scalp tool, S): every selected triangle already has a wisp.');
-        let id: WispId | undefined;
-        session.apply('New wisp', (d) => {
-          const next = createWisp(d, { head, triangles });
-          id = next.wisps[next.wisps.length - 1]!.id;
-          return next;
-        });
-        afterCreate(id);
+        addWisp('New wisp', (d) => createWisp(d, { head, triangles }));
       },
     },
     {
@@ -112,13 +113,7 @@ export function editCommands(editor: Editor, showHelp: () => void, report: (mess
         const triangles = freeSelection();
         if (!wisp) return report('Select the wisp to duplicate.');
         if (triangles.length === 0) return report('Select free scalp triangles for the copy (Scalp tool, S), then duplicate.');
-        let id: WispId | undefined;
-        session.apply('Duplicate wisp', (d) => {
-          const next = duplicateWisp(d, { head, wispId: wisp.id, triangles });
-          id = next.wisps[next.wisps.length - 1]!.id;
-          return next;
-        });
-        afterCreate(id);
+        addWisp('Duplicate wisp', (d) => duplicateWisp(d, { head, wispId: wisp.id, triangles }));
       },
     },
     {

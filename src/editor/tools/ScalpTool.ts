@@ -16,6 +16,12 @@ function brushAt(c: ToolContext, p: PointerInfo): { triangles: number[]; at: [nu
 /** Shows the brush ring where the pointer is over the scalp. */
 export type BrushCursor = (at: [number, number, number] | null, normal: [number, number, number] | null) => void;
 
+/** The brush ring on the scalp under the pointer, facing out of it, or hidden off the scalp. */
+function showBrush(c: ToolContext, cursor: BrushCursor, brush: ReturnType<typeof brushAt>): void {
+  if (!brush) cursor(null, null);
+  else cursor(brush.at, anchorNormal(c.head, brush.triangle) as [number, number, number]);
+}
+
 /**
  * Selecting scalp triangles: a click picks the front-most scalp triangle
  * under the cursor (and the brush around it); a drag paints. A plain stroke
@@ -68,8 +74,7 @@ export class ScalpTool implements Tool {
   }
 
   private showCursor(brush: ReturnType<typeof brushAt>): void {
-    if (!brush) this.cursor(null, null);
-    else this.cursor(brush.at, anchorNormal(this.c.head, brush.triangle) as [number, number, number]);
+    showBrush(this.c, this.cursor, brush);
   }
 }
 
@@ -98,8 +103,7 @@ export class DensityTool implements Tool {
 
   move(p: PointerInfo): void {
     const brush = brushAt(this.c, p);
-    if (!brush) this.cursor(null, null);
-    else this.cursor(brush.at, anchorNormal(this.c.head, brush.triangle) as [number, number, number]);
+    showBrush(this.c, this.cursor, brush);
     if (brush && this.painted) this.paint(brush.triangles);
   }
 
@@ -111,9 +115,7 @@ export class DensityTool implements Tool {
   }
 
   hover(p: PointerInfo | null): void {
-    const brush = p ? brushAt(this.c, p) : null;
-    if (!brush) this.cursor(null, null);
-    else this.cursor(brush.at, anchorNormal(this.c.head, brush.triangle) as [number, number, number]);
+    showBrush(this.c, this.cursor, p ? brushAt(this.c, p) : null);
   }
 
   cancel(): void {
