@@ -83,11 +83,13 @@ test('smooth medium length, made with the tools', async ({ page }) => {
   // The wisp grown last is still selected.
   const shaped = (await editorState(page)).wisps[0]!;
   const tip = async () => (await doc(page)).wisps.find((w) => w.id === shaped)!.keyStrand.at(-1) as V3;
-  // The first segment laid down onto the scalp (it stops at the clearance above the skin) …
-  await selectPoint(page, 1);
-  await click(page, await arrowPoint(page, 1));
-  const p1 = (await doc(page)).wisps.find((w) => w.id === shaped)!.keyStrand[1] as V3;
-  await dragAlongArrow(page, await toPage(page, p1), 1, -60);
+  // The strand laid down onto the scalp, point by point along the scalp normal (each stops at the clearance above the skin) …
+  for (const index of [1, 2, 3]) {
+    await selectPoint(page, index);
+    await click(page, await arrowPoint(page, 1));
+    const p = (await doc(page)).wisps.find((w) => w.id === shaped)!.keyStrand[index] as V3;
+    await dragAlongArrow(page, await toPage(page, p), 1, -60);
+  }
   // … and the tip pulled further down, so hair falls to the neck.
   await selectPoint(page, 4);
   await dragAlongArrow(page, await toPage(page, await tip()), 0, 45);
