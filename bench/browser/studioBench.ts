@@ -1,4 +1,4 @@
-import { chromium } from '@playwright/test';
+import { chromium, type Browser, type Page } from '@playwright/test';
 import { build, preview } from 'vite';
 import { CHROMIUM_ARGS, chromiumExecutable } from '../../scripts/chromium';
 import { median, type BenchResults } from '../table';
@@ -9,6 +9,17 @@ const PORT = 4319;
  * Benchmarks in headless Chromium (WebGL2 on SwiftShader) at 1024x768,
  * against a test-mode build of the studio.
  */
+/** A 1024x768 page of the studio at `query`, booted and ready. */
+async function openStudio(browser: Browser, query: string): Promise<Page> {
+  const page = await browser.newPage({ viewport: { width: 1024, height: 768 }, deviceScaleFactor: 1 });
+  // Software rendering of a full head takes seconds a frame.
+  page.setDefaultTimeout(600_000);
+  await page.goto(`http://127.0.0.1:${PORT}/${query}`);
+  await page.waitForFunction(() => window.__hair !== undefined);
+  await page.evaluate(() => window.__hair!.ready);
+  return page;
+}
+
 export async function benchInBrowser(): Promise<BenchResults> {
   await build({ mode: 'test', logLevel: 'warn', build: { outDir: 'dist-bench' } });
   const server = await preview({ mode: 'test', preview: { port: PORT, strictPort: true }, build: { outDir: 'dist-bench' } });
@@ -17,36 +28,23 @@ export async function benchInBrowser(): Promise<BenchResults> {
     const firstFrames: number[] = [];
     let headBuilds: number[] = [];
     for (let load = 0; load < 3; load++) {
-      const page = await browser.newPage({ viewport: { width: 1024, height: 768 }, deviceScaleFactor: 1 });
-      await page.goto(`http://127.0.0.1:${PORT}/`);
-      await page.waitForFunction(() => window.__hair !== undefined);
-      await page.evaluate(() => window.__hair!.ready);
+      const page = await openStudio(browser, '');
       firstFrames.push((await page.evaluate(() => window.__hair!.bench.firstFrameAt()))!);
       if (load === 0) headBuilds = await page.evaluate(() => window.__hair!.bench.headBuild(7));
       await page.close();
     }
     // The worker round trip on a bald head, so no rendering competes for the cores.
-    const page = await browser.newPage({ viewport: { width: 1024, height: 768 }, deviceScaleFactor: 1 });
-    await page.goto(`http://127.0.0.1:${PORT}/?style=empty`);
-    await page.waitForFunction(() => window.__hair !== undefined);
-    await page.evaluate(() => window.__hair!.ready);
+    const page = await openStudio(browser, '?style=empty');
     const roundtrip = await page.evaluate(() => window.__hair!.bench.wispRoundtrip(40));
     await page.close();
 
     // A control point dragged by pointer events, its wisp's strands regenerated and uploaded.
-    const edit = await browser.newPage({ viewport: { width: 1024, height: 768 }, deviceScaleFactor: 1 });
-    await edit.goto(`http://127.0.0.1:${PORT}/?style=empty`);
-    await edit.waitForFunction(() => window.__hair !== undefined);
-    await edit.evaluate(() => window.__hair!.ready);
+    const edit = await openStudio(browser, '?style=empty');
     const editUpdate = await edit.evaluate(() => window.__hair!.bench.editUpdate(20));
     await edit.close();
 
     // Rendering at the paper's scale (16,215 strands x 23 points), then a full head.
-    const render = await browser.newPage({ viewport: { width: 1024, height: 768 }, deviceScaleFactor: 1 });
-    render.setDefaultTimeout(600_000);
-    await render.goto(`http://127.0.0.1:${PORT}/?style=empty`);
-    await render.waitForFunction(() => window.__hair !== undefined);
-    await render.evaluate(() => window.__hair!.ready);
+    const render = await openStudio(browser, '?style=empty');
     const strandsAt = async (strands: number, points: number): Promise<number> =>
       render.evaluate(
         async ([wanted, p]) => {

@@ -55,11 +55,6 @@ export class EditSession {
     return true;
   }
 
-  /** The document as it was when the gesture began, or null outside one. */
-  get gestureStart(): HairStyle | null {
-    return this.base;
-  }
-
   commit(): void {
     this.history.commit();
     this.base = null;
@@ -72,17 +67,17 @@ export class EditSession {
   }
 
   undo(): boolean {
-    if (this.base) this.commit();
-    const doc = this.history.undo();
-    if (!doc) return false;
-    this.store.set(doc);
-    this.dropStaleSelection(doc);
-    return true;
+    return this.step(() => this.history.undo());
   }
 
   redo(): boolean {
+    return this.step(() => this.history.redo());
+  }
+
+  /** Undo or redo: a gesture under way is committed first; the selection forgets wisps that are gone. */
+  private step(move: () => HairStyle | null): boolean {
     if (this.base) this.commit();
-    const doc = this.history.redo();
+    const doc = move();
     if (!doc) return false;
     this.store.set(doc);
     this.dropStaleSelection(doc);

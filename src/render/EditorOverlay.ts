@@ -94,7 +94,11 @@ export class EditorOverlay {
       const strand = strands[i];
       line.visible = !!strand;
       if (!strand) return;
-      line.geometry.setAttribute('position', new BufferAttribute(sampleCurve(strand), 3));
+      // Documents are immutable: the same key strand array is the same curve, so a drag resamples only the strand it moves.
+      if (line.userData.strand !== strand) {
+        line.geometry.setAttribute('position', new BufferAttribute(sampleCurve(strand), 3));
+        line.userData.strand = strand;
+      }
       (line.material as LineBasicMaterial).color.copy(i === 0 ? CURVE : CURVE_OTHER);
     });
     const first = strands[0] ?? [];

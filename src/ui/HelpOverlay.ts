@@ -21,10 +21,6 @@ export class HelpOverlay {
     parent.appendChild(this.element);
   }
 
-  get visible(): boolean {
-    return !this.element.hidden;
-  }
-
   toggle(): void {
     if (this.element.hidden) this.show();
     else this.hide();

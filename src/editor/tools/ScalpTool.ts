@@ -8,7 +8,8 @@ type Stroke = 'add' | 'remove';
 
 /** The scalp triangles under the pointer's brush, or null off the scalp. */
 function brushAt(c: ToolContext, p: PointerInfo): { triangles: number[]; at: [number, number, number]; triangle: number } | null {
-  const hit = c.picker.pickScalp(c.screen.camera, c.screen.ndc(p.x, p.y).x, c.screen.ndc(p.x, p.y).y, { width: c.screen.width, height: c.screen.height });
+  const ndc = c.screen.ndc(p.x, p.y);
+  const hit = c.picker.pickScalp(c.screen.camera, ndc.x, ndc.y, { width: c.screen.width, height: c.screen.height });
   if (!hit) return null;
   return { triangles: c.picker.brush(hit.triangle, hit.point, c.state.brushRadius), at: [hit.point.x, hit.point.y, hit.point.z], triangle: hit.triangle };
 }

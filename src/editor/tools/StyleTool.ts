@@ -111,11 +111,6 @@ export class StyleTool implements Tool {
     this.state = { kind: 'idle' };
   }
 
-  /** Whether a drag is under way (a control point or the frame). */
-  get busy(): boolean {
-    return this.state.kind !== 'idle';
-  }
-
   private startDrag(p: PointerInfo, wisp: WispId, index: number, doc: HairStyle): void {
     const gizmo = this.c.gizmo();
     const strand = doc.wisps.find((w) => w.id === wisp)!.keyStrand;

@@ -35,7 +35,6 @@ export class StrandFrames {
   private readonly scene = new Scene();
   private readonly camera = new OrthographicCamera(-1, 1, 1, -1, 0, 1);
   private readonly scissor = new Vector4();
-  private passes = 0;
 
   constructor(ribbonUniforms: Record<string, IUniform>) {
     registerShaderChunks();
@@ -65,11 +64,6 @@ export class StrandFrames {
     return this.target.width * this.target.height * BYTES_PER_POINT;
   }
 
-  /** How many times rows were recomputed (tests check camera moves do not). */
-  get passCount(): number {
-    return this.passes;
-  }
-
   /** Follows the strand texture's row count; a new target holds nothing until `update` fills it. */
   resize(rows: number): void {
     if (this.target.height === rows) return;
@@ -91,7 +85,6 @@ export class StrandFrames {
     renderer.setScissorTest(false);
     renderer.setRenderTarget(previous);
     renderer.autoClear = autoClear;
-    this.passes++;
   }
 
   dispose(): void {
