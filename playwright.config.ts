@@ -1,7 +1,9 @@
 import { defineConfig } from '@playwright/test';
 import { CHROMIUM_ARGS, chromiumExecutable } from './scripts/chromium';
 
-const PORT = 4173;
+/** E2E_PORT lets two runs share a machine: each gets its own port and build folder. */
+const PORT = Number(process.env.E2E_PORT ?? 4173);
+const OUT_DIR = process.env.E2E_PORT ? `dist-test-${PORT}` : 'dist-test';
 
 /**
  * Browser tests run against a production build made in "test" mode (it keeps
@@ -11,7 +13,7 @@ const PORT = 4173;
  */
 export default defineConfig({
   testDir: 'e2e',
-  outputDir: 'test-results',
+  outputDir: process.env.E2E_PORT ? `test-results-${PORT}` : 'test-results',
   snapshotPathTemplate: '{testDir}/__screenshots__/{testFilePath}/{arg}{ext}',
   timeout: 90_000,
   expect: {
@@ -22,7 +24,7 @@ export default defineConfig({
   fullyParallel: false,
   workers: 1,
   retries: 0,
-  reporter: [['list'], ['json', { outputFile: 'test-output/playwright.json' }]],
+  reporter: [['list'], ['json', { outputFile: process.env.E2E_PORT ? `test-output/playwright-${PORT}.json` : 'test-output/playwright.json' }]],
   use: {
     baseURL: `http://127.0.0.1:${PORT}/`,
     viewport: { width: 400, height: 400 },
@@ -33,7 +35,7 @@ export default defineConfig({
     },
   },
   webServer: {
-    command: `node node_modules/vite/bin/vite.js build --mode test --outDir dist-test --logLevel warn && node node_modules/vite/bin/vite.js preview --mode test --outDir dist-test --port ${PORT} --strictPort`,
+    command: `node node_modules/vite/bin/vite.js build --mode test --outDir ${OUT_DIR} --logLevel warn && node node_modules/vite/bin/vite.js preview --mode test --outDir ${OUT_DIR} --port ${PORT} --strictPort`,
     url: `http://127.0.0.1:${PORT}/`,
     reuseExistingServer: false,
     timeout: 180_000,
