@@ -24,8 +24,11 @@ const style = option('--style');
 const density = option('--density');
 const renderSettings = option('--render');
 
-await build({ mode: 'test', logLevel: 'warn', build: { outDir: 'dist-shot' } });
-const server = await preview({ mode: 'test', preview: { port: 4317, strictPort: true }, build: { outDir: 'dist-shot' } });
+// SHOT_PORT lets two runs share a machine, each with its own port and build folder.
+const port = Number(process.env.SHOT_PORT ?? 4317);
+const shotDir = process.env.SHOT_PORT ? `dist-shot-${port}` : 'dist-shot';
+await build({ mode: 'test', logLevel: 'warn', build: { outDir: shotDir } });
+const server = await preview({ mode: 'test', preview: { port, strictPort: true }, build: { outDir: shotDir } });
 const browser = await chromium.launch({ executablePath: chromiumExecutable(), args: [...CHROMIUM_ARGS] });
 try {
   const page = await browser.newPage({ viewport: { width, height }, deviceScaleFactor: 1 });
@@ -33,7 +36,7 @@ try {
   page.on('console', (m) => console.log('[page]', m.type(), m.text()));
   // With --density the style opens at a fraction of its strands (software rendering is slow).
   const first = density ? 'empty' : style;
-  await page.goto(`http://127.0.0.1:4317/${first ? `?style=${encodeURIComponent(first)}` : ''}`);
+  await page.goto(`http://127.0.0.1:${port}/${first ? `?style=${encodeURIComponent(first)}` : ''}`);
   await page.waitForFunction(() => window.__hair !== undefined);
   await page.evaluate(() => window.__hair!.ready);
   if (density) {
