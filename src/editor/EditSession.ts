@@ -2,6 +2,7 @@ import type { StyleStore } from '../app/StyleStore';
 import type { HeadMesh } from '../geometry/head/HeadMesh';
 import type { HairStyle, WispId } from '../model/HairStyle';
 import { OpError, reflectOntoTwin } from '../model/ops';
+import { snapChangedWisps } from '../model/precision';
 import type { EditorState } from './EditorState';
 import { History } from './History';
 
@@ -101,7 +102,8 @@ export class EditSession {
           if (next.wisps.some((w) => w.id === wispId)) next = reflectOntoTwin(next, { head: this.head, wispId });
         }
       }
-      return next;
+      // Control points the edit placed go onto the document's 10 µm grid (small, exact links).
+      return snapChangedWisps(from, next);
     } catch (error) {
       if (error instanceof OpError) {
         this.report(error.message);

@@ -1,0 +1,101 @@
+import { deflateSync, Inflate } from 'fflate';
+import type { HeadMesh } from '../geometry/head/HeadMesh';
+import type { HairStyle } from '../model/HairStyle';
+import { DecodeError } from './bytes';
+import { IO_LIMITS } from './ioLimits';
+import { checkRawStyle, type ReadResult } from './readStyle';
+import { packStyle, unpackStyle } from './stylePack';
+
+/**
+ * A style in a link's fragment, `#s=1.<data>`: the envelope version, then
+ * the packed style (stylePack), deflated (fflate) and in base64url. The
+ * fragment never reaches a server, and the round trip is exact.
+ */
+export const LINK_KEY = 's';
+const ENVELOPE_VERSION = '1';
+
+/** Input is fed to the inflater this many bytes at a time, so a bomb is caught within a few MB. */
+const INFLATE_CHUNK = 1024;
+
+function toBase64Url(bytes: Uint8Array): string {
+  let binary = '';
+  for (let i = 0; i < bytes.length; i += 0x8000) binary += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
+  return btoa(binary).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
+}
+
+function fromBase64Url(text: string): Uint8Array {
+  if (!/^[A-Za-z0-9_-]*$/.test(text)) throw new DecodeError('it holds characters that are not part of a link');
+  if (text.length % 4 === 1) throw new DecodeError('it is cut short');
+  const binary = atob(text.replace(/-/g, '+').replace(/_/g, '/') + '==='.slice((text.length + 3) % 4));
+  const bytes = new Uint8Array(binary.length);
+  for (let i = 0; i < binary.length; i++) bytes[i] = binary.charCodeAt(i);
+  return bytes;
+}
+
+/** Inflates at most `limit` bytes; more, or a stream that does not end, is a DecodeError. */
+export function boundedInflate(data: Uint8Array, limit: number): Uint8Array {
+  const chunks: Uint8Array[] = [];
+  let total = 0;
+  let ended = false;
+  const inflater = new Inflate((chunk, final) => {
+    total += chunk.length;
+    if (total > limit) throw new DecodeError(`it unpacks to more than ${limit} bytes`);
+    chunks.push(chunk);
+    if (final) ended = true;
+  });
+  try {
+    for (let i = 0; i < data.length; i += INFLATE_CHUNK) {
+      inflater.push(data.subarray(i, i + INFLATE_CHUNK), i + INFLATE_CHUNK >= data.length);
+    }
+    if (data.length === 0) inflater.push(new Uint8Array(0), true);
+  } catch (error) {
+    if (error instanceof DecodeError) throw error;
+    throw new DecodeError('its data is damaged (it does not unpack)');
+  }
+  if (!ended) throw new DecodeError('its data is cut short');
+  const out = new Uint8Array(total);
+  let at = 0;
+  for (const chunk of chunks) {
+    out.set(chunk, at);
+    at += chunk.length;
+  }
+  return out;
+}
+
+/** The fragment (without '#') that carries `style`. */
+export function shareFragment(style: HairStyle, head: HeadMesh): string {
+  return `${LINK_KEY}=${ENVELOPE_VERSION}.${toBase64Url(deflateSync(packStyle(style, head), { level: 9 }))}`;
+}
+
+/** Whether a fragment (with or without '#') is meant to carry a style. */
+export function isShareFragment(fragment: string): boolean {
+  return fragment.replace(/^#/, '').startsWith(`${LINK_KEY}=`);
+}
+
+/** Reads a share link's fragment (with or without '#') into a validated style, or says what is wrong with it. */
+export function readShareFragment(fragment: string, head: HeadMesh): ReadResult {
+  const fail = (message: string): ReadResult => ({ ok: false, error: { path: '', message: `This link does not hold a style that can be opened: ${message}.` } });
+  try {
+    if (typeof fragment !== 'string') return fail('it is not text');
+    const body = fragment.replace(/^#/, '');
+    if (!body.startsWith(`${LINK_KEY}=`)) return fail('it has no style in it');
+    if (body.length > IO_LIMITS.linkChars + 8) return fail(`it is longer than ${IO_LIMITS.linkChars} characters`);
+    const value = body.slice(LINK_KEY.length + 1);
+    const dot = value.indexOf('.');
+    if (dot < 0) return fail('its version is missing');
+    const version = value.slice(0, dot);
+    if (version !== ENVELOPE_VERSION) {
+      return /^\d{1,6}$/.test(version) && Number(version) > Number(ENVELOPE_VERSION)
+        ? fail(`it was made by a newer version of the studio (link version ${version}); update the studio to open it`)
+        : fail(`its version "${version.slice(0, 12)}" is not one the studio knows`);
+    }
+    const packed = boundedInflate(fromBase64Url(value.slice(dot + 1)), IO_LIMITS.linkInflatedBytes);
+    const raw = unpackStyle(packed, head);
+    const checked = checkRawStyle(raw, head);
+    if (!checked.ok) return fail(checked.error.message);
+    return checked;
+  } catch (error) {
+    if (error instanceof DecodeError) return fail(error.message);
+    return fail(`it could not be read (${error instanceof Error ? error.message : String(error)})`.slice(0, 300));
+  }
+}
