@@ -32,7 +32,8 @@ test('the worker’s hair is byte for byte what the model makes on the main thre
 test('opening another built-in style regrows the hair', async ({ page }) => {
   await openPreset(page, 'smooth-medium', 0.1);
   const before = await canvasPixels(page);
-  await page.getByLabel('Style').selectOption('curly-short');
+  await page.getByRole('button', { name: 'Styles' }).click();
+  await page.locator('[data-testid="gallery"] [data-preset="curly-short"]').click();
   await idle(page);
   const state = await studioState(page);
   expect(state.style.name).toBe('Curly short');

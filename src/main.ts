@@ -2,7 +2,12 @@ import { Studio } from './app/Studio';
 import { installTestHandle, testHandleEnabled } from './app/testHandle';
 import type { HeadMesh } from './geometry/head/HeadMesh';
 import { buildMannequinHead } from './geometry/head/mannequin';
+import { Autosaver } from './app/Autosaver';
+import { Documents } from './app/Documents';
+import { LocalStore } from './io/localStore';
 import { loadPreset, loadPresetIndex, type PresetEntry } from './io/presets';
+import { isShareFragment } from './io/shareLink';
+import { showProblem } from './ui/Dialogs';
 import { emptyStyle, type HairStyle } from './model/HairStyle';
 import { supportsWebGL2 } from './render/webgl2Support';
 import { showMessage } from './ui/messages';
@@ -18,16 +23,27 @@ function element(id: string): HTMLElement {
 }
 
 let studio: Studio | null = null;
+let documentsRef: Documents | null = null;
 let bootError: string | null = null;
 
 function describe(error: unknown): string {
   return error instanceof Error ? error.message : String(error);
 }
 
-async function openInitialStyle(head: HeadMesh, presets: readonly PresetEntry[]): Promise<{ style: HairStyle; presetId: string }> {
-  const wanted = new URLSearchParams(location.search).get('style') ?? DEFAULT_PRESET;
-  if (wanted === EMPTY) return { style: emptyStyle(head, 'Untitled'), presetId: '' };
-  const entry = presets.find((p) => p.id === wanted) ?? presets.find((p) => p.id === DEFAULT_PRESET);
+/** `?style=ID` asks for a built-in style; it is cleared once read, so a reload brings back the kept work instead. */
+function requestedPreset(): string | null {
+  const params = new URLSearchParams(location.search);
+  const wanted = params.get('style');
+  if (wanted === null) return null;
+  params.delete('style');
+  const rest = params.toString();
+  history.replaceState(null, '', `${location.pathname}${rest ? `?${rest}` : ''}${location.hash}`);
+  return wanted;
+}
+
+async function presetOrEmpty(head: HeadMesh, presets: readonly PresetEntry[], id: string): Promise<{ style: HairStyle; presetId: string }> {
+  if (id === EMPTY) return { style: emptyStyle(head, 'Untitled'), presetId: '' };
+  const entry = presets.find((p) => p.id === id) ?? presets.find((p) => p.id === DEFAULT_PRESET);
   if (!entry) return { style: emptyStyle(head, 'Untitled'), presetId: '' };
   return { style: await loadPreset(entry, head), presetId: entry.id };
 }
@@ -45,31 +61,36 @@ async function boot(): Promise<void> {
     return;
   }
   const head = buildMannequinHead();
+  const store = new LocalStore();
+  const wanted = requestedPreset();
+  const link = isShareFragment(location.hash);
+  // The work kept from last time comes first; a link or ?style= then asks before replacing it.
+  const kept = await Autosaver.restore(store, head);
+  const restored = kept?.ok ? kept.session : null;
   let presets: PresetEntry[] = [];
   let initial: { style: HairStyle; presetId: string } = { style: emptyStyle(head, 'Untitled'), presetId: '' };
   try {
     presets = await loadPresetIndex();
-    initial = await openInitialStyle(head, presets);
+    if (restored) initial = { style: restored.history.current, presetId: '' };
+    else if (!link || wanted !== null) initial = await presetOrEmpty(head, presets, wanted ?? DEFAULT_PRESET);
   } catch (error) {
     showMessage(message, 'The style could not be opened', `${describe(error)}. The studio starts with an empty style.`);
   }
   try {
-    const openPreset = (id: string): void => {
-      const entry = presets.find((p) => p.id === id);
-      if (!entry || !studio) return;
-      const end = studio.idle.begin();
-      loadPreset(entry, head)
-        .then((style) => studio?.openStyle(style, entry.id))
-        .catch((error: unknown) => showMessage(message, 'The style could not be opened', describe(error)))
-        .finally(end);
-    };
+    let documents: Documents | null = null;
     studio = new Studio(
       { viewport: element('viewport'), toolbar: element('toolbar'), tools: element('tools'), status: element('status'), panels: element('panels') },
       head,
       initial.style,
-      { presets, openPreset },
+      { documentItems: Documents.toolbarItems(() => documents) },
     );
     studio.openStyle(initial.style, initial.presetId);
+    documents = new Documents(studio, head, presets, store, restored);
+    documentsRef = documents;
+    if (kept && !kept.ok) void showProblem('Your last session could not be restored', `${kept.error.message} It is kept in this browser, untouched; the studio starts afresh.`);
+    if (link) void documents.openFromAddress();
+    else if (restored && wanted === EMPTY) void documents.newStyle();
+    else if (restored && wanted !== null) void documents.openPreset(wanted);
   } catch (error) {
     bootError = `The studio could not start: ${describe(error)}`;
     showMessage(message, 'The studio could not start', bootError);
@@ -79,4 +100,4 @@ async function boot(): Promise<void> {
 }
 
 const ready = boot();
-if (testHandleEnabled()) installTestHandle(ready, () => studio, () => bootError);
+if (testHandleEnabled()) installTestHandle(ready, () => studio, () => bootError, () => documentsRef);

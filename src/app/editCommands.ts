@@ -229,6 +229,7 @@ export function editCommands(editor: Editor, showHelp: () => void, report: (mess
       key: 'mod+v',
       title: 'Give every selected wisp the copied key strand shape, turned to each root',
       enabled: () => clipboard !== null && state.wisps.length > 0,
+      passKeyWhenDisabled: true,
       run: () => {
         const shape = clipboard;
         if (!shape) return report('Copy a key strand first (Ctrl+C on a selected wisp).');

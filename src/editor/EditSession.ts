@@ -4,7 +4,7 @@ import type { HairStyle, WispId } from '../model/HairStyle';
 import { OpError, reflectOntoTwin } from '../model/ops';
 import { snapChangedWisps } from '../model/precision';
 import type { EditorState } from './EditorState';
-import { History } from './History';
+import { History, type HistorySnapshot } from './History';
 
 /** An edit: an op (or several) applied to the current document. */
 export type Edit = (style: HairStyle) => HairStyle;
@@ -90,6 +90,14 @@ export class EditSession {
     this.base = null;
     this.history.reset(style);
     this.dropStaleSelection(style);
+  }
+
+  /** The work kept from last time comes back, undo and redo steps included. */
+  restore(snapshot: HistorySnapshot<HairStyle>): void {
+    this.base = null;
+    this.history.restore(snapshot);
+    this.store.set(snapshot.current);
+    this.dropStaleSelection(snapshot.current);
   }
 
   private base: HairStyle | null = null;

@@ -6,10 +6,17 @@
  * app's, so only a new step ever clears redo.
  */
 
-interface Step<T> {
+export interface Step<T> {
   /** The document on the other side of the step: before it on the undo stack, after it on the redo stack. */
   readonly document: T;
   readonly label: string | undefined;
+}
+
+/** The committed history, for saving: undo steps oldest first, the current document, redo steps with the next redo last. */
+export interface HistorySnapshot<T> {
+  readonly undo: readonly Step<T>[];
+  readonly current: T;
+  readonly redo: readonly Step<T>[];
 }
 
 interface Gesture<T> {
@@ -126,6 +133,20 @@ export class History<T> {
     this.#redo = [];
     this.#gesture = null;
     this.#current = initial;
+    this.#notify();
+  }
+
+  /** What has been committed: a gesture under way counts as not begun (its start is current). */
+  snapshot(): HistorySnapshot<T> {
+    return { undo: [...this.#undo], current: this.#gesture ? this.#gesture.start : this.#current, redo: [...this.#redo] };
+  }
+
+  /** Replaces everything with a saved snapshot (a session coming back after a reload); the oldest steps beyond the limit are dropped. */
+  restore(snapshot: HistorySnapshot<T>): void {
+    this.#undo = snapshot.undo.slice(Math.max(0, snapshot.undo.length - this.#limit));
+    this.#redo = [...snapshot.redo];
+    this.#gesture = null;
+    this.#current = snapshot.current;
     this.#notify();
   }
 

@@ -7,6 +7,8 @@ export interface PresetEntry {
   readonly id: string;
   readonly name: string;
   readonly file: string;
+  /** URL of its picture in the gallery, or '' when it has none. */
+  readonly thumbnail: string;
 }
 
 /** Built-in styles are our own files, but still read with a size limit and validated. */
@@ -30,11 +32,18 @@ function stylesFolder(): URL {
 export async function loadPresetIndex(): Promise<PresetEntry[]> {
   const parsed: unknown = JSON.parse(await fetchText(new URL('index.json', stylesFolder())));
   if (!Array.isArray(parsed)) throw new Error('styles/index.json is not a list');
-  return parsed.filter(
-    (entry): entry is PresetEntry =>
-      typeof entry === 'object' && entry !== null && typeof entry.id === 'string' && typeof entry.name === 'string' &&
-      typeof entry.file === 'string' && /^[a-z0-9-]+\.json$/.test(entry.file),
-  );
+  return parsed
+    .filter(
+      (entry): entry is Omit<PresetEntry, 'thumbnail'> & { thumbnail?: unknown } =>
+        typeof entry === 'object' && entry !== null && typeof entry.id === 'string' && typeof entry.name === 'string' &&
+        typeof entry.file === 'string' && /^[a-z0-9-]+\.json$/.test(entry.file),
+    )
+    .map((entry) => ({
+      id: entry.id,
+      name: entry.name,
+      file: entry.file,
+      thumbnail: typeof entry.thumbnail === 'string' && /^thumbs\/[a-z0-9-]+\.(png|webp|jpg)$/.test(entry.thumbnail) ? new URL(entry.thumbnail, stylesFolder()).href : '',
+    }));
 }
 
 /** Loads and validates one built-in style for `head`. */

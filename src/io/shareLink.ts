@@ -2,13 +2,15 @@ import { deflateSync, Inflate } from 'fflate';
 import type { HeadMesh } from '../geometry/head/HeadMesh';
 import type { HairStyle } from '../model/HairStyle';
 import { DecodeError } from './bytes';
+import { crc32 } from './crc32';
 import { IO_LIMITS } from './ioLimits';
 import { checkRawStyle, type ReadResult } from './readStyle';
 import { packStyle, unpackStyle } from './stylePack';
 
 /**
  * A style in a link's fragment, `#s=1.<data>`: the envelope version, then
- * the packed style (stylePack), deflated (fflate) and in base64url. The
+ * the packed style (stylePack) and its CRC-32, deflated (fflate) and in
+ * base64url. The
  * fragment never reaches a server, and the round trip is exact.
  */
 export const LINK_KEY = 's';
@@ -50,6 +52,8 @@ export function boundedInflate(data: Uint8Array, limit: number): Uint8Array {
     if (data.length === 0) inflater.push(new Uint8Array(0), true);
   } catch (error) {
     if (error instanceof DecodeError) throw error;
+    // fflate's code 0 is "unexpected EOF": the usual end of a link cut short when pasted.
+    if ((error as { code?: unknown } | null)?.code === 0) throw new DecodeError('its data is cut short');
     throw new DecodeError('its data is damaged (it does not unpack)');
   }
   if (!ended) throw new DecodeError('its data is cut short');
@@ -62,9 +66,25 @@ export function boundedInflate(data: Uint8Array, limit: number): Uint8Array {
   return out;
 }
 
+/** The packed style and its CRC-32 after it (raw deflate has no check of its own, so a changed character could otherwise decode to a different style). */
+function withCheck(packed: Uint8Array): Uint8Array {
+  const out = new Uint8Array(packed.length + 4);
+  out.set(packed);
+  new DataView(out.buffer).setUint32(packed.length, crc32(packed), true);
+  return out;
+}
+
+function verified(data: Uint8Array): Uint8Array {
+  if (data.length < 4) throw new DecodeError('its data is cut short');
+  const packed = data.subarray(0, data.length - 4);
+  const expected = new DataView(data.buffer, data.byteOffset + data.length - 4, 4).getUint32(0, true);
+  if (crc32(packed) !== expected) throw new DecodeError('it has been changed or damaged on the way (its check does not match)');
+  return packed;
+}
+
 /** The fragment (without '#') that carries `style`. */
 export function shareFragment(style: HairStyle, head: HeadMesh): string {
-  return `${LINK_KEY}=${ENVELOPE_VERSION}.${toBase64Url(deflateSync(packStyle(style, head), { level: 9 }))}`;
+  return `${LINK_KEY}=${ENVELOPE_VERSION}.${toBase64Url(deflateSync(withCheck(packStyle(style, head)), { level: 9 }))}`;
 }
 
 /** Whether a fragment (with or without '#') is meant to carry a style. */
@@ -89,7 +109,7 @@ export function readShareFragment(fragment: string, head: HeadMesh): ReadResult 
         ? fail(`it was made by a newer version of the studio (link version ${version}); update the studio to open it`)
         : fail(`its version "${version.slice(0, 12)}" is not one the studio knows`);
     }
-    const packed = boundedInflate(fromBase64Url(value.slice(dot + 1)), IO_LIMITS.linkInflatedBytes);
+    const packed = verified(boundedInflate(fromBase64Url(value.slice(dot + 1)), IO_LIMITS.linkInflatedBytes));
     const raw = unpackStyle(packed, head);
     const checked = checkRawStyle(raw, head);
     if (!checked.ok) return fail(checked.error.message);

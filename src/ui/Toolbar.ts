@@ -16,6 +16,8 @@ export interface ToolbarCommand {
   readonly run: () => void;
   /** For toggles: whether it is on now. */
   readonly pressed?: () => boolean;
+  /** When it cannot run, its key keeps the browser's meaning (Ctrl+V then pastes text, e.g. a style). */
+  readonly passKeyWhenDisabled?: boolean;
 }
 
 /** A drop-down choice, e.g. which built-in style to open. */
@@ -139,9 +141,12 @@ export class Toolbar {
     if (event.altKey) return;
     const target = event.target as HTMLElement | null;
     if (target && (target.isContentEditable || target.tagName === 'INPUT' || target.tagName === 'TEXTAREA' || target.tagName === 'SELECT')) return;
+    // A modal dialog (gallery, confirmation) has the keyboard: no command runs behind it.
+    if (document.querySelector('dialog[open]')) return;
     for (const { command } of this.buttons.values()) {
       const specs = command.key ? [command.key, ...(command.keys ?? [])] : [];
       if (!specs.some((spec) => matches(spec, event))) continue;
+      if (command.passKeyWhenDisabled && command.enabled && !command.enabled()) return;
       event.preventDefault();
       // Held keys repeat: fine for undo, not for toggles and new wisps.
       if (event.repeat && !specs.some((spec) => spec.startsWith('mod+'))) return;

@@ -1,0 +1,99 @@
+import type { HeadMesh } from '../geometry/head/HeadMesh';
+import type { History } from '../editor/History';
+import type { HairStyle } from '../model/HairStyle';
+import type { LocalStore } from '../io/localStore';
+import { decodeSession, encodeSession, type SessionResult } from '../io/savedSession';
+
+const KEY = 'session';
+/** Quiet time after a committed change before it is written (a burst of edits is one write). */
+const DEBOUNCE_MS = 400;
+
+/**
+ * Keeps the work in the browser: every committed change (never a drag in
+ * progress) is written a moment later, and at once when the page is hidden
+ * or closed. A session that cannot be read back is moved aside, not
+ * overwritten, so nothing is lost to a bad record.
+ */
+export class Autosaver {
+  private timer: ReturnType<typeof setTimeout> | null = null;
+  /** Settles when what is scheduled now has been written (tests wait on it; it is not part of idle, which frames and hair are). */
+  private saved: Promise<void> = Promise.resolve();
+  private settle: (() => void) | null = null;
+  private writing: Promise<void> = Promise.resolve();
+  private lastWritten: string | null = null;
+  private failed = false;
+
+  constructor(
+    private readonly store: LocalStore,
+    private readonly history: History<HairStyle>,
+    private readonly unsaved: () => boolean,
+    private readonly report: (message: string) => void,
+  ) {
+    history.subscribe(() => {
+      if (!history.inGesture) this.schedule();
+    });
+    const flushNow = (): void => void this.flush();
+    window.addEventListener('pagehide', flushNow);
+    document.addEventListener('visibilitychange', () => {
+      if (document.visibilityState === 'hidden') flushNow();
+    });
+  }
+
+  /** The session kept from last time, or null when there is none. A record that cannot be read is kept aside under another name. */
+  static async restore(store: LocalStore, head: HeadMesh): Promise<SessionResult | null> {
+    let text: unknown;
+    try {
+      text = await store.get(KEY);
+    } catch {
+      return null;
+    }
+    if (text === undefined || text === null) return null;
+    const result = decodeSession(typeof text === 'string' ? text : '', head);
+    if (!result.ok) {
+      try {
+        await store.put(`${KEY}-unreadable-${Date.now()}`, typeof text === 'string' ? text : String(text));
+      } catch {
+        // Nothing more can be done; the message says the session was not restored.
+      }
+    }
+    return result;
+  }
+
+  /** Something to save: written after a short quiet time. */
+  schedule(): void {
+    if (this.timer) clearTimeout(this.timer);
+    if (!this.settle) this.saved = new Promise((resolve) => (this.settle = resolve));
+    this.timer = setTimeout(() => void this.flush(), DEBOUNCE_MS);
+  }
+
+  /** Resolves once everything scheduled so far is written (or has failed and been reported). */
+  whenSaved(): Promise<void> {
+    return this.saved;
+  }
+
+  /** Writes now what is committed (a drag under way is not). */
+  async flush(): Promise<void> {
+    if (this.timer) clearTimeout(this.timer);
+    this.timer = null;
+    const end = this.settle;
+    this.settle = null;
+    const text = encodeSession({ history: this.history.snapshot(), unsaved: this.unsaved(), savedAt: Date.now() });
+    const write = this.writing.then(async () => {
+      if (text === this.lastWritten) return;
+      try {
+        await this.store.put(KEY, text);
+        this.lastWritten = text;
+        this.failed = false;
+      } catch (error) {
+        if (!this.failed) this.report(`Your work could not be kept in this browser (${error instanceof Error ? error.message : String(error)}): save it to a file.`);
+        this.failed = true;
+      }
+    });
+    this.writing = write;
+    try {
+      await write;
+    } finally {
+      end?.();
+    }
+  }
+}

@@ -1,0 +1,240 @@
+import type { HeadMesh } from '../geometry/head/HeadMesh';
+import { emptyStyle, type HairStyle } from '../model/HairStyle';
+import { LocalStore } from '../io/localStore';
+import { loadPreset, type PresetEntry } from '../io/presets';
+import { readStyleFile, readStyleText, styleFileName, styleToText, type ReadResult } from '../io/readStyle';
+import { isShareFragment, readShareFragment, shareFragment } from '../io/shareLink';
+import type { SavedSession } from '../io/savedSession';
+import { chooseFromGallery, confirmDiscard, showLink, showProblem } from '../ui/Dialogs';
+import { openStyleDialog } from '../ui/OpenDialog';
+import type { ToolbarItem } from '../ui/Toolbar';
+import { Autosaver } from './Autosaver';
+import type { Studio } from './Studio';
+
+/** Where a style being opened came from, for the questions and messages about it. */
+type Source = 'preset' | 'file' | 'text' | 'link' | 'new';
+
+const PROBLEM_TITLE: Record<Source, string> = {
+  preset: 'The style could not be opened',
+  file: 'The file could not be opened',
+  text: 'The text could not be opened',
+  link: 'The link could not be opened',
+  new: 'A new style could not be started',
+};
+
+/**
+ * Styles as documents: opening (gallery, file, drop, paste, link), saving to
+ * a file, share links, and keeping the work in the browser. Work that has
+ * not been saved to a file is never replaced without asking; input that
+ * cannot be opened says why and leaves the current style as it is.
+ */
+export class Documents {
+  /** The document as last opened or saved to a file; the work is unsaved when the current one differs. */
+  private baseline: HairStyle | null;
+  readonly autosaver: Autosaver;
+  private busy = false;
+
+  constructor(
+    private readonly studio: Studio,
+    private readonly head: HeadMesh,
+    private readonly presets: readonly PresetEntry[],
+    store: LocalStore,
+    restored: SavedSession | null,
+  ) {
+    if (restored) studio.restoreHistory(restored.history);
+    this.baseline = restored?.unsaved ? null : studio.store.current;
+    this.autosaver = new Autosaver(store, studio.session.history, () => this.unsaved, (m) => studio.notice.show(m));
+    studio.store.subscribe(() => this.showTitle());
+    this.showTitle();
+    this.listenForDrops();
+    this.listenForPaste();
+    window.addEventListener('hashchange', () => void this.openFromAddress());
+  }
+
+  /** The file commands on the top toolbar. `get` returns the Documents once made (the toolbar is built first). */
+  static toolbarItems(get: () => Documents | null): ToolbarItem[] {
+    return [
+      { id: 'gallery', label: 'Styles', title: 'Open a built-in style from the gallery', run: () => void get()?.openGallery() },
+      { id: 'new', label: 'New', title: 'Start a new style on a bald head', run: () => void get()?.newStyle() },
+      { id: 'open', label: 'Open', title: 'Open a style file (.json), or paste a style', key: 'mod+o', run: () => void get()?.openDialog() },
+      { id: 'save', label: 'Save', title: 'Save the style as a .json file', key: 'mod+s', run: () => get()?.save() },
+      { id: 'link', label: 'Link', title: 'A link that opens this style, to share', run: () => void get()?.shareLink() },
+    ];
+  }
+
+  get unsaved(): boolean {
+    return this.studio.store.current !== this.baseline;
+  }
+
+  /** Replaces the style, asking first when that would discard unsaved work. Resolves whether it was opened. */
+  async open(style: HairStyle, source: Source, presetId = '', ask = true): Promise<boolean> {
+    if (ask && this.unsaved && this.studio.store.current !== style) {
+      const what = source === 'new' ? 'Start a new style' : `Open “${style.name || 'Untitled'}”`;
+      const go = await confirmDiscard(
+        `${what}?`,
+        `“${this.studio.store.current.name || 'Untitled'}” has changes that are not saved to a file. They will be replaced (save them first to keep them).`,
+        source === 'new' ? 'Discard and start anew' : 'Discard and open',
+      );
+      if (!go) return false;
+    }
+    this.studio.openStyle(style, presetId);
+    this.baseline = style;
+    this.autosaver.schedule();
+    this.showTitle();
+    return true;
+  }
+
+  async newStyle(): Promise<boolean> {
+    return this.open(emptyStyle(this.head, 'Untitled'), 'new');
+  }
+
+  async openPreset(id: string): Promise<boolean> {
+    const entry = this.presets.find((p) => p.id === id);
+    if (!entry) {
+      await showProblem(PROBLEM_TITLE.preset, `There is no built-in style “${id.slice(0, 60)}”.`);
+      return false;
+    }
+    return this.withIdle(async () => {
+      let style: HairStyle;
+      try {
+        style = await loadPreset(entry, this.head);
+      } catch (error) {
+        await showProblem(PROBLEM_TITLE.preset, error instanceof Error ? error.message : String(error));
+        return false;
+      }
+      return this.open(style, 'preset', entry.id);
+    });
+  }
+
+  async openGallery(): Promise<boolean> {
+    const id = await chooseFromGallery(this.presets.map((p) => ({ id: p.id, name: p.name, thumbnail: p.thumbnail })));
+    return id ? this.openPreset(id) : false;
+  }
+
+  async openDialog(): Promise<boolean> {
+    const choice = await openStyleDialog();
+    if (!choice) return false;
+    return choice.kind === 'file' ? this.openFile(choice.file) : this.openText(choice.text);
+  }
+
+  async openFile(file: File): Promise<boolean> {
+    return this.openResult(await readStyleFile(file, this.head), 'file');
+  }
+
+  async openText(text: string): Promise<boolean> {
+    return this.openResult(readStyleText(text, this.head, 'The pasted text'), 'text');
+  }
+
+  /** A `#s=…` fragment: the style it carries, or a message; the current style stays either way until the person agrees. */
+  async openFragment(fragment: string): Promise<boolean> {
+    return this.openResult(readShareFragment(fragment, this.head), 'link');
+  }
+
+  /** Opens what the address asks for (a share link in the fragment), then clears it so a reload brings back the kept work. */
+  async openFromAddress(): Promise<boolean> {
+    const fragment = location.hash;
+    if (!isShareFragment(fragment)) return false;
+    history.replaceState(null, '', location.pathname + location.search);
+    return this.openFragment(fragment);
+  }
+
+  /** Downloads the style as a `.json` file; the work counts as saved. */
+  save(): void {
+    const style = this.studio.store.current;
+    const url = URL.createObjectURL(new Blob([styleToText(style)], { type: 'application/json' }));
+    const a = document.createElement('a');
+    a.href = url;
+    a.download = styleFileName(style);
+    document.body.appendChild(a);
+    a.click();
+    a.remove();
+    setTimeout(() => URL.revokeObjectURL(url), 10_000);
+    this.baseline = style;
+    this.autosaver.schedule();
+    this.showTitle();
+    this.studio.notice.show(`Saved as ${a.download}.`);
+  }
+
+  /** The link that opens the current style. */
+  link(): string {
+    return `${location.origin}${location.pathname}#${shareFragment(this.studio.store.current, this.head)}`;
+  }
+
+  async shareLink(): Promise<void> {
+    const url = this.link();
+    let copied = false;
+    try {
+      await navigator.clipboard.writeText(url);
+      copied = true;
+    } catch {
+      copied = false;
+    }
+    await showLink(url, copied);
+  }
+
+  private async openResult(result: ReadResult, source: Source): Promise<boolean> {
+    if (!result.ok) {
+      await showProblem(PROBLEM_TITLE[source], `${result.error.message} Your current style is unchanged.`);
+      return false;
+    }
+    return this.open(result.style, source);
+  }
+
+  private async withIdle<T>(work: () => Promise<T>): Promise<T> {
+    const end = this.studio.idle.begin();
+    try {
+      return await work();
+    } finally {
+      end();
+    }
+  }
+
+  private showTitle(): void {
+    const name = this.studio.store.current.name || 'Untitled';
+    document.title = `${this.unsaved ? '• ' : ''}${name} — Hair Studio`;
+  }
+
+  /** A `.json` file dropped anywhere on the studio opens it. */
+  private listenForDrops(): void {
+    const target = document.createElement('div');
+    target.id = 'drop-target';
+    target.textContent = 'Drop a style file (.json) to open it';
+    target.hidden = true;
+    document.getElementById('studio')?.appendChild(target);
+    const hasFiles = (event: DragEvent): boolean => event.dataTransfer?.types.includes('Files') ?? false;
+    window.addEventListener('dragover', (event) => {
+      if (!hasFiles(event)) return;
+      event.preventDefault();
+      if (event.dataTransfer) event.dataTransfer.dropEffect = 'copy';
+      target.hidden = false;
+    });
+    window.addEventListener('dragleave', (event) => {
+      if (event.relatedTarget === null) target.hidden = true;
+    });
+    window.addEventListener('drop', (event) => {
+      if (!hasFiles(event)) return;
+      event.preventDefault();
+      target.hidden = true;
+      const file = event.dataTransfer?.files[0];
+      if (file) void this.openFile(file);
+    });
+  }
+
+  /** Style text pasted onto the studio (not into a field) opens it; anything else is left alone. */
+  private listenForPaste(): void {
+    document.addEventListener('paste', (event) => {
+      const target = event.target as HTMLElement | null;
+      if (target && (target.isContentEditable || target.tagName === 'INPUT' || target.tagName === 'TEXTAREA')) return;
+      if (document.querySelector('dialog[open]')) return;
+      const text = event.clipboardData?.getData('text/plain') ?? '';
+      const trimmed = text.trim();
+      if (isShareFragment(trimmed.replace(/^[^#]*#/, ''))) {
+        event.preventDefault();
+        void this.openFragment(trimmed.replace(/^[^#]*#/, ''));
+      } else if (trimmed.startsWith('{')) {
+        event.preventDefault();
+        void this.openText(text);
+      }
+    });
+  }
+}
