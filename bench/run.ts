@@ -13,6 +13,7 @@ import { benchInBrowser } from './browser/studioBench';
 import { buildMannequinHead } from '../src/geometry/head/mannequin';
 import { benchHairGeneration } from './model/hairGeneration';
 import { benchHeadBuild } from './model/headBuild';
+import { benchShareLinks } from './share/shareLinks';
 import { printTable, type BenchResults } from './table';
 
 const notes: Record<string, string> = {
@@ -53,7 +54,10 @@ const notes: Record<string, string> = {
   'render.full100k_ms': 'full frame (shadows cached, FXAA) at 100,000 strands x 32 points',
 };
 
-const results: BenchResults = { ...benchHeadBuild(), ...benchHairGeneration(buildMannequinHead()) };
+const head = buildMannequinHead();
+const share = benchShareLinks(head);
+Object.assign(notes, share.notes);
+const results: BenchResults = { ...benchHeadBuild(), ...benchHairGeneration(head), ...share.results };
 if (!process.argv.includes('--node-only')) Object.assign(results, await benchInBrowser());
 printTable(results, notes);
 const ratio = (a: string, b: string): string => (results[a] && results[b] ? (results[a]! / results[b]!).toFixed(2) : 'n/a');
