@@ -5,6 +5,8 @@ import type { Distribution, HairParams, WispParams } from '../model/HairStyle';
 export interface WispPanelValues {
   readonly wisp: (WispParams & { density: number }) | null;
   readonly hair: HairParams;
+  /** The style's name. */
+  readonly name: string;
   readonly brush: { radius: number; density: number };
 }
 
@@ -15,6 +17,7 @@ export interface WispPanelActions {
   setWisp(params: Partial<WispParams>): void;
   setWispDensity(density: number): void;
   setHair(params: Partial<HairParams>): void;
+  rename(name: string): void;
   setBrush(brush: { radius?: number; density?: number }): void;
 }
 
@@ -34,6 +37,7 @@ export class WispPanel {
     lengthVariation: 0.15,
     distribution: 'linear-offset' as Distribution,
     colour: '#4b3221',
+    name: '',
     width: 80,
     points: 24,
     brushRadius: 8,
@@ -59,6 +63,8 @@ export class WispPanel {
         .onChange((v: Distribution) => this.once('Distribution', () => actions.setWisp({ distribution: v }))),
     );
     const hair = this.gui.addFolder('Hair');
+    // The name is committed when the field is left (one undo step), not per keystroke.
+    this.controllers.push(hair.add(m, 'name').name('Style name').onFinishChange((v: string) => this.once('Rename', () => actions.rename(v))));
     this.controllers.push(hair.addColor(m, 'colour').name('Colour').onChange((v: string) => this.drag('Hair colour', () => actions.setHair({ colour: v }))).onFinishChange(() => this.finish()));
     this.slider(hair.add(m, 'width', 20, 300, 1).name('Strand width (µm)'), 'Strand width', (v) => actions.setHair({ strandWidth: v * 1e-6 }));
     this.slider(hair.add(m, 'points', 4, 64, 1).name('Points per strand'), 'Points per strand', (v) => actions.setHair({ pointsPerStrand: Math.round(v) }));
@@ -83,6 +89,7 @@ export class WispPanel {
     for (const c of this.wispFolder.controllers) c.enable(values.wisp !== null);
     this.wispFolder.title(values.wisp ? 'Selected wisp' : 'Selected wisp (none)');
     m.colour = values.hair.colour;
+    m.name = values.name;
     m.width = Math.round(values.hair.strandWidth * 1e6);
     m.points = values.hair.pointsPerStrand;
     m.brushRadius = values.brush.radius * 1000;

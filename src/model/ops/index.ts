@@ -11,6 +11,7 @@ export { pasteKeyStrand, type PasteKeyStrandArgs } from './pasteKeyStrand';
 export { mirrorTwin, reflectOntoTwin, type ReflectOntoTwinArgs } from './reflectOntoTwin';
 export { removeControlPoint } from './removeControlPoint';
 export { setDensity, type SetDensityArgs } from './setDensity';
+export { renameStyle } from './renameStyle';
 export { setHairParams } from './setHairParams';
 export { setWispParams } from './setWispParams';
 export { setWispTriangles, type SetWispTrianglesArgs } from './setWispTriangles';
