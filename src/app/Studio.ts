@@ -93,6 +93,8 @@ export class Studio {
 
     this.store = new StyleStore(style);
     this.notice = new Notice(elements.viewport.parentElement ?? elements.viewport);
+    this.viewport.contextLost.push(() => this.notice.show('The graphics context was lost; the view comes back when the browser restores it. Your style is kept.'));
+    this.viewport.contextRestored.push(() => this.notice.show('The view is back.'));
     this.session = new EditSession(this.store, head, this.editorState, (m) => this.notice.show(m));
     this.viewport.scene.add(this.overlay.group);
     this.editor = new Editor(head, this.editorState, this.session, {
@@ -114,6 +116,9 @@ export class Studio {
       for (const listener of this.strandsArrived) listener(wispId);
       this.showStatus();
       this.viewport.frames.request();
+    }, (message) => {
+      console.error(message);
+      this.notice.show(message);
     });
 
     this.toolbar = new Toolbar(elements.toolbar, 'Hair Studio', [

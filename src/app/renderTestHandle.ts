@@ -33,6 +33,8 @@ export interface RenderTestHandle {
   takeUploadedBytes(): number;
   /** Hair GPU bytes per strand point. */
   gpuBytesPerPoint(): number;
+  /** Whether the GL context is lost now, and how many times it was restored. */
+  context(): { lost: boolean; restores: number };
 }
 
 function readFloats(renderer: WebGLRenderer, target: WebGLRenderTarget, attachment: number, x: number, y: number, width: number, height: number): Float32Array {
@@ -151,6 +153,10 @@ export function renderTestHandle(need: () => Studio): RenderTestHandle {
     },
     gpuBytesPerPoint() {
       return need().scene.hairMemory().perPoint;
+    },
+    context() {
+      const v = need().viewport;
+      return { lost: v.lost, restores: v.restores };
     },
   };
 }

@@ -39,6 +39,10 @@ export interface StudioTestHandle {
   wispPositions(wispId: string): number[] | null;
   /** The same wisp generated on this thread by the same model code. */
   wispPositionsOnMainThread(wispId: string): number[];
+  /** Kills the hair worker and reports it failed, as the browser reports a crashed worker (no-op on the main-thread fallback). */
+  crashWorker(): void;
+  /** Hair workers started again after a crash. */
+  workerRestarts(): number;
   /** Renderer probes: synthetic strands, read-backs, counters. */
   readonly render: RenderTestHandle;
   /** Editor probes: selection, gizmo, screen positions. */
@@ -110,6 +114,8 @@ export function installTestHandle(ready: Promise<void>, studio: () => Studio | n
       mainThread.setRootSettings({ density: style.density, densityScale: style.hair.densityScale, seed: style.hair.seed });
       return Array.from(mainThread.generateWisp(wisp, style.hair).positions);
     },
+    crashWorker: () => need().hairClient.crashWorker(),
+    workerRestarts: () => need().hairClient.restarts,
     render: renderTestHandle(need),
     editor: editorTestHandle(need),
     bench: {

@@ -8,6 +8,7 @@ export class FrameScheduler {
   private endPending: (() => void) | null = null;
   private framesDrawn = 0;
   private firstFrameEnd: number | null = null;
+  private suspended = false;
 
   constructor(
     private readonly draw: () => void,
@@ -16,9 +17,20 @@ export class FrameScheduler {
 
   /** Asks for a frame; cheap to call from every event handler. */
   request(): void {
-    if (this.endPending) return;
+    if (this.endPending || this.suspended) return;
     this.endPending = this.idle.begin();
     requestAnimationFrame(this.tick);
+  }
+
+  /** Draws nothing until resume() (the GL context is lost: drawing would only advance our bookkeeping, not the picture). */
+  suspend(): void {
+    this.suspended = true;
+  }
+
+  /** Draws again, starting with a frame now. */
+  resume(): void {
+    this.suspended = false;
+    this.request();
   }
 
   /** Frames drawn since start: lets tests see that an idle studio draws nothing. */
@@ -35,6 +47,7 @@ export class FrameScheduler {
     const end = this.endPending;
     this.endPending = null;
     try {
+      if (this.suspended) return;
       this.draw();
       this.framesDrawn++;
       this.firstFrameEnd ??= performance.now();

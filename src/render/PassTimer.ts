@@ -1,16 +1,31 @@
+interface TimerQueryExtension {
+  readonly TIME_ELAPSED_EXT: number;
+  readonly GPU_DISJOINT_EXT: number;
+}
+
 /**
  * Times render passes: on the GPU with EXT_disjoint_timer_query_webgl2 where
  * the browser offers it (results arrive a frame or two later), otherwise as
  * CPU time around the pass's GL calls (which undercounts GPU work).
  */
 export class PassTimer {
-  private readonly ext: { TIME_ELAPSED_EXT: number; GPU_DISJOINT_EXT: number } | null;
+  private ext: TimerQueryExtension | null;
   private readonly pending: Array<{ name: string; query: WebGLQuery }> = [];
   private readonly results = new Map<string, number>();
   private open: WebGLQuery | null = null;
 
   constructor(private readonly gl: WebGL2RenderingContext) {
-    this.ext = gl.getExtension('EXT_disjoint_timer_query_webgl2') as { TIME_ELAPSED_EXT: number; GPU_DISJOINT_EXT: number } | null;
+    this.ext = gl.getExtension('EXT_disjoint_timer_query_webgl2') as TimerQueryExtension | null;
+  }
+
+  /**
+   * After a lost context came back: its queries died with it (asking about
+   * them is an INVALID_OPERATION) and extensions must be enabled again.
+   */
+  restore(): void {
+    this.ext = this.gl.getExtension('EXT_disjoint_timer_query_webgl2') as TimerQueryExtension | null;
+    this.pending.length = 0;
+    this.open = null;
   }
 
   /** Whether times are measured on the GPU. */

@@ -71,6 +71,7 @@ export class StudioScene {
     viewport.controls.addEventListener('start', () => this.setInteracting(true));
     viewport.controls.addEventListener('end', () => this.setInteracting(false));
     viewport.beforeDraw.push((renderer) => this.beforeDraw(renderer));
+    viewport.contextRestored.push(() => this.restore());
     viewport.hairRect = () => {
       if (!this.hair.visible) return null;
       this.viewport.renderer.getDrawingBufferSize(this.size);
@@ -137,6 +138,16 @@ export class StudioScene {
     this.hair.prepare(renderer);
     this.sceneBounds.copy(this.headBounds).union(this.hair.bounds);
     this.shadows.update(renderer, this.lighting.direction, this.sceneBounds, this.hair.bounds);
+  }
+
+  /**
+   * The context was lost and is back, every render target empty: send the
+   * strands again in full (their per-point frames follow from the upload)
+   * and build the shadow maps anew on the next frame.
+   */
+  private restore(): void {
+    this.hair.restore();
+    this.builtFor = '';
   }
 
   private beforeDraw(renderer: WebGLRenderer): void {

@@ -52,6 +52,10 @@ export class Viewport {
     this.controls.addEventListener('change', () => this.frames.request());
     this.setView('front');
 
+    const canvas = this.renderer.domElement;
+    canvas.addEventListener('webglcontextlost', this.onContextLost);
+    canvas.addEventListener('webglcontextrestored', this.onContextRestored);
+
     this.resizeObserver = new ResizeObserver(() => this.resize());
     this.resizeObserver.observe(container);
     window.addEventListener('resize', this.onWindowResize);
@@ -64,13 +68,54 @@ export class Viewport {
   readonly timer: PassTimer;
   /** Calls after every frame (the stats panel). */
   readonly afterDraw: Array<() => void> = [];
+  /** Calls when the GL context is lost (the notice). */
+  readonly contextLost: Array<() => void> = [];
+  /**
+   * Calls when the context is back, before the next frame: three.js has made
+   * its own state again and re-uploads what it holds a CPU copy of (meshes,
+   * data textures) on first use, but render targets come back empty, so
+   * whatever we computed on the GPU must be computed again.
+   */
+  readonly contextRestored: Array<() => void> = [];
   /** Where the hair is on screen this frame, for the filters that work only there. */
   hairRect: () => PixelRect | null = () => null;
 
   /** Draws a frame now, outside the scheduler (benchmarks). */
   drawNow(): void {
+    if (this.lost) return;
     this.draw();
   }
+
+  /** Whether the GL context is lost (nothing is drawn until the browser restores it). */
+  get lost(): boolean {
+    return this.lostContext;
+  }
+
+  /** Contexts restored since start (tests wait for the next one). */
+  get restores(): number {
+    return this.restoreCount;
+  }
+
+  private lostContext = false;
+  private restoreCount = 0;
+
+  private readonly onContextLost = (event: Event): void => {
+    // Without preventDefault the browser never restores the context (three.js
+    // does the same; saying it here keeps it true whatever three does).
+    event.preventDefault();
+    this.lostContext = true;
+    this.frames.suspend();
+    for (const hook of this.contextLost) hook();
+  };
+
+  // Three's own listener, added when the renderer was made, has already run.
+  private readonly onContextRestored = (): void => {
+    this.lostContext = false;
+    this.restoreCount++;
+    this.timer.restore();
+    for (const hook of this.contextRestored) hook();
+    this.frames.resume();
+  };
 
   private draw(): void {
     for (const hook of this.beforeDraw) hook(this.renderer);
@@ -97,6 +142,8 @@ export class Viewport {
 
   dispose(): void {
     this.resizeObserver.disconnect();
+    this.renderer.domElement.removeEventListener('webglcontextlost', this.onContextLost);
+    this.renderer.domElement.removeEventListener('webglcontextrestored', this.onContextRestored);
     window.removeEventListener('resize', this.onWindowResize);
     this.controls.dispose();
     this.pipeline.dispose();

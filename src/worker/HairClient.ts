@@ -1,9 +1,10 @@
 import type { IdleTracker } from '../app/IdleTracker';
 import type { HeadMesh } from '../geometry/head/HeadMesh';
 import type { RootSettings } from '../model/HairGenerator';
-import type { HairStyle, Wisp, WispId } from '../model/HairStyle';
-import { HairService } from './HairService';
+import type { HairParams, HairStyle, Wisp, WispId } from '../model/HairStyle';
+import { connectHairService, type ConnectHairService, type HairPlace, type HairTransport } from './HairTransport';
 import type { HairReply, HairRequest } from './protocol';
+import { RestartLimit } from './RestartLimit';
 
 /** A wisp's hair as it arrives: positions plus layout, or null when the wisp is gone. */
 export interface ArrivedStrands {
@@ -14,70 +15,55 @@ export interface ArrivedStrands {
 
 export type StrandsListener = (wispId: WispId, strands: ArrivedStrands | null) => void;
 
-/** Where requests go and replies come from. */
-export interface HairTransport {
-  readonly post: (request: HairRequest) => void;
-  readonly terminate: () => void;
-  readonly inWorker: boolean;
-}
-
-/**
- * The real hair worker, or where workers are unavailable (or blocked) the
- * same service on this thread, still answering asynchronously.
- */
-export function connectHairService(receive: (reply: HairReply) => void, onFailure: (message: string) => void): HairTransport {
-  let worker: Worker | null = null;
-  try {
-    worker = new Worker(new URL('./hair.worker.ts', import.meta.url), { type: 'module' });
-  } catch {
-    worker = null;
-  }
-  if (worker) {
-    const w = worker;
-    w.onmessage = (event: MessageEvent<HairReply>) => receive(event.data);
-    w.onerror = (event) => onFailure(`hair worker failed: ${event.message}`);
-    return { post: (request) => w.postMessage(request), terminate: () => w.terminate(), inWorker: true };
-  }
-  const service = new HairService(receive);
-  return { post: (request) => service.handle(request), terminate: () => undefined, inWorker: false };
-}
+/** Generation settings that every wisp request carries. */
+type SentHair = Pick<HairParams, 'pointsPerStrand' | 'seed'>;
 
 /**
  * The main thread's side of hair generation. Given each new style it asks
  * for exactly the wisps whose objects changed (all of them when the roots
  * or points per strand change), tags every request, and hands on only the
  * newest result per wisp: a late reply to an old request is dropped.
+ *
+ * It remembers what it last sent (head, roots, every wisp) so that when the
+ * worker crashes it can start a new one and ask it for the whole latest
+ * style: the hair on screen stays until the new strands replace it.
  */
 export class HairClient {
-  private readonly transport: HairTransport;
+  private transport: HairTransport;
+  /** Bumped with every transport: callbacks of an older (dead) one are ignored. */
+  private generation = 0;
+  private restartCount = 0;
   private nextRequestId = 1;
   private readonly newestRequest = new Map<WispId, number>();
   private readonly pendingEnds = new Map<number, () => void>();
   private sentWisps = new Map<WispId, Wisp>();
   private sentRoots: RootSettings | null = null;
-  private sentPointsPerStrand = 0;
+  private sentHair: SentHair | null = null;
 
   constructor(
-    head: HeadMesh,
+    private readonly head: HeadMesh,
     private readonly idle: IdleTracker,
     private readonly listener: StrandsListener,
     private readonly onError: (message: string) => void = (message) => console.error(message),
-    connect: typeof connectHairService = connectHairService,
+    private readonly connect: ConnectHairService = connectHairService,
+    private readonly restartLimit = new RestartLimit(),
   ) {
-    this.transport = connect(
-      (reply) => this.receive(reply),
-      (message) => {
-        this.onError(message);
-        for (const end of this.pendingEnds.values()) end();
-        this.pendingEnds.clear();
-      },
-    );
-    this.post({ type: 'head', head });
+    this.transport = this.open('worker');
   }
 
   /** Whether generation runs in a worker (false: the main-thread fallback). */
   get inWorker(): boolean {
     return this.transport.inWorker;
+  }
+
+  /** Workers started again after a crash. */
+  get restarts(): number {
+    return this.restartCount;
+  }
+
+  /** Tests only: the worker dies as a crashed one does (nothing happens on the main-thread fallback). */
+  crashWorker(): void {
+    this.transport.crash?.();
   }
 
   /** Sends what changed between the last style and this one. */
@@ -88,7 +74,7 @@ export class HairClient {
       this.sentRoots.density !== roots.density ||
       this.sentRoots.densityScale !== roots.densityScale ||
       this.sentRoots.seed !== roots.seed;
-    const everything = rootsChanged || style.hair.pointsPerStrand !== this.sentPointsPerStrand;
+    const everything = rootsChanged || style.hair.pointsPerStrand !== this.sentHair?.pointsPerStrand;
     if (rootsChanged) this.post({ type: 'roots', settings: roots });
 
     const current = new Map<WispId, Wisp>();
@@ -104,24 +90,62 @@ export class HairClient {
     }
     this.sentWisps = current;
     this.sentRoots = roots;
-    this.sentPointsPerStrand = style.hair.pointsPerStrand;
-    if (changed.length === 0) return;
-
-    const requestId = this.nextRequestId++;
-    for (const wisp of changed) this.newestRequest.set(wisp.id, requestId);
-    this.pendingEnds.set(requestId, this.idle.begin());
-    this.post({
-      type: 'generate',
-      requestId,
-      hair: { pointsPerStrand: style.hair.pointsPerStrand, seed: style.hair.seed },
-      wisps: changed,
-    });
+    this.sentHair = { pointsPerStrand: style.hair.pointsPerStrand, seed: style.hair.seed };
+    this.generate(changed);
   }
 
   dispose(): void {
+    this.generation++;
     this.transport.terminate();
     for (const end of this.pendingEnds.values()) end();
     this.pendingEnds.clear();
+  }
+
+  /** A new transport, told the head and the roots it needs before any wisp. */
+  private open(place: HairPlace): HairTransport {
+    const generation = ++this.generation;
+    const transport = this.connect(
+      (reply) => {
+        if (generation === this.generation) this.receive(reply);
+      },
+      (message) => {
+        if (generation === this.generation) this.recover(message);
+      },
+      place,
+    );
+    transport.post({ type: 'head', head: this.head });
+    if (this.sentRoots) transport.post({ type: 'roots', settings: this.sentRoots });
+    return transport;
+  }
+
+  /**
+   * The worker failed: what it was working on is lost with it. Start another
+   * (past the restart limit, the service on this thread) and ask it for
+   * every wisp of the latest style.
+   */
+  private recover(message: string): void {
+    this.transport.terminate();
+    const place: HairPlace = this.restartLimit.take() ? 'worker' : 'main-thread';
+    if (place === 'worker') this.restartCount++;
+    const unfinished = [...this.pendingEnds.values()];
+    this.pendingEnds.clear();
+    this.transport = this.open(place);
+    this.onError(
+      place === 'worker'
+        ? `${message}; started it again and regrowing the hair`
+        : `${message}; it failed too often, so the hair now grows on the main thread (slower)`,
+    );
+    this.generate([...this.sentWisps.values()]);
+    // Ended after the new request began, so the studio never looks idle in between.
+    for (const end of unfinished) end();
+  }
+
+  private generate(wisps: Wisp[]): void {
+    if (wisps.length === 0 || !this.sentHair) return;
+    const requestId = this.nextRequestId++;
+    for (const wisp of wisps) this.newestRequest.set(wisp.id, requestId);
+    this.pendingEnds.set(requestId, this.idle.begin());
+    this.post({ type: 'generate', requestId, hair: this.sentHair, wisps });
   }
 
   private post(request: HairRequest): void {

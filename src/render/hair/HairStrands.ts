@@ -129,6 +129,16 @@ export class HairStrands {
     if (this.slotListDirty) this.rebuildSlotList();
   }
 
+  /**
+   * After a lost context came back: the strand texture is uploaded whole from
+   * the CPU mirror on the next prepare(), and with it every point's frame is
+   * worked out again (the frames' target came back empty). The slot lists
+   * need nothing: three re-creates vertex buffers from their arrays.
+   */
+  restore(): void {
+    this.texture.restore();
+  }
+
   /** Looks up every point's light again: after the shadow maps changed. */
   relight(renderer: WebGLRenderer): void {
     this.frames.update(renderer);

@@ -48,6 +48,11 @@ export class StrandTexture {
     this.fullUpload = true;
   }
 
+  /** Uploads the whole texture next time (the GPU copy was lost with its context; the CPU mirror holds it all). */
+  restore(): void {
+    this.fullUpload = true;
+  }
+
   /** Writes xyz points starting at point index `first`. */
   write(first: number, positions: Float32Array): void {
     this.data.set(positions, first * 3);
