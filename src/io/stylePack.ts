@@ -34,6 +34,23 @@ interface Header {
 /** Header JSON bytes we read at most (names and ids are short; 2,000 ids fit easily). */
 const MAX_HEADER_BYTES = 256 * 1024;
 
+/**
+ * JSON has no −0, yet a valid style may hold it in any number (JSON.parse
+ * gives −0 for "-0"): the header writes it as {"-0":0}, an object no valid
+ * style holds, so the round trip stays exact.
+ */
+const NEGATIVE_ZERO = '-0';
+
+function markNegativeZero(_key: string, value: unknown): unknown {
+  return Object.is(value, -0) ? { [NEGATIVE_ZERO]: 0 } : value;
+}
+
+function restoreNegativeZero(_key: string, value: unknown): unknown {
+  if (typeof value !== 'object' || value === null || Array.isArray(value)) return value;
+  const keys = Object.keys(value);
+  return keys.length === 1 && keys[0] === NEGATIVE_ZERO && (value as Record<string, unknown>)[NEGATIVE_ZERO] === 0 ? -0 : value;
+}
+
 const ROOT_AT_ANCHOR = 0;
 const ROOT_GIVEN = 1;
 const ASCENDING = 0;
@@ -365,7 +382,7 @@ export function packStyle(style: HairStyle, head: HeadMesh): Uint8Array {
     ids: style.wisps.map((w) => w.id),
   };
   const out = new ByteWriter();
-  const headerBytes = new TextEncoder().encode(JSON.stringify(header));
+  const headerBytes = new TextEncoder().encode(JSON.stringify(header, markNegativeZero));
   out.varint(headerBytes.length);
   out.bytes(headerBytes);
 
@@ -393,7 +410,7 @@ function readHeader(input: ByteReader): Header {
   const length = input.count('the header length', MAX_HEADER_BYTES);
   let header: unknown;
   try {
-    header = JSON.parse(new TextDecoder('utf-8', { fatal: true }).decode(input.bytes(length, 'the header')));
+    header = JSON.parse(new TextDecoder('utf-8', { fatal: true }).decode(input.bytes(length, 'the header')), restoreNegativeZero);
   } catch {
     throw new DecodeError('the header is not readable text');
   }
