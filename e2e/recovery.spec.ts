@@ -30,6 +30,15 @@ async function restoreContext(page: Page): Promise<void> {
   await idle(page);
 }
 
+/**
+ * Console errors, less one that is not ours to judge here: the page's
+ * Content-Security-Policy blocks lil-gui's inline icon font (boot.spec
+ * checks the console as a whole).
+ */
+function ownErrors(errors: readonly string[]): string[] {
+  return errors.filter((e) => !e.startsWith("Loading the font 'data:"));
+}
+
 /** Wisp ids spread over the style: first, middle, last. */
 async function someWisps(page: Page): Promise<string[]> {
   const ids = await page.evaluate(() => window.__hair!.style().wisps.map((w) => w.id));
@@ -80,25 +89,28 @@ test('a lost WebGL context comes back showing the same style', async ({ page }) 
   await idle(page);
   expect(differingFraction(picture, await canvasPixels(page), 2)).toBeGreaterThan(0.001);
   expect(await page.evaluate(() => window.__hair!.glError())).toBe(0);
-  expect(errors).toEqual([]);
+  expect(ownErrors(errors)).toEqual([]);
 });
 
-test('an edit made while the context is lost shows once it is back', async ({ page, context }) => {
+test('an edit made while the context is lost shows once it is back', async ({ page }) => {
   const { errors } = await openPreset(page, 'curly-short', 0.1);
   const [wisp] = await someWisps(page);
+  const maxOffset = await page.evaluate((id) => window.__hair!.style().wisps.find((w) => w.id === id)!.params.maxOffset, wisp!);
+  // The edit drawn the ordinary way, then taken back (same strand count, so the wisp keeps its rows).
+  await page.evaluate((id) => window.__hair!.setWispParams(id, { maxOffset: 0.006 }), wisp!);
+  await idle(page);
+  const edited = await canvasPixels(page);
+  await page.evaluate(([id, m]) => window.__hair!.setWispParams(id, { maxOffset: m }), [wisp!, maxOffset] as const);
+  await idle(page);
+
   await loseContext(page);
   await page.evaluate((id) => window.__hair!.setWispParams(id, { maxOffset: 0.006 }), wisp!);
   await idle(page);
   await restoreContext(page);
   expect(await page.evaluate(() => window.__hair!.glError())).toBe(0);
   await expectMainThreadHair(page, [wisp!]);
-  // The same edit in a studio that never lost its context.
-  const reference = await context.newPage();
-  await openPreset(reference, 'curly-short', 0.1);
-  await reference.evaluate((id) => window.__hair!.setWispParams(id, { maxOffset: 0.006 }), wisp!);
-  await idle(reference);
-  expect(differingFraction(await canvasPixels(reference), await canvasPixels(page), 2)).toBeLessThan(0.001);
-  expect(errors).toEqual([]);
+  expect(differingFraction(edited, await canvasPixels(page), 2)).toBeLessThan(0.001);
+  expect(ownErrors(errors)).toEqual([]);
 });
 
 test('a crashed hair worker is started again and the hair regrown', async ({ page }) => {
@@ -134,7 +146,7 @@ test('a crashed hair worker is started again and the hair regrown', async ({ pag
   expect(await page.evaluate((id) => window.__hair!.wispPositions(id), wisps[2]!)).not.toEqual(edited);
   await expectMainThreadHair(page, wisps);
   expect((await studioState(page)).hair.inWorker).toBe(true);
-  expect(errors).toEqual([
+  expect(ownErrors(errors)).toEqual([
     'hair worker failed: crashed (test); started it again and regrowing the hair',
     'hair worker failed: crashed (test); started it again and regrowing the hair',
   ]);
@@ -153,7 +165,7 @@ test('a worker that keeps crashing gives way to generation on the main thread', 
   expect(await page.evaluate(() => window.__hair!.workerRestarts())).toBe(3);
   await expectMainThreadHair(page, wisps);
   await expect(page.locator('#notice')).toContainText('main thread');
-  expect(errors.at(-1)).toMatch(/grows on the main thread/);
+  expect(ownErrors(errors).at(-1)).toMatch(/grows on the main thread/);
   // Editing still works.
   await page.evaluate((id) => window.__hair!.setWispParams(id, { maxOffset: 0.006 }), wisps[0]!);
   await idle(page);
