@@ -35,7 +35,7 @@ export default defineConfig({
     },
   },
   webServer: {
-    command: `node node_modules/vite/bin/vite.js build --mode test --outDir ${OUT_DIR} --logLevel warn && node node_modules/vite/bin/vite.js preview --mode test --outDir ${OUT_DIR} --port ${PORT} --strictPort${process.env.E2E_PORT ? ' --bypass-lock' : ''}`,
+    command: `node node_modules/vite/bin/vite.js build --mode test --outDir ${OUT_DIR} --logLevel warn${process.env.E2E_PORT ? ' --bypass-lock' : ''} && node node_modules/vite/bin/vite.js preview --mode test --outDir ${OUT_DIR} --port ${PORT} --strictPort${process.env.E2E_PORT ? ' --bypass-lock' : ''}`,
     url: `http://127.0.0.1:${PORT}/`,
     reuseExistingServer: false,
     timeout: 180_000,

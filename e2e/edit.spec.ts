@@ -1,7 +1,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import { arrowPoint, click, doc, docText, drag, dragAlongArrow, dot3, editorState, length3, offAxis, press, sub, toPage, wispWithSelectedPoint, type V3 } from './editing';
 import type { PNG } from 'pngjs';
-import { canvasPixels, differingAround, idle, openStudio } from './studio';
+import { canvasPixels, differingAround, idle, openPreset, openStudio } from './studio';
 
 // The tools need room beside the head: a small laptop window, not the 400-pixel square the pictures use.
 test.use({ viewport: { width: 760, height: 560 } });
@@ -277,6 +277,35 @@ function mirrorDifference(png: PNG): number {
 }
 
 test.describe('undo and redo', () => {
+  test('comb: a stroke lays the wisps under the brush the way it goes, leaves the rest, and undoes as one step', async ({ page }) => {
+    await openPreset(page, 'smooth-medium', 0.05);
+    await page.evaluate(() => window.__hair!.setView('side'));
+    await idle(page);
+    const before = await doc(page);
+    const beforeText = await docText(page);
+    await press(page, 'c');
+    expect((await editorState(page)).tool).toBe('comb');
+    // Up over the side of the head, from a root above the ear: smooth medium hair falls down, combed it points up.
+    const start = before.wisps.reduce((a, b) => (b.keyStrand[0]![0] + b.keyStrand[0]![1] > a.keyStrand[0]![0] + a.keyStrand[0]![1] ? b : a));
+    const from = await toPage(page, start.keyStrand[0] as V3);
+    expect(await page.evaluate(([x, y]) => window.__hair!.editor.scalpAt(x, y), [from.x, from.y] as const)).not.toBeNull();
+    await drag(page, from, { x: from.x + 5, y: from.y - 40 }, 12);
+    await idle(page);
+    const after = await doc(page);
+    const combed = after.wisps.filter((w, i) => JSON.stringify(w) !== JSON.stringify(before.wisps[i]));
+    expect(combed.length).toBeGreaterThan(0);
+    expect(combed.length).toBeLessThan(after.wisps.length / 4);
+    for (const w of combed) {
+      const was = before.wisps.find((b) => b.id === w.id)!;
+      // The tip rose (hair lies up the head now) and the root stayed.
+      expect(w.keyStrand.at(-1)![1]).toBeGreaterThan(was.keyStrand.at(-1)![1]);
+      expect(w.keyStrand[0]).toEqual(was.keyStrand[0]);
+    }
+    await press(page, 'Control+z');
+    await idle(page);
+    expect(await docText(page)).toBe(beforeText);
+  });
+
   test('every edit undoes and redoes to byte-identical documents', async ({ page }) => {
     await openStudio(page, '/?style=empty');
     await page.evaluate(() => window.__hair!.setView('side'));

@@ -56,6 +56,7 @@ export function editCommands(editor: Editor, showHelp: () => void, report: (mess
 
   return [
     tool('style', 'Style', 'v', 'Style tool: click a wisp or its triangles to select it (Shift adds), click a control point, drag it along the red arrow; click an arrow to make it active; hold R and drag to turn the arrows'),
+    tool('comb', 'Comb', 'c', 'Comb tool: drag over the hair and the wisps under the brush lie down the way you comb, then hang; [ and ] change the brush'),
     tool('scalp', 'Scalp', 's', 'Scalp tool: click or paint scalp triangles to select them (Shift adds, Alt removes); [ and ] change the brush'),
     tool('density', 'Density', 'd', 'Density brush: paint the hair density set in the Wisp panel onto the scalp'),
     'separator',

@@ -56,6 +56,16 @@ export class EditSession {
     return true;
   }
 
+  /** During a gesture that builds up (a comb stroke): `edit` applied to the document as the gesture has left it so far. */
+  accumulate(edit: Edit, wisps: readonly WispId[] = []): boolean {
+    if (!this.base) return this.update(edit, wisps);
+    const next = this.run(edit, wisps, this.store.current);
+    if (!next) return false;
+    this.history.update(next);
+    this.store.set(next);
+    return true;
+  }
+
   commit(): void {
     this.history.commit();
     this.base = null;

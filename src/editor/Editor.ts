@@ -10,6 +10,7 @@ import { ScalpPicker } from './ScalpPicker';
 import { ScreenSpace, type PointerInfo } from './ScreenSpace';
 import { curveTangentAt, stylingFrame } from './stylingFrame';
 import { DensityTool, ScalpTool } from './tools/ScalpTool';
+import { CombTool } from './tools/CombTool';
 import { StyleTool } from './tools/StyleTool';
 import type { GizmoPose, Tool, ToolContext } from './tools/Tool';
 
@@ -63,7 +64,7 @@ export class Editor {
       view.overlay.showBrush(at, normal, state.brushRadius);
       view.redraw();
     };
-    this.tools = { style: new StyleTool(context), scalp: new ScalpTool(context, cursor), density: new DensityTool(context, cursor) };
+    this.tools = { style: new StyleTool(context), comb: new CombTool(context, cursor), scalp: new ScalpTool(context, cursor), density: new DensityTool(context, cursor) };
     // Capture phase on the container: the tool sees the pointer before the orbit controls on the canvas do.
     view.container.addEventListener('pointerdown', this.onDown, { capture: true });
     view.container.addEventListener('pointermove', this.onMove, { capture: true });
@@ -136,7 +137,7 @@ export class Editor {
 
   private marks(doc: HairStyle): Uint8Array | null {
     const { state } = this;
-    const showOwners = state.tool !== 'style';
+    const showOwners = state.tool === 'scalp' || state.tool === 'density';
     if (!showOwners && state.wisps.length === 0 && state.triangles.size === 0) return null;
     const owner = triangleOwners(doc, this.head);
     const marks = new Uint8Array(owner.length);

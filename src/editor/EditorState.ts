@@ -2,7 +2,7 @@ import type { WispId } from '../model/HairStyle';
 import { IDENTITY_ROTATION, type FrameRotation } from './stylingFrame';
 
 /** What the pointer does on the head: shape wisps, select scalp triangles, or paint density. */
-export type ToolName = 'style' | 'scalp' | 'density';
+export type ToolName = 'style' | 'comb' | 'scalp' | 'density';
 
 /** The styling directions at a control point: curve tangent, scalp normal, their perpendicular. */
 export type Axis = 0 | 1 | 2;

@@ -7,7 +7,7 @@ import type { Tool, ToolContext } from './Tool';
 type Stroke = 'add' | 'remove';
 
 /** The scalp triangles under the pointer's brush, or null off the scalp. */
-function brushAt(c: ToolContext, p: PointerInfo): { triangles: number[]; at: [number, number, number]; triangle: number } | null {
+export function brushAt(c: ToolContext, p: PointerInfo): { triangles: number[]; at: [number, number, number]; triangle: number } | null {
   const ndc = c.screen.ndc(p.x, p.y);
   const hit = c.picker.pickScalp(c.screen.camera, ndc.x, ndc.y, { width: c.screen.width, height: c.screen.height });
   if (!hit) return null;
@@ -18,7 +18,7 @@ function brushAt(c: ToolContext, p: PointerInfo): { triangles: number[]; at: [nu
 export type BrushCursor = (at: [number, number, number] | null, normal: [number, number, number] | null) => void;
 
 /** The brush ring on the scalp under the pointer, facing out of it, or hidden off the scalp. */
-function showBrush(c: ToolContext, cursor: BrushCursor, brush: ReturnType<typeof brushAt>): void {
+export function showBrush(c: ToolContext, cursor: BrushCursor, brush: ReturnType<typeof brushAt>): void {
   if (!brush) cursor(null, null);
   else cursor(brush.at, anchorNormal(c.head, brush.triangle) as [number, number, number]);
 }

@@ -1,4 +1,5 @@
 /** The document's edits: pure `(style, args) => style`; each returns the same style when nothing changes and shares every wisp it does not touch. */
+export { combKeyStrand, combWisps } from './combWisps';
 export { copyKeyStrand, type KeyStrandShape } from './copyKeyStrand';
 export { createWisp, type CreateWispArgs } from './createWisp';
 export { deleteWisp } from './deleteWisp';

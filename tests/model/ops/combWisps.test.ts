@@ -1,0 +1,56 @@
+import { beforeAll, describe, expect, it } from 'vitest';
+import { distanceAt } from '../../../src/geometry/head/DistanceGrid';
+import type { HeadMesh } from '../../../src/geometry/head/HeadMesh';
+import { buildMannequinHead } from '../../../src/geometry/head/mannequin';
+import { emptyStyle, type HairStyle, type Vec3 } from '../../../src/model/HairStyle';
+import { combWisps, createWisp, OpError } from '../../../src/model/ops';
+import { validateStyle } from '../../../src/model/validateStyle';
+import { extremeScalpTriangle, id, isFrozenAll } from '../styleFixtures';
+
+let head: HeadMesh;
+let style: HairStyle;
+let crown: number;
+let side: number;
+beforeAll(() => {
+  head = buildMannequinHead();
+  crown = extremeScalpTriangle(head, (c) => c[1]);
+  // High on the left side, above the ear.
+  side = extremeScalpTriangle(head, (c) => c[0] + 0.5 * c[1]);
+  style = createWisp(createWisp(emptyStyle(head, 'Comb'), { head, triangles: [crown] }), { head, triangles: [side] });
+});
+
+const length = (points: readonly Vec3[]): number => points.slice(1).reduce((l, p, i) => l + Math.hypot(p[0] - points[i]![0], p[1] - points[i]![1], p[2] - points[i]![2]), 0);
+
+describe('combWisps', () => {
+  it('lays a crown wisp back along the skin when combed backward, keeping its root, length and control points', () => {
+    const before = style.wisps[0]!;
+    const next = combWisps(style, { head, wispIds: [before.id], direction: [0, 0, -1] });
+    const after = next.wisps[0]!.keyStrand;
+    expect(after[0]).toBe(before.keyStrand[0]);
+    expect(after).toHaveLength(before.keyStrand.length);
+    expect(length(after)).toBeGreaterThan(0.85 * length(before.keyStrand));
+    expect(length(after)).toBeLessThan(1.15 * length(before.keyStrand));
+    // Back of the root, and close to the head (resting on it, not standing up).
+    expect(after.at(-1)![2]).toBeLessThan(after[0]![2] - 0.03);
+    for (const p of after.slice(1)) expect(distanceAt(head.distance, p[0], p[1], p[2])).toBeLessThan(0.03);
+    for (const p of after.slice(1)) expect(distanceAt(head.distance, p[0], p[1], p[2])).toBeGreaterThan(0.001);
+  });
+
+  it('a side wisp combed down falls below its root; the other wisp keeps its identity', () => {
+    const next = combWisps(style, { head, wispIds: [style.wisps[1]!.id], direction: [0, -1, 0] });
+    const after = next.wisps[1]!.keyStrand;
+    expect(after.at(-1)![1]).toBeLessThan(after[0]![1] - 0.05);
+    expect(next.wisps[0]).toBe(style.wisps[0]);
+    expect(isFrozenAll(next)).toBe(true);
+    expect(validateStyle(JSON.parse(JSON.stringify(next)), head).ok).toBe(true);
+  });
+
+  it('refuses a zero direction and a wisp that is not there', () => {
+    expect(() => combWisps(style, { head, wispIds: [style.wisps[0]!.id], direction: [0, 0, 0] })).toThrow(OpError);
+    expect(() => combWisps(style, { head, wispIds: [id('nope')], direction: [0, -1, 0] })).toThrow(/no wisp nope/);
+  });
+
+  it('no wisps named: the same document', () => {
+    expect(combWisps(style, { head, wispIds: [], direction: [0, -1, 0] })).toBe(style);
+  });
+});
