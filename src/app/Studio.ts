@@ -2,20 +2,20 @@ import { headFingerprint } from '../geometry/head/headFingerprint';
 import { headKey, type HeadMesh } from '../geometry/head/HeadMesh';
 import type { Distribution, HairStyle } from '../model/HairStyle';
 import { setWispParams } from '../model/ops';
-import type { PresetEntry } from '../io/presets';
 import type { CameraViewName } from '../render/cameraViews';
 import { StudioScene, type RenderSettings } from '../render/StudioScene';
 import { loadRenderPreferences, saveRenderPreferences } from '../io/renderPreferences';
 import { RenderPanel } from '../ui/RenderPanel';
 import { Viewport } from '../render/Viewport';
 import { StatusBar } from '../ui/StatusBar';
-import { Toolbar } from '../ui/Toolbar';
+import { Toolbar, type ToolbarItem } from '../ui/Toolbar';
 import { HairClient } from '../worker/HairClient';
 import { Editor } from '../editor/Editor';
 import { AXIS_NAMES, EditorState } from '../editor/EditorState';
 import { EditSession } from '../editor/EditSession';
+import type { HistorySnapshot } from '../editor/History';
 import { densityAt } from '../model/density';
-import { setDensity, setHairParams } from '../model/ops';
+import { renameStyle, setDensity, setHairParams } from '../model/ops';
 import { EditorOverlay } from '../render/EditorOverlay';
 import { HelpOverlay } from '../ui/HelpOverlay';
 import { Notice } from '../ui/Notice';
@@ -50,11 +50,10 @@ export interface StudioState {
   readonly frames: number;
 }
 
-/** What the studio needs from outside to switch styles. */
+/** What the studio gets from outside. */
 export interface StudioOptions {
-  readonly presets: readonly PresetEntry[];
-  /** Opens a built-in style by id (the studio shows it when it arrives). */
-  readonly openPreset: (id: string) => void;
+  /** The file commands (open, save, share) that lead the top toolbar. */
+  readonly documentItems: readonly ToolbarItem[];
 }
 
 /** The studio: a head with hair in a viewport, and the commands that act on what is shown. */
@@ -83,7 +82,7 @@ export class Studio {
     elements: StudioElements,
     readonly head: HeadMesh,
     style: HairStyle,
-    private readonly options: StudioOptions,
+    options: StudioOptions,
   ) {
     this.viewport = new Viewport(elements.viewport, this.idle);
     this.scene = new StudioScene(this.viewport, head);
@@ -122,18 +121,8 @@ export class Studio {
     });
 
     this.toolbar = new Toolbar(elements.toolbar, 'Hair Studio', [
-      {
-        kind: 'choice',
-        id: 'style',
-        label: 'Style',
-        title: 'Open a built-in style',
-        options: () => [
-          ...(this.presetId === '' ? [{ value: '', label: this.store.current.name || 'Untitled' }] : []),
-          ...this.options.presets.map((p) => ({ value: p.id, label: p.name })),
-        ],
-        value: () => this.presetId,
-        choose: (id) => this.options.openPreset(id),
-      },
+      ...options.documentItems,
+      'separator',
       {
         kind: 'choice',
         id: 'distribution',
@@ -190,6 +179,7 @@ export class Studio {
         });
       },
       setHair: (params) => this.session.update((d) => setHairParams(d, { params })),
+      rename: (name) => this.session.update((d) => renameStyle(d, { name })),
       setBrush: ({ radius, density }) => {
         if (radius !== undefined) this.editorState.brushRadius = radius;
         if (density !== undefined) this.editorState.brushDensity = density;
@@ -199,16 +189,33 @@ export class Studio {
     this.editorState.subscribe(() => this.showSelection());
 
     this.status = new StatusBar(elements.status);
+    // The styling bar hangs just below the top bar, which wraps to more rows in narrow windows.
+    const studio = elements.toolbar.parentElement;
+    if (studio && typeof ResizeObserver !== 'undefined') {
+      new ResizeObserver(() => studio.style.setProperty('--toolbar-bottom', `${elements.toolbar.offsetTop + elements.toolbar.offsetHeight}px`)).observe(elements.toolbar);
+    }
     this.store.subscribe((next) => this.showStyle(next));
     this.showStyle(style);
   }
 
-  /** Replaces the whole style (opening a preset or a file). `presetId` names a built-in one. */
+  /** Replaces the whole style (opening a preset or a file): undo starts again from it. `presetId` names a built-in one. */
   openStyle(style: HairStyle, presetId = ''): void {
     this.presetId = presetId;
     this.store.set(style);
     this.session.reset(style);
     this.toolbar.refresh();
+  }
+
+  /** The work kept from last time, with its undo and redo steps. */
+  restoreHistory(snapshot: HistorySnapshot<HairStyle>): void {
+    this.presetId = '';
+    this.session.restore(snapshot);
+    this.toolbar.refresh();
+  }
+
+  /** The built-in style last opened as it was, or ''. */
+  get openedPreset(): string {
+    return this.presetId;
   }
 
   /** The offset distribution every wisp uses, or 'mixed'. */
@@ -297,6 +304,7 @@ export class Studio {
     this.wispPanel.show({
       wisp: first ? { ...first.params, density: densityAt(style.density, first.triangles[0]!) } : null,
       hair: style.hair,
+      name: style.name,
       brush: { radius: this.editorState.brushRadius, density: this.editorState.brushDensity },
     });
     this.showStatus();
@@ -305,7 +313,7 @@ export class Studio {
   /** What is selected, in words: shown in the status bar. */
   selectionSummary(): string {
     const s = this.editorState;
-    const tool = { style: 'Style', scalp: 'Scalp', density: 'Density brush' }[s.tool];
+    const tool = { style: 'Style', comb: 'Comb', scalp: 'Scalp', density: 'Density brush' }[s.tool];
     const parts = [`${tool} tool`];
     if (s.wisps.length === 1) parts.push(`wisp ${s.wisps[0]}`);
     else if (s.wisps.length > 1) parts.push(`${s.wisps.length} wisps`);

@@ -8,6 +8,7 @@ import { benchEditUpdate } from './editBench';
 import { renderBench as benchRender } from './renderBench';
 import { editorTestHandle, type EditorTestHandle } from './editorTestHandle';
 import { renderTestHandle, type RenderTestHandle } from './renderTestHandle';
+import type { Documents } from './Documents';
 import type { Studio, StudioState } from './Studio';
 
 /**
@@ -43,6 +44,17 @@ export interface StudioTestHandle {
   crashWorker(): void;
   /** Hair workers started again after a crash. */
   workerRestarts(): number;
+  /** Files, links and the kept session. */
+  readonly documents: {
+    /** The share link of the current style. */
+    link(): string;
+    /** Whether the current style has changes not saved to a file. */
+    unsaved(): boolean;
+    /** Resolves once every committed change is written to the browser's storage. */
+    whenSaved(): Promise<void>;
+    /** The undo and redo steps held now. */
+    steps(): { undo: number; redo: number };
+  };
   /** Renderer probes: synthetic strands, read-backs, counters. */
   readonly render: RenderTestHandle;
   /** Editor probes: selection, gizmo, screen positions. */
@@ -72,7 +84,12 @@ export function testHandleEnabled(): boolean {
   return import.meta.env.DEV || import.meta.env.MODE === 'test';
 }
 
-export function installTestHandle(ready: Promise<void>, studio: () => Studio | null, bootError: () => string | null): void {
+export function installTestHandle(ready: Promise<void>, studio: () => Studio | null, bootError: () => string | null, documents: () => Documents | null): void {
+  const docs = (): Documents => {
+    const d = documents();
+    if (!d) throw new Error(bootError() ?? 'the studio has not started');
+    return d;
+  };
   const need = (): Studio => {
     const s = studio();
     if (!s) throw new Error(bootError() ?? 'the studio has not started');
@@ -92,7 +109,9 @@ export function installTestHandle(ready: Promise<void>, studio: () => Studio | n
       const s = need();
       const result = validateStyle(doc, s.head);
       if (!result.ok) return result.error.message;
-      s.openStyle(result.style);
+      const d = documents();
+      if (d) void d.open(result.style, 'file', '', false);
+      else s.openStyle(result.style);
       return null;
     },
     setHair: (params) => {
@@ -116,6 +135,15 @@ export function installTestHandle(ready: Promise<void>, studio: () => Studio | n
     },
     crashWorker: () => need().hairClient.crashWorker(),
     workerRestarts: () => need().hairClient.restarts,
+    documents: {
+      link: () => docs().link(),
+      unsaved: () => docs().unsaved,
+      whenSaved: () => docs().autosaver.whenSaved(),
+      steps: () => {
+        const snapshot = need().session.history.snapshot();
+        return { undo: snapshot.undo.length, redo: snapshot.redo.length };
+      },
+    },
     render: renderTestHandle(need),
     editor: editorTestHandle(need),
     bench: {
