@@ -1,43 +1,25 @@
-import { distanceAt } from '../../geometry/head/DistanceGrid';
 import type { HeadMesh } from '../../geometry/head/HeadMesh';
 import { hash32, Random } from '../../geometry/random';
 import { rotationMinimizingFrames } from '../../geometry/spline/rotationMinimizingFrames';
-import { DEFAULT_HAIR, emptyStyle, type HairStyle, type Vec3, type Wisp, type WispId, type WispParams } from '../HairStyle';
-import { anchorNormal, triangleCentroid } from '../scalpAnchor';
-import { partitionScalp } from './partitionScalp';
+import { DEFAULT_HAIR, emptyStyle, type HairStyle, type Vec3, type WispParams } from '../HairStyle';
+import { bobFringe } from './bobFringe';
+import { fuzzy } from './fuzzy';
+import { longStraight } from './longStraight';
+import { anchor, liftOutOfHead, wispsOf } from './presetWisps';
+import { shortCrop } from './shortCrop';
 import { controlPointsAlong, traceStrandPath } from './traceStrandPath';
 
 /** The built-in styles, made with the app's own model: wisps over the whole scalp, key strands combed by rule. */
 export const PRESETS = {
   'smooth-medium': { name: 'Smooth medium length', build: smoothMedium },
   'curly-short': { name: 'Curly short', build: curlyShort },
+  'long-straight': { name: 'Long straight', build: longStraight },
+  'bob-fringe': { name: 'Bob with a fringe', build: bobFringe },
+  fuzzy: { name: 'Fuzzy', build: fuzzy },
+  'short-crop': { name: 'Short crop', build: shortCrop },
 } as const;
 
 export type PresetId = keyof typeof PRESETS;
-
-function anchor(head: HeadMesh, triangle: number): { root: Vec3; normal: Vec3 } {
-  return { root: triangleCentroid(head, triangle), normal: anchorNormal(head, triangle) };
-}
-
-function round(p: Vec3): Vec3 {
-  // Tenth-of-a-millimetre precision keeps preset files small and exact in JSON.
-  const r = (v: number): number => Math.round(v * 1e5) / 1e5;
-  return [r(p[0]), r(p[1]), r(p[2])];
-}
-
-function wispsOf(head: HeadMesh, count: number, keyStrand: (triangle: number, index: number) => Vec3[], params: WispParams): Wisp[] {
-  return partitionScalp(head, count).map((triangles, i) => {
-    const points = keyStrand(triangles[0]!, i);
-    // The root is exactly the anchor centroid; the rest rounded for compact files.
-    const anchorRoot = anchor(head, triangles[0]!).root;
-    return {
-      id: `w${i + 1}` as WispId,
-      triangles,
-      keyStrand: [anchorRoot, ...points.slice(1).map(round)],
-      params,
-    };
-  });
-}
 
 /**
  * Smooth medium length (the paper's figure 10, right): parted in the
@@ -140,22 +122,4 @@ function curl(head: HeadMesh, path: readonly Vec3[], radius: number, pitch: numb
   const points = controlPointsAlong(wound, Math.max(6, Math.round(turns * 4) + 2));
   // Curls that dip toward the skin are lifted back out of it.
   return points.map((p, i) => (i === 0 ? p : liftOutOfHead(head, p, 0.003)));
-}
-
-function liftOutOfHead(head: HeadMesh, p: Vec3, clearance: number): Vec3 {
-  const grid = head.distance;
-  let q: Vec3 = p;
-  for (let step = 0; step < 4; step++) {
-    const d = distanceAt(grid, q[0], q[1], q[2]);
-    if (d >= clearance) break;
-    const e = grid.cell * 0.5;
-    const g: Vec3 = [
-      distanceAt(grid, q[0] + e, q[1], q[2]) - distanceAt(grid, q[0] - e, q[1], q[2]),
-      distanceAt(grid, q[0], q[1] + e, q[2]) - distanceAt(grid, q[0], q[1] - e, q[2]),
-      distanceAt(grid, q[0], q[1], q[2] + e) - distanceAt(grid, q[0], q[1], q[2] - e),
-    ];
-    const l = Math.hypot(...g) || 1;
-    q = [q[0] + (g[0] / l) * (clearance - d), q[1] + (g[1] / l) * (clearance - d), q[2] + (g[2] / l) * (clearance - d)];
-  }
-  return q;
 }

@@ -14,6 +14,11 @@ export interface TraceOptions {
   readonly stiffness?: number;
   /** Stop early once the strand falls below this height (a hem), metres. */
   readonly hemY?: number;
+  /**
+   * false: the strand rests on the skin its whole length, even where the head
+   * curves away beneath it (short hair does not hang free). Default true.
+   */
+  readonly hang?: boolean;
 }
 
 const STEP = 0.002;
@@ -48,7 +53,7 @@ export function traceStrandPath(grid: DistanceGrid, root: Vec3, normal: Vec3, op
   for (let i = 1; i <= steps; i++) {
     const travelled = i * STEP;
     const n = gradient(grid, p[0], p[1], p[2]);
-    if (resting && n[1] < -0.2) resting = false;
+    if (resting && n[1] < -0.2 && options.hang !== false) resting = false;
     let want: Vec3 = resting ? options.comb(p, root) : [0, -1, 0];
     // Along the skin, never into it.
     const into = want[0] * n[0] + want[1] * n[1] + want[2] * n[2];
@@ -91,6 +96,69 @@ export function controlPointsAlong(path: readonly Vec3[], count: number): Vec3[]
     const b = path[i]!;
     lengths.push(lengths[i - 1]! + Math.hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]));
   }
+  return evenlyAlong(path, lengths, count);
+}
+
+/** Arc length of a polyline, metres. */
+export function pathLength(path: readonly Vec3[]): number {
+  let total = 0;
+  for (let i = 1; i < path.length; i++) {
+    const a = path[i - 1]!;
+    const b = path[i]!;
+    total += Math.hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
+  }
+  return total;
+}
+
+/** Control points for a key strand along `path`: one per `spacing` metres plus the ends, between `min` and `max`. */
+export function controlPointCount(path: readonly Vec3[], spacing: number, min: number, max: number): number {
+  return Math.min(max, Math.max(min, Math.round(pathLength(path) / spacing) + 1));
+}
+
+/** m: where controlPointsBending puts the first control point after the root. */
+const ROOT_STEP = 0.01;
+
+/**
+ * `count` control points along a polyline: the root, one a centimetre out
+ * (so the spline leaves the root the way the strand does, rather than on a
+ * chord that cuts under the curve of the skull), then the rest spaced evenly
+ * in arc length plus `bend` metres per radian the path turns: close together
+ * where it curves over the head, far apart where it hangs straight. A long
+ * strand gets a spline that follows the skull with the few points a key
+ * strand may have.
+ */
+export function controlPointsBending(path: readonly Vec3[], count: number, bend: number): Vec3[] {
+  let first = 1;
+  let travelled = 0;
+  for (; first < path.length - 1; first++) {
+    const a = path[first - 1]!;
+    const b = path[first]!;
+    travelled += Math.hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
+    if (travelled >= ROOT_STEP) break;
+  }
+  const rest = path.slice(first);
+  if (count < 3 || rest.length < 2) return controlPointsAlong(path, count);
+  const measure = [0];
+  for (let i = 1; i < rest.length; i++) {
+    const a = rest[i - 1]!;
+    const b = rest[i]!;
+    let turned = 0;
+    if (i >= 2) {
+      const z = rest[i - 2]!;
+      const u = [a[0] - z[0], a[1] - z[1], a[2] - z[2]];
+      const v = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+      const lu = Math.hypot(u[0]!, u[1]!, u[2]!);
+      const lv = Math.hypot(v[0]!, v[1]!, v[2]!);
+      if (lu > 0 && lv > 0) turned = Math.acos(Math.min(1, Math.max(-1, (u[0]! * v[0]! + u[1]! * v[1]! + u[2]! * v[2]!) / (lu * lv))));
+    }
+    measure.push(measure[i - 1]! + Math.hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]) + bend * turned);
+  }
+  return [path[0]!, ...evenlyAlong(rest, measure, count - 1)];
+}
+
+/** `count` points of a polyline at even steps of a measure that grows along it (`measure[i]` at point i), ends included. */
+function evenlyAlong(path: readonly Vec3[], measure: readonly number[], count: number): Vec3[] {
+  const lengths = measure;
   const total = lengths[lengths.length - 1]!;
   const points: Vec3[] = [];
   let j = 1;
