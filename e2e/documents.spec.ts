@@ -102,6 +102,26 @@ test('pasted style text opens; pasted junk says what is wrong and keeps the styl
   await page.getByTestId('open').getByRole('button', { name: 'Open the text' }).click();
   expect(await problemText(page)).toMatch(/pasted text is not a style the studio can open: .*Your current style is unchanged/);
   expect(await styleJson(page)).toBe(before);
+
+  // Pasted straight onto the studio (Ctrl+V with no key strand shape copied): it opens as well.
+  await page.evaluate((t) => {
+    const data = new DataTransfer();
+    data.setData('text/plain', t);
+    document.body.dispatchEvent(new ClipboardEvent('paste', { clipboardData: data, bubbles: true, cancelable: true }));
+  }, text.replace('"name":"Pasted"', '"name":"Pasted again"'));
+  await expect.poll(async () => (await studioState(page)).style.name).toBe('Pasted again');
+});
+
+test('a link opened over unsaved work asks first, and keeping the work keeps it', async ({ page }) => {
+  await openPreset(page, 'curly-short', 0.05);
+  const link = await page.evaluate(() => window.__hair!.documents.link());
+  await edit(page);
+  const before = await styleJson(page);
+  await page.evaluate((l) => (location.hash = l.split('#')[1]!), link);
+  const confirm = page.getByTestId('confirm');
+  await expect(confirm).toBeVisible();
+  await confirm.getByRole('button', { name: 'Keep my style' }).click();
+  expect(await styleJson(page)).toBe(before);
 });
 
 test('the work and its undo steps survive a reload', async ({ page }) => {

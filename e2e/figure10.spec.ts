@@ -1,5 +1,5 @@
 import { expect, test, type Page } from '@playwright/test';
-import { arrowPoint, click, doc, dragAlongArrow, editorState, press, toPage, type V3 } from './editing';
+import { arrowPoint, click, doc, drag, dragAlongArrow, editorState, press, toPage, type V3 } from './editing';
 import { idle, openStudio } from './studio';
 
 // The paper's figure 10 styles made the way a person would: with the tools, by mouse and keyboard.
@@ -71,29 +71,42 @@ async function selectPoint(page: Page, index: number): Promise<void> {
   expect((await editorState(page)).point).toBe(index);
 }
 
+/**
+ * Comb strokes over the head: from each view, strokes in screen space
+ * (fractions of the view, start and end), each starting on the scalp so the
+ * comb takes the drag rather than the camera.
+ */
+async function comb(page: Page, strokes: ReadonlyArray<readonly ['top' | 'side' | 'back' | 'front', number, number, number, number]>): Promise<void> {
+  await press(page, 'c');
+  const box = (await page.locator('#viewport canvas').boundingBox())!;
+  let view = '';
+  for (const [v, x0, y0, x1, y1] of strokes) {
+    if (v !== view) {
+      await page.evaluate((name) => window.__hair!.setView(name), v);
+      await idle(page);
+      view = v;
+    }
+    const from = { x: box.x + box.width * x0, y: box.y + box.height * y0 };
+    if ((await page.evaluate(([x, y]) => window.__hair!.editor.scalpAt(x, y), [from.x, from.y] as const)) === null) continue;
+    await drag(page, from, { x: box.x + box.width * x1, y: box.y + box.height * y1 }, 8);
+  }
+}
+
 test('smooth medium length, made with the tools', async ({ page }) => {
+  test.setTimeout(420_000);
   await openStudio(page, '/?style=empty');
   // Software rendering: a fifth of the strands, the same shapes.
   await page.evaluate(() => window.__hair!.setHair({ densityScale: 0.2 }));
   await growRightHalf(page);
   const wisps = (await doc(page)).wisps.length;
   expect(wisps).toBeGreaterThan(8);
-  // Shape one wisp: the tip pulled further down, so hair falls to the neck.
   await press(page, 'v');
-  // The wisp grown last is still selected.
+  // The wisp grown last is still selected: its tip pulled further down, so the hair is long enough to reach the jaw.
   const shaped = (await editorState(page)).wisps[0]!;
   const tip = async () => (await doc(page)).wisps.find((w) => w.id === shaped)!.keyStrand.at(-1) as V3;
-  // The strand laid down onto the scalp, point by point along the scalp normal (each stops at the clearance above the skin) …
-  for (const index of [1, 2, 3]) {
-    await selectPoint(page, index);
-    await click(page, await arrowPoint(page, 1));
-    const p = (await doc(page)).wisps.find((w) => w.id === shaped)!.keyStrand[index] as V3;
-    await dragAlongArrow(page, await toPage(page, p), 1, -60);
-  }
-  // … and the tip pulled further down, so hair falls to the neck.
   await selectPoint(page, 4);
-  await dragAlongArrow(page, await toPage(page, await tip()), 0, 45);
-  // Copy it, paste it onto every wisp, mirror them all.
+  await dragAlongArrow(page, await toPage(page, await tip()), 0, 60);
+  // That length for every wisp, then the left half by mirroring and the parting filled.
   await press(page, 'Control+c');
   await press(page, 'Control+a');
   await press(page, 'Control+v');
@@ -104,6 +117,18 @@ test('smooth medium length, made with the tools', async ({ page }) => {
   await press(page, 'Control+a');
   await press(page, 'Control+v');
   await press(page, 'Escape');
+  // Combed into place with symmetry on (each stroke combs the other side too):
+  // from the parting out and down over the top, down the sides, down the back.
+  await press(page, 'l');
+  for (let i = 0; i < 6; i++) await press(page, ']');
+  const strokes: Array<['top' | 'side' | 'back', number, number, number, number]> = [];
+  for (let y = 0.28; y <= 0.72; y += 0.11) strokes.push(['top', 0.5, y, 0.85, y + 0.02]);
+  for (let x = 0.32; x <= 0.72; x += 0.1) strokes.push(['side', x, 0.2, x + 0.02, 0.6]);
+  for (let x = 0.36; x <= 0.64; x += 0.07) strokes.push(['back', x, 0.18, x + (x - 0.5) * 0.3, 0.65]);
+  await comb(page, strokes);
+  await press(page, 'l');
+  // The Style tool again: the comb's brush ring leaves the picture.
+  await press(page, 'v');
   for (const view of ['side', 'back'] as const) {
     await page.evaluate((v) => window.__hair!.setView(v), view);
     await idle(page);

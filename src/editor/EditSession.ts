@@ -1,7 +1,7 @@
 import type { StyleStore } from '../app/StyleStore';
 import type { HeadMesh } from '../geometry/head/HeadMesh';
 import type { HairStyle, WispId } from '../model/HairStyle';
-import { OpError, reflectOntoTwin } from '../model/ops';
+import { onSymmetryPlane, OpError, reflectOntoTwin } from '../model/ops';
 import { snapChangedWisps } from '../model/precision';
 import type { EditorState } from './EditorState';
 import { History, type HistorySnapshot } from './History';
@@ -117,7 +117,8 @@ export class EditSession {
       let next = edit(from);
       if (this.state.symmetry) {
         for (const wispId of wisps) {
-          if (next.wisps.some((w) => w.id === wispId)) next = reflectOntoTwin(next, { head: this.head, wispId });
+          // A wisp on the parting is its own mirror: it has no twin to follow it.
+          if (next.wisps.some((w) => w.id === wispId) && !onSymmetryPlane(next, this.head, wispId)) next = reflectOntoTwin(next, { head: this.head, wispId });
         }
       }
       // Control points the edit placed go onto the document's 10 µm grid (small, exact links).

@@ -9,7 +9,7 @@ export { mirrorWisp, type MirrorWispArgs } from './mirrorWisp';
 export { moveControlPoint, type MoveControlPointArgs } from './moveControlPoint';
 export { OpError } from './OpError';
 export { pasteKeyStrand, type PasteKeyStrandArgs } from './pasteKeyStrand';
-export { mirrorTwin, reflectOntoTwin, type ReflectOntoTwinArgs } from './reflectOntoTwin';
+export { mirrorTwin, onSymmetryPlane, reflectOntoTwin, type ReflectOntoTwinArgs } from './reflectOntoTwin';
 export { removeControlPoint } from './removeControlPoint';
 export { setDensity, type SetDensityArgs } from './setDensity';
 export { renameStyle } from './renameStyle';

@@ -23,6 +23,18 @@ export function mirrorTwin(style: HairStyle, head: HeadMesh, wispId: WispId): Wi
   return t < 0 ? null : style.wisps[t]!.id;
 }
 
+/**
+ * Whether the wisp sits on the parting with no twin: some of its triangles
+ * mirror onto others of its own, so it is its own mirror image and symmetry
+ * mode has nothing to keep in step with it.
+ */
+export function onSymmetryPlane(style: HairStyle, head: HeadMesh, wispId: WispId): boolean {
+  const i = style.wisps.findIndex((w) => w.id === wispId);
+  if (i < 0 || twinIndex(style, head, style.wisps[i]!) >= 0) return false;
+  const own = new Set(style.wisps[i]!.triangles);
+  return style.wisps[i]!.triangles.some((t) => own.has(head.mirror[t]!));
+}
+
 const OP = 'reflectOntoTwin';
 
 export interface ReflectOntoTwinArgs {

@@ -2,13 +2,14 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import type { HeadMesh } from '../../../src/geometry/head/HeadMesh';
 import { buildMannequinHead } from '../../../src/geometry/head/mannequin';
 import { checkStyleOnHead } from '../../../src/model/checkStyleOnHead';
-import type { HairStyle, Vec3, Wisp } from '../../../src/model/HairStyle';
+import { emptyStyle, type HairStyle, type Vec3, type Wisp } from '../../../src/model/HairStyle';
 import {
   createWisp,
   mirrorTwin,
   mirrorWisp,
   moveControlPoint,
   OpError,
+  onSymmetryPlane,
   reflectOntoTwin,
   setWispParams,
   setWispTriangles,
@@ -113,5 +114,20 @@ describe('reflectOntoTwin', () => {
 
   it('refuses an unknown wisp', () => {
     expect(() => reflectOntoTwin(twinned, { head, wispId: id('w9') })).toThrow('reflectOntoTwin: the style has no wisp "w9"');
+  });
+});
+
+describe('onSymmetryPlane', () => {
+  it('is true for a twinless wisp on the parting, false for a wisp off it or with a twin', () => {
+    const head = buildMannequinHead();
+    const onPlane = head.scalpTriangles.find((t) => head.mirror[t]! >= 0 && head.mirror[t] !== t && head.topology.centroids[t * 3]! > 0 && head.topology.centroids[t * 3]! < 0.002)!;
+    let style = createWisp(emptyStyle(head, 'Parting'), { head, triangles: [onPlane, head.mirror[onPlane]!] });
+    expect(onSymmetryPlane(style, head, style.wisps[0]!.id)).toBe(true);
+    const side = head.scalpTriangles.find((t) => head.topology.centroids[t * 3]! > 0.05 && head.mirror[t]! >= 0)!;
+    style = createWisp(style, { head, triangles: [side] });
+    const sideId = style.wisps[1]!.id;
+    expect(onSymmetryPlane(style, head, sideId)).toBe(false);
+    style = mirrorWisp(style, { head, wispId: sideId });
+    expect(onSymmetryPlane(style, head, sideId)).toBe(false);
   });
 });
