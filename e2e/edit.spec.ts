@@ -1,5 +1,5 @@
 import { expect, test, type Page } from '@playwright/test';
-import { arrowPoint, click, doc, docText, drag, dragAlongArrow, dot3, editorState, length3, offAxis, press, sub, toPage, wispWithSelectedPoint, type V3 } from './editing';
+import { arrowPoint, click, doc, docText, drag, dragAlongArrow, dot3, editorState, GRID_STRAY, length3, offAxis, press, strayFrom, sub, toPage, wispWithSelectedPoint, type V3 } from './editing';
 import type { PNG } from 'pngjs';
 import { canvasPixels, differingAround, idle, openPreset, openStudio } from './studio';
 
@@ -64,7 +64,7 @@ test.describe('shaping a key strand', () => {
     const moved = (await doc(page)).wisps.find((w) => w.id === id)!.keyStrand[3]!;
     const d = sub(moved, start);
     expect(length3(d)).toBeGreaterThan(0.003);
-    expect(offAxis(d, g0.axes[0])).toBeLessThan(1e-6);
+    expect(strayFrom(d, g0.axes[0])).toBeLessThan(GRID_STRAY);
     // Click the yellow arrow of another direction: it becomes active (red), and the drag follows it.
     const g1 = (await page.evaluate(() => window.__hair!.editor.gizmo()))!;
     const pick = (await page.evaluate(() => window.__hair!.editor.gizmo()))!;
@@ -76,7 +76,7 @@ test.describe('shaping a key strand', () => {
     const again = (await doc(page)).wisps.find((w) => w.id === id)!.keyStrand[3]!;
     const d2 = sub(again, moved);
     expect(length3(d2)).toBeGreaterThan(0.002);
-    expect(offAxis(d2, g1.axes[axis])).toBeLessThan(1e-6);
+    expect(strayFrom(d2, g1.axes[axis])).toBeLessThan(GRID_STRAY);
     expect(state.summary).toContain(axis === 1 ? 'normal' : 'perpendicular');
   });
 
@@ -102,7 +102,7 @@ test.describe('shaping a key strand', () => {
     const moved = (await doc(page)).wisps.find((w) => w.id === id)!.keyStrand[3]!;
     const d = sub(moved, point);
     expect(length3(d)).toBeGreaterThan(0.002);
-    expect(offAxis(d, turned.axes[axis])).toBeLessThan(1e-6);
+    expect(strayFrom(d, turned.axes[axis])).toBeLessThan(GRID_STRAY);
     expect(offAxis(d, before.axes[axis])).toBeGreaterThan(0.5);
   });
 
@@ -141,7 +141,7 @@ test.describe('shaping a key strand', () => {
     await dragAlongArrow(page, await toPage(page, point), 1, -250);
     const after = (await doc(page)).wisps.find((w) => w.id === id)!.keyStrand[1]! as V3;
     expect(length3(sub(after, point))).toBeGreaterThan(0.001);
-    expect(offAxis(sub(after, point), g.axes[1])).toBeLessThan(1e-6);
+    expect(strayFrom(sub(after, point), g.axes[1])).toBeLessThan(GRID_STRAY);
     expect(await page.evaluate((p) => window.__hair!.editor.distanceToSkin(p), after)).toBeGreaterThan(0.0049);
   });
 });
@@ -207,7 +207,10 @@ test.describe('copying and mirroring wisps', () => {
     const pasted = (await doc(page)).wisps.find((w) => w.id === b)!.keyStrand;
     expect(pasted[0]).toEqual(unshaped[0]); // the root stays on its own triangle
     const want = shapeOf(shaped);
-    shapeOf(pasted).forEach((v, i) => expect(v).toBeCloseTo(want[i]!, 6));
+    // The same shape: segment lengths to within the 10 µm grid points are kept on, and the
+    // bends between them to what that grid allows on the shortest (millimetre) segments.
+    const segments = pasted.length - 1;
+    shapeOf(pasted).forEach((v, i) => expect(Math.abs(v - want[i]!)).toBeLessThan(i < segments ? GRID_STRAY : 2e-3));
     expect((await doc(page)).wisps.find((w) => w.id === a)!.keyStrand).toEqual(shaped);
   });
 

@@ -54,6 +54,18 @@ export async function wispWithSelectedPoint(page: Page, point: number, view: 'to
 export const sub = (a: readonly number[], b: readonly number[]): V3 => [a[0]! - b[0]!, a[1]! - b[1]!, a[2]! - b[2]!];
 export const dot3 = (a: readonly number[], b: readonly number[]): number => a[0]! * b[0]! + a[1]! * b[1]! + a[2]! * b[2]!;
 export const length3 = (a: readonly number[]): number => Math.hypot(a[0]!, a[1]!, a[2]!);
+/**
+ * m: how far an edited control point may stray from where the tool's math
+ * puts it: points are stored on a 10 µm grid, so each is within √3 × 5 µm,
+ * and a displacement between two of them within twice that.
+ */
+export const GRID_STRAY = 1.8e-5;
+
+/** How far (m) a displacement strays sideways from the direction `axis`. */
+export function strayFrom(d: readonly number[], axis: readonly number[]): number {
+  return offAxis(d, axis) * length3(d);
+}
+
 /** How far (as a fraction of its length) a displacement strays from the direction `axis`. */
 export function offAxis(d: readonly number[], axis: readonly number[]): number {
   const along = dot3(d, axis);
