@@ -41,11 +41,9 @@ function requestedPreset(): string | null {
   return wanted;
 }
 
-async function presetOrEmpty(head: HeadMesh, presets: readonly PresetEntry[], id: string): Promise<{ style: HairStyle; presetId: string }> {
-  if (id === EMPTY) return { style: emptyStyle(head, 'Untitled'), presetId: '' };
-  const entry = presets.find((p) => p.id === id) ?? presets.find((p) => p.id === DEFAULT_PRESET);
-  if (!entry) return { style: emptyStyle(head, 'Untitled'), presetId: '' };
-  return { style: await loadPreset(entry, head), presetId: entry.id };
+async function presetOrEmpty(head: HeadMesh, presets: readonly PresetEntry[], id: string): Promise<HairStyle> {
+  const entry = id === EMPTY ? undefined : (presets.find((p) => p.id === id) ?? presets.find((p) => p.id === DEFAULT_PRESET));
+  return entry ? loadPreset(entry, head) : emptyStyle(head, 'Untitled');
 }
 
 async function boot(): Promise<void> {
@@ -68,10 +66,10 @@ async function boot(): Promise<void> {
   const kept = await Autosaver.restore(store, head);
   const restored = kept?.ok ? kept.session : null;
   let presets: PresetEntry[] = [];
-  let initial: { style: HairStyle; presetId: string } = { style: emptyStyle(head, 'Untitled'), presetId: '' };
+  let initial: HairStyle = emptyStyle(head, 'Untitled');
   try {
     presets = await loadPresetIndex();
-    if (restored) initial = { style: restored.history.current, presetId: '' };
+    if (restored) initial = restored.history.current;
     else if (!link || wanted !== null) initial = await presetOrEmpty(head, presets, wanted ?? DEFAULT_PRESET);
   } catch (error) {
     showMessage(message, 'The style could not be opened', `${describe(error)}. The studio starts with an empty style.`);
@@ -81,10 +79,10 @@ async function boot(): Promise<void> {
     studio = new Studio(
       { viewport: element('viewport'), toolbar: element('toolbar'), tools: element('tools'), status: element('status'), panels: element('panels') },
       head,
-      initial.style,
+      initial,
       { documentItems: Documents.toolbarItems(() => documents) },
     );
-    studio.openStyle(initial.style, initial.presetId);
+    studio.openStyle(initial);
     documents = new Documents(studio, head, presets, store, restored);
     documentsRef = documents;
     if (kept && !kept.ok) void showProblem('Your last session could not be restored', `${kept.error.message} It is kept in this browser, untouched; the studio starts afresh.`);

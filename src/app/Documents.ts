@@ -67,7 +67,7 @@ export class Documents {
   }
 
   /** Replaces the style, asking first when that would discard unsaved work. Resolves whether it was opened. */
-  async open(style: HairStyle, source: Source, presetId = '', ask = true): Promise<boolean> {
+  async open(style: HairStyle, source: Source, ask = true): Promise<boolean> {
     if (ask && this.unsaved && this.studio.store.current !== style) {
       const what = source === 'new' ? 'Start a new style' : `Open “${style.name || 'Untitled'}”`;
       const go = await confirmDiscard(
@@ -77,9 +77,9 @@ export class Documents {
       );
       if (!go) return false;
     }
-    this.studio.openStyle(style, presetId);
+    // Opening resets the undo history, which schedules the autosave.
+    this.studio.openStyle(style);
     this.baseline = style;
-    this.autosaver.schedule();
     this.showTitle();
     return true;
   }
@@ -102,7 +102,7 @@ export class Documents {
         await showProblem(PROBLEM_TITLE.preset, error instanceof Error ? error.message : String(error));
         return false;
       }
-      return this.open(style, 'preset', entry.id);
+      return this.open(style, 'preset');
     });
   }
 

@@ -74,7 +74,6 @@ export class Studio {
   private readonly help: HelpOverlay;
   private readonly overlay = new EditorOverlay();
   private readonly status: StatusBar;
-  private presetId = '';
   /** Called as each wisp's new strands reach the renderer (benchmarks wait on it). */
   readonly strandsArrived = new Set<(wispId: string) => void>();
 
@@ -198,9 +197,8 @@ export class Studio {
     this.showStyle(style);
   }
 
-  /** Replaces the whole style (opening a preset or a file): undo starts again from it. `presetId` names a built-in one. */
-  openStyle(style: HairStyle, presetId = ''): void {
-    this.presetId = presetId;
+  /** Replaces the whole style (opening a preset or a file): undo starts again from it. */
+  openStyle(style: HairStyle): void {
     this.store.set(style);
     this.session.reset(style);
     this.toolbar.refresh();
@@ -208,15 +206,10 @@ export class Studio {
 
   /** The work kept from last time, with its undo and redo steps. */
   restoreHistory(snapshot: HistorySnapshot<HairStyle>): void {
-    this.presetId = '';
     this.session.restore(snapshot);
     this.toolbar.refresh();
   }
 
-  /** The built-in style last opened as it was, or ''. */
-  get openedPreset(): string {
-    return this.presetId;
-  }
 
   /** The offset distribution every wisp uses, or 'mixed'. */
   distribution(): Distribution | 'mixed' {

@@ -110,7 +110,7 @@ export function installTestHandle(ready: Promise<void>, studio: () => Studio | n
       const result = validateStyle(doc, s.head);
       if (!result.ok) return result.error.message;
       const d = documents();
-      if (d) void d.open(result.style, 'file', '', false);
+      if (d) void d.open(result.style, 'file', false);
       else s.openStyle(result.style);
       return null;
     },

@@ -1,6 +1,6 @@
 import type { HeadMesh } from '../geometry/head/HeadMesh';
 import type { HairStyle } from '../model/HairStyle';
-import { validateStyle } from '../model/validateStyle';
+import { readStyleText } from './readStyle';
 
 /** A built-in style, as listed in public/styles/index.json. */
 export interface PresetEntry {
@@ -46,16 +46,9 @@ export async function loadPresetIndex(): Promise<PresetEntry[]> {
     }));
 }
 
-/** Loads and validates one built-in style for `head`. */
+/** Loads one built-in style for `head`, read like any style file (size, JSON, version, validator). */
 export async function loadPreset(entry: PresetEntry, head: HeadMesh): Promise<HairStyle> {
-  const text = await fetchText(new URL(entry.file, stylesFolder()));
-  let parsed: unknown;
-  try {
-    parsed = JSON.parse(text);
-  } catch (error) {
-    throw new Error(`${entry.file} is not valid JSON: ${error instanceof Error ? error.message : String(error)}`);
-  }
-  const result = validateStyle(parsed, head);
-  if (!result.ok) throw new Error(`${entry.file}: ${result.error.message}`);
+  const result = readStyleText(await fetchText(new URL(entry.file, stylesFolder())), head, entry.file);
+  if (!result.ok) throw new Error(result.error.message);
   return result.style;
 }

@@ -4,21 +4,21 @@
  * style names and file names come from outside.
  */
 
-function element<K extends keyof HTMLElementTagNameMap>(tag: K, text?: string, className?: string): HTMLElementTagNameMap[K] {
+export function element<K extends keyof HTMLElementTagNameMap>(tag: K, text?: string, className?: string): HTMLElementTagNameMap[K] {
   const e = document.createElement(tag);
   if (text !== undefined) e.textContent = text;
   if (className) e.className = className;
   return e;
 }
 
-function button(label: string, className = ''): HTMLButtonElement {
+export function button(label: string, className = ''): HTMLButtonElement {
   const b = element('button', label, className);
   b.type = 'button';
   return b;
 }
 
 /** Opens a dialog with a heading and content; resolves with what `close` is given (Escape gives `cancelValue`). */
-function modal<T>(title: string, build: (close: (value: T) => void, dialog: HTMLDialogElement) => HTMLElement[], cancelValue: T, testId: string): Promise<T> {
+export function modal<T>(title: string, build: (close: (value: T) => void, dialog: HTMLDialogElement) => HTMLElement[], cancelValue: T, testId: string): Promise<T> {
   return new Promise((resolve) => {
     const dialog = element('dialog', undefined, 'panel dialog');
     dialog.dataset.testid = testId;

@@ -3,7 +3,7 @@ import { triangleOwners } from '../ownership';
 import { combWisps } from '../../model/ops';
 import type { PointerInfo } from '../ScreenSpace';
 import { brushAt, showBrush, type BrushCursor } from './ScalpTool';
-import type { Tool, ToolContext } from './Tool';
+import { beginEdit, endEdit, type Tool, type ToolContext } from './Tool';
 
 /** m the pointer must travel over the scalp before its direction counts (a shorter step is mostly noise). */
 const MIN_STEP = 0.003;
@@ -29,8 +29,7 @@ export class CombTool implements Tool {
     if (!brush) return false;
     this.last = brush.at;
     this.strokeStart = this.c.session.current;
-    this.c.session.begin('Comb');
-    this.c.setInteracting(true);
+    beginEdit(this.c, 'Comb');
     return true;
   }
 
@@ -51,8 +50,7 @@ export class CombTool implements Tool {
     if (!this.last) return;
     this.last = null;
     this.strokeStart = null;
-    this.c.session.commit();
-    this.c.setInteracting(false);
+    endEdit(this.c, true);
   }
 
   hover(p: PointerInfo | null): void {
@@ -63,8 +61,7 @@ export class CombTool implements Tool {
     if (!this.last) return;
     this.last = null;
     this.strokeStart = null;
-    this.c.session.cancel();
-    this.c.setInteracting(false);
+    endEdit(this.c, false);
   }
 
   /** Wisps growing on the scalp under the brush (combing changes no triangles, so the stroke's first document tells who owns what). */

@@ -1,7 +1,7 @@
 import { anchorNormal } from '../../model/scalpAnchor';
 import { setDensity } from '../../model/ops';
 import type { PointerInfo } from '../ScreenSpace';
-import type { Tool, ToolContext } from './Tool';
+import { beginEdit, endEdit, type Tool, type ToolContext } from './Tool';
 
 /** What a brush stroke does to the triangles it passes over. */
 type Stroke = 'add' | 'remove';
@@ -96,8 +96,7 @@ export class DensityTool implements Tool {
     const brush = brushAt(this.c, p);
     if (!brush) return false;
     this.painted = new Set();
-    this.c.session.begin('Paint density');
-    this.c.setInteracting(true);
+    beginEdit(this.c, 'Paint density');
     this.paint(brush.triangles);
     return true;
   }
@@ -111,8 +110,7 @@ export class DensityTool implements Tool {
   up(): void {
     if (!this.painted) return;
     this.painted = null;
-    this.c.session.commit();
-    this.c.setInteracting(false);
+    endEdit(this.c, true);
   }
 
   hover(p: PointerInfo | null): void {
@@ -122,8 +120,7 @@ export class DensityTool implements Tool {
   cancel(): void {
     if (!this.painted) return;
     this.painted = null;
-    this.c.session.cancel();
-    this.c.setInteracting(false);
+    endEdit(this.c, false);
   }
 
   private paint(triangles: readonly number[]): void {

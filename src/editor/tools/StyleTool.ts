@@ -5,7 +5,7 @@ import type { Axis } from '../EditorState';
 import { keyStrandSamples, triangleOwners } from '../ownership';
 import { distanceToSegment, type PointerInfo } from '../ScreenSpace';
 import { dragAlongAxis, keepOutsideHead, rotateFrameAbout, type FrameRotation } from '../stylingFrame';
-import type { Tool, ToolContext } from './Tool';
+import { beginEdit, endEdit, type Tool, type ToolContext } from './Tool';
 
 /** Pixels around a handle that still hit it (the paper's hit region). */
 const HIT_PX = 9;
@@ -76,8 +76,7 @@ export class StyleTool implements Tool {
     if (!s.moved) {
       if (Math.hypot(p.x - s.x, p.y - s.y) < 2) return;
       s.moved = true;
-      this.c.session.begin('Move control point');
-      this.c.setInteracting(true);
+      beginEdit(this.c, 'Move control point');
     }
     const project = (q: Vec3): readonly [number, number] => {
       const r = this.c.screen.project(q);
@@ -91,8 +90,7 @@ export class StyleTool implements Tool {
 
   up(): void {
     if (this.state.kind === 'dragging' && this.state.moved) {
-      this.c.session.commit();
-      this.c.setInteracting(false);
+      endEdit(this.c, true);
     }
     this.state = { kind: 'idle' };
   }
@@ -101,8 +99,7 @@ export class StyleTool implements Tool {
 
   cancel(): void {
     if (this.state.kind === 'dragging' && this.state.moved) {
-      this.c.session.cancel();
-      this.c.setInteracting(false);
+      endEdit(this.c, false);
     }
     if (this.state.kind === 'rotating') {
       this.c.state.rotations.set(this.state.wisp, this.state.start);

@@ -41,3 +41,16 @@ export interface Tool {
   /** Escape, or the pointer was lost: undo what the gesture did so far. */
   cancel(): void;
 }
+
+/** An editing gesture starts: what follows until it ends is one undo step, drawn at preview quality. */
+export function beginEdit(c: ToolContext, label: string): void {
+  c.session.begin(label);
+  c.setInteracting(true);
+}
+
+/** The gesture ends: kept as one undo step, or (Escape, a lost pointer) undone. Full quality again. */
+export function endEdit(c: ToolContext, keep: boolean): void {
+  if (keep) c.session.commit();
+  else c.session.cancel();
+  c.setInteracting(false);
+}
