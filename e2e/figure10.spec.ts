@@ -144,6 +144,13 @@ test('curly short, made with the tools', async ({ page }) => {
   await press(page, 'v');
   const shaped = (await editorState(page)).wisps[0]!;
   const strand = async () => (await doc(page)).wisps.find((w) => w.id === shaped)!.keyStrand;
+  // Short hair sits on the head: the strand laid down first, point by point along the scalp normal
+  // (each stops at the clearance above the skin), so the curls pasted everywhere hug the scalp.
+  for (const index of [1, 2, 3]) {
+    await selectPoint(page, index);
+    await click(page, await arrowPoint(page, 1));
+    await dragAlongArrow(page, await toPage(page, (await strand())[index] as V3), 1, -60);
+  }
   // A curl: more control points, pushed alternately either way across the strand.
   // From the tip back, so the points already placed keep their numbers.
   for (const after of [3, 2, 1, 0]) {
