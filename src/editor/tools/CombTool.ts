@@ -1,4 +1,4 @@
-import type { HairStyle, Vec3, WispId } from '../../model/HairStyle';
+import type { Vec3, WispId } from '../../model/HairStyle';
 import { triangleOwners } from '../ownership';
 import { combWisps } from '../../model/ops';
 import type { PointerInfo } from '../ScreenSpace';
@@ -15,9 +15,11 @@ const MIN_STEP = 0.003;
  * point at a time. A whole stroke is one undo step.
  */
 export class CombTool implements Tool {
-  /** Where the stroke was last sampled, or null when no stroke is under way. */
-  private last: Vec3 | null = null;
-  private strokeStart: HairStyle | null = null;
+  /**
+   * The stroke under way: where it was last sampled, and which wisp owns each
+   * triangle (combing changes no triangles, so the first document tells).
+   */
+  private stroke: { last: Vec3; owners: Int32Array } | null = null;
 
   constructor(
     private readonly c: ToolContext,
@@ -27,8 +29,7 @@ export class CombTool implements Tool {
   down(p: PointerInfo): boolean {
     const brush = brushAt(this.c, p);
     if (!brush) return false;
-    this.last = brush.at;
-    this.strokeStart = this.c.session.current;
+    this.stroke = { last: brush.at, owners: triangleOwners(this.c.session.current, this.c.head) };
     beginEdit(this.c, 'Comb');
     return true;
   }
@@ -36,20 +37,20 @@ export class CombTool implements Tool {
   move(p: PointerInfo): void {
     const brush = brushAt(this.c, p);
     showBrush(this.c, this.cursor, brush);
-    if (!brush || !this.last) return;
-    const d: Vec3 = [brush.at[0] - this.last[0], brush.at[1] - this.last[1], brush.at[2] - this.last[2]];
+    const stroke = this.stroke;
+    if (!brush || !stroke) return;
+    const d: Vec3 = [brush.at[0] - stroke.last[0], brush.at[1] - stroke.last[1], brush.at[2] - stroke.last[2]];
     if (Math.hypot(...d) < MIN_STEP) return;
-    this.last = brush.at;
-    const wispIds = this.wispsUnder(brush.triangles);
+    stroke.last = brush.at;
+    const wispIds = this.wispsUnder(stroke.owners, brush.triangles);
     if (wispIds.length === 0) return;
     // Each step combs what is under the brush now, on top of what the stroke has done so far.
     this.c.session.accumulate((doc) => combWisps(doc, { head: this.c.head, wispIds, direction: d }), wispIds);
   }
 
   up(): void {
-    if (!this.last) return;
-    this.last = null;
-    this.strokeStart = null;
+    if (!this.stroke) return;
+    this.stroke = null;
     endEdit(this.c, true);
   }
 
@@ -58,18 +59,16 @@ export class CombTool implements Tool {
   }
 
   cancel(): void {
-    if (!this.last) return;
-    this.last = null;
-    this.strokeStart = null;
+    if (!this.stroke) return;
+    this.stroke = null;
     endEdit(this.c, false);
   }
 
-  /** Wisps growing on the scalp under the brush (combing changes no triangles, so the stroke's first document tells who owns what). */
-  private wispsUnder(triangles: readonly number[]): WispId[] {
-    const doc = this.c.session.current;
-    const owner = triangleOwners(this.strokeStart ?? doc, this.c.head);
+  /** Wisps growing on the scalp under the brush. */
+  private wispsUnder(owners: Int32Array, triangles: readonly number[]): WispId[] {
+    const wisps = this.c.session.current.wisps;
     const found = new Set<number>();
-    for (const t of triangles) if (owner[t]! >= 0) found.add(owner[t]!);
-    return [...found].map((w) => doc.wisps[w]!.id);
+    for (const t of triangles) if (owners[t]! >= 0) found.add(owners[t]!);
+    return [...found].map((w) => wisps[w]!.id);
   }
 }
