@@ -217,8 +217,9 @@ test('the gallery shows every built-in style with its picture and opens one with
   const gallery = page.getByTestId('gallery');
   const tiles = gallery.locator('[data-preset]');
   await expect(tiles).toHaveCount(6);
-  const loaded = await gallery.locator('img').evaluateAll((imgs) => imgs.map((i) => (i as HTMLImageElement).complete && (i as HTMLImageElement).naturalWidth > 0));
-  expect(loaded).toEqual([true, true, true, true, true, true]);
+  // The pictures load as the gallery opens: wait for them, then every one must have drawn.
+  const loaded = () => gallery.locator('img').evaluateAll((imgs) => imgs.map((i) => (i as HTMLImageElement).complete && (i as HTMLImageElement).naturalWidth > 0));
+  await expect.poll(loaded).toEqual([true, true, true, true, true, true]);
   await gallery.locator('[data-preset="short-crop"]').click();
   await expect.poll(async () => (await studioState(page)).style.name).toBe('Short crop');
   await idle(page);
