@@ -1,0 +1,30 @@
+import { GroomError, type Groom } from './Groom';
+import { HAIR_SIGNATURE } from './hairFormat';
+import { readData } from './readData';
+import { readHair } from './readHair';
+import { readTfx } from './readTfx';
+
+/** The strand files the app imports, by extension. */
+export const GROOM_FILE_TYPES = Object.freeze({
+  '.hair': 'Cem Yuksel HAIR',
+  '.tfx': 'AMD TressFX',
+  '.data': 'USC-HairSalon',
+});
+
+/**
+ * Reads a strand file, choosing the reader by the file name's extension
+ * (any case). A name without a known one is tried as .hair when it starts
+ * with the HAIR signature: .tfx and .data have no signature to tell them by,
+ * and guessing at those would turn a wrong file into nonsense strands.
+ */
+export function readGroom(bytes: Uint8Array, fileName: string): Groom {
+  const name = fileName.toLowerCase();
+  if (name.endsWith('.hair')) return readHair(bytes);
+  if (name.endsWith('.tfx')) return readTfx(bytes);
+  if (name.endsWith('.data')) return readData(bytes);
+  if (bytes.length >= 4 && String.fromCharCode(...bytes.subarray(0, 4)) === HAIR_SIGNATURE) return readHair(bytes);
+  const known = Object.entries(GROOM_FILE_TYPES)
+    .map(([ext, what]) => `${ext} (${what})`)
+    .join(', ');
+  throw new GroomError('file type', `"${fileName}" is not a strand file the app reads. It reads ${known}.`);
+}

@@ -1,0 +1,207 @@
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import { GroomError, type Groom } from '../../../src/io/groom/Groom';
+import { readData } from '../../../src/io/groom/readData';
+import { readGroom } from '../../../src/io/groom/readGroomFile';
+import { readHair } from '../../../src/io/groom/readHair';
+import { readTfx } from '../../../src/io/groom/readTfx';
+import { writeHair } from '../../../src/io/groom/writeHair';
+import { expectWholeGroom, f32, makeData, makeTfx, smallGroom } from './groomFixtures';
+
+/**
+ * Hostile input for every strand reader: random bytes, and small valid files
+ * damaged at random (bits flipped, bytes set, cut, lengthened, header counts
+ * overwritten with huge numbers). Each run must give a whole groom or a
+ * GroomError, never any other throw, and quickly: the readers check sizes
+ * before they allocate, so a header that lies costs nothing.
+ */
+const RUNS = 10_000;
+/**
+ * ms one read may take. The files are at most a few hundred bytes, so
+ * anything near this is a reader that trusted a count. This machine is
+ * shared, and a GC pause or a busy core now and then stretches one read past
+ * it: a read over the bound is timed again, twice, and its fastest time is
+ * the one held to it, so that only an input that is slow every time fails.
+ */
+const MAX_MS = 50;
+const RETIMES = 2;
+/** The whole property; 10,000 small runs take a second or two. */
+const TIMEOUT_MS = 120_000;
+
+type Mutation =
+  | { kind: 'flip'; at: number; bit: number }
+  | { kind: 'set'; at: number; value: number }
+  | { kind: 'word'; at: number; value: number }
+  | { kind: 'truncate'; at: number }
+  | { kind: 'insert'; at: number; bytes: Uint8Array }
+  | { kind: 'delete'; at: number; length: number };
+
+/** 32-bit values a lying header might hold: the limits and just past them, sign bits, all ones. */
+const bigWord = fc.oneof(
+  fc.constantFrom(0, 1, 2, 3, 4, 5, 32, 64, 65_535, 65_536, 300_000, 300_001, 20_000_000, 20_000_001, 0x7fffffff, 0x80000000, 0xfffffffe, 0xffffffff),
+  fc.nat({ max: 0xffffffff }),
+);
+
+/** Damage where it matters most: `wordsAt` are the byte offsets of the format's counts and offsets. */
+function mutations(wordsAt: readonly number[]): fc.Arbitrary<Mutation[]> {
+  const mutation: fc.Arbitrary<Mutation> = fc.oneof(
+    { arbitrary: fc.record({ kind: fc.constant('flip' as const), at: fc.nat(), bit: fc.nat(7) }), weight: 3 },
+    { arbitrary: fc.record({ kind: fc.constant('set' as const), at: fc.nat(), value: fc.oneof(fc.nat(255), fc.constantFrom(0, 0x7f, 0x80, 0xff)) }), weight: 2 },
+    { arbitrary: fc.record({ kind: fc.constant('word' as const), at: fc.constantFrom(...wordsAt), value: bigWord }), weight: 3 },
+    fc.record({ kind: fc.constant('truncate' as const), at: fc.nat() }),
+    fc.record({ kind: fc.constant('insert' as const), at: fc.nat(), bytes: fc.uint8Array({ minLength: 1, maxLength: 12 }) }),
+    fc.record({ kind: fc.constant('delete' as const), at: fc.nat(), length: fc.integer({ min: 1, max: 12 }) }),
+  );
+  return fc.array(mutation, { minLength: 1, maxLength: 4 });
+}
+
+/** `input` with the mutations applied in turn; positions wrap around its length. */
+function mutate(input: Uint8Array, list: readonly Mutation[]): Uint8Array {
+  const b = Array.from(input);
+  for (const m of list) {
+    const n = b.length;
+    switch (m.kind) {
+      case 'flip':
+        if (n) b[m.at % n] = b[m.at % n]! ^ (1 << m.bit);
+        break;
+      case 'set':
+        if (n) b[m.at % n] = m.value;
+        break;
+      case 'word':
+        for (let i = 0; i < 4; i++) if (m.at + i < n) b[m.at + i] = (m.value >>> (8 * i)) & 0xff;
+        break;
+      case 'truncate':
+        b.length = m.at % (n + 1);
+        break;
+      case 'insert':
+        b.splice(m.at % (n + 1), 0, ...m.bytes);
+        break;
+      case 'delete':
+        if (n) b.splice(m.at % n, m.length);
+        break;
+    }
+  }
+  return Uint8Array.from(b);
+}
+
+/** Files of one format: whole, damaged, random bytes after a good start, and random bytes. */
+function inputs(valid: fc.Arbitrary<Uint8Array>, wordsAt: readonly number[], magic?: Uint8Array): fc.Arbitrary<Uint8Array> {
+  const damaged = fc.tuple(valid, mutations(wordsAt)).map(([file, list]) => mutate(file, list));
+  const start = fc.tuple(valid, fc.nat(), fc.uint8Array({ maxLength: 200 })).map(([file, cut, tail]) => {
+    const keep = file.subarray(0, cut % (file.length + 1));
+    const out = new Uint8Array(keep.length + tail.length);
+    out.set(keep);
+    out.set(tail, keep.length);
+    return out;
+  });
+  const random = fc.uint8Array({ maxLength: 400 });
+  const options = [
+    { arbitrary: valid, weight: 1 },
+    { arbitrary: damaged, weight: 6 },
+    { arbitrary: start, weight: 2 },
+    { arbitrary: random, weight: 1 },
+  ];
+  if (magic) {
+    const signed = fc.uint8Array({ maxLength: 300 }).map((tail) => Uint8Array.from([...magic, ...tail]));
+    options.push({ arbitrary: signed, weight: 1 });
+  }
+  return fc.oneof(...options);
+}
+
+const hairFiles = smallGroom(6, 5).chain((g) => fc.string({ maxLength: 20 }).map((text) => writeHair(g, { text })));
+const tfxFiles = fc
+  .record({
+    perStrand: fc.constantFrom(4, 8),
+    strands: fc.integer({ min: 1, max: 3 }),
+    strandUV: fc.boolean(),
+    vertexUV: fc.boolean(),
+    thickness: fc.boolean(),
+    colours: fc.boolean(),
+  })
+  .chain((o) => {
+    const n = o.perStrand * o.strands;
+    const floats = (k: number) => fc.array(f32, { minLength: k, maxLength: k }).map((a) => Float32Array.from(a));
+    return fc.tuple(floats(3 * n), floats(o.strands), floats(3 * n)).map(([positions, thickness, colours]) =>
+      makeTfx(o.perStrand, positions, { strandUV: o.strandUV, vertexUV: o.vertexUV, ...(o.thickness && { thickness }), ...(o.colours && { colours }) }),
+    );
+  });
+const dataFiles = fc
+  .array(fc.integer({ min: 0, max: 5 }).chain((n) => fc.array(f32, { minLength: 3 * n, maxLength: 3 * n })), { maxLength: 6 })
+  .map((strands) => makeData(strands));
+
+const HAIR_WORDS = [4, 8, 12, 16, 20, 128];
+const TFX_WORDS = [0, 4, 8, 12, 16, 20, 24, 28];
+const DATA_WORDS = [0, 4, 16, 28, 40];
+
+/** Reads every input, timing each; keeps the slowest and checks the contract on what comes back. */
+function fuzz(read: (bytes: Uint8Array) => Groom, files: fc.Arbitrary<Uint8Array>): { read: number; refused: number; maxMs: number } {
+  let maxMs = 0;
+  let slowest = '';
+  let ok = 0;
+  let refused = 0;
+  fc.assert(
+    fc.property(files, (bytes) => {
+      const start = performance.now();
+      let groom: Groom | undefined;
+      try {
+        groom = read(bytes);
+      } catch (error) {
+        if (!(error instanceof GroomError)) throw error;
+        expect(error.field.length).toBeGreaterThan(0);
+        expect(error.message.length).toBeGreaterThan(10);
+        expect(error.message.length).toBeLessThan(1000);
+        refused++;
+      }
+      let ms = performance.now() - start;
+      for (let i = 0; i < RETIMES && ms > MAX_MS; i++) {
+        const again = performance.now();
+        try {
+          read(bytes);
+        } catch {
+          // Its outcome was checked above; only the time counts here.
+        }
+        ms = Math.min(ms, performance.now() - again);
+      }
+      if (ms > maxMs) {
+        maxMs = ms;
+        slowest = Buffer.from(bytes.subarray(0, 64)).toString('hex');
+      }
+      if (groom) {
+        expectWholeGroom(groom);
+        ok++;
+      }
+    }),
+    { numRuns: RUNS },
+  );
+  expect(maxMs, `slowest input starts ${slowest}`).toBeLessThan(MAX_MS);
+  return { read: ok, refused, maxMs };
+}
+
+function report(name: string, r: { read: number; refused: number; maxMs: number }): void {
+  console.log(`${name}: ${RUNS} runs, ${r.read} read, ${r.refused} refused, slowest ${r.maxMs.toFixed(2)} ms`);
+  // Both outcomes must be exercised, or the inputs are not testing the reader.
+  expect(r.read).toBeGreaterThan(RUNS / 20);
+  expect(r.refused).toBeGreaterThan(RUNS / 5);
+}
+
+describe('fuzzing the strand readers', () => {
+  it(`readHair: ${RUNS} random and damaged .hair files`, { timeout: TIMEOUT_MS }, () => {
+    report('readHair', fuzz(readHair, inputs(hairFiles, HAIR_WORDS, Uint8Array.from([72, 65, 73, 82]))));
+  });
+
+  it(`readTfx: ${RUNS} random and damaged .tfx files`, { timeout: TIMEOUT_MS }, () => {
+    report('readTfx', fuzz(readTfx, inputs(tfxFiles, TFX_WORDS)));
+  });
+
+  it(`readData: ${RUNS} random and damaged .data files`, { timeout: TIMEOUT_MS }, () => {
+    report('readData', fuzz(readData, inputs(dataFiles, DATA_WORDS)));
+  });
+
+  it(`readGroom: ${RUNS} files of any of the three kinds under any name`, { timeout: TIMEOUT_MS }, () => {
+    const any = fc.oneof(inputs(hairFiles, HAIR_WORDS), inputs(tfxFiles, TFX_WORDS), inputs(dataFiles, DATA_WORDS));
+    const names = fc.constantFrom('a.hair', 'b.TFX', 'c.data', 'd.Hair', 'noextension', 'e.obj', '.hair', 'hair', 'f.tfx.bak');
+    let name = '';
+    const files = fc.tuple(any, names).map(([bytes, n]) => ((name = n), bytes));
+    report('readGroom', fuzz((bytes) => readGroom(bytes, name), files));
+  });
+});

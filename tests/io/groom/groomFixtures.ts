@@ -1,0 +1,121 @@
+import { existsSync, readFileSync } from 'node:fs';
+import path from 'node:path';
+import fc from 'fast-check';
+import { expect } from 'vitest';
+import type { Groom } from '../../../src/io/groom/Groom';
+import type { HairStrands } from '../../../src/io/groom/writeHair';
+
+/** The workplace's real strand files (../shared/data from the project root); absent in a clone elsewhere. */
+export const SHARED_HAIR = path.resolve(process.cwd(), '../shared/data/hair');
+export const hasSharedHair = existsSync(SHARED_HAIR);
+export const sharedHair = (name: string): Uint8Array => new Uint8Array(readFileSync(path.join(SHARED_HAIR, name)));
+
+/** Strands of xyz points, the shape the test builders take. */
+export type Strands = readonly (readonly number[])[];
+
+/** A groom's strands as one flat array and its first points. */
+export function flatten(strands: Strands): { strandCount: number; firstPoint: Uint32Array; points: Float32Array } {
+  const firstPoint = new Uint32Array(strands.length + 1);
+  strands.forEach((s, i) => (firstPoint[i + 1] = firstPoint[i]! + s.length / 3));
+  return { strandCount: strands.length, firstPoint, points: Float32Array.from(strands.flat()) };
+}
+
+/** Any finite f32, the odd ones included (−0, subnormals, the largest). */
+export const f32 = fc.float({ noNaN: true, noDefaultInfinity: true });
+
+/** A small groom of 1 to `maxStrands` strands of 1 to `maxPoints` points, with or without each optional array. */
+export function smallGroom(maxStrands = 7, maxPoints = 6, minPoints = 1): fc.Arbitrary<HairStrands> {
+  return fc
+    .array(fc.integer({ min: minPoints, max: maxPoints }), { minLength: 1, maxLength: maxStrands })
+    .chain((lengths) => {
+      const n = lengths.reduce((a, b) => a + b, 0);
+      const floats = (k: number) => fc.array(f32, { minLength: k, maxLength: k }).map((a) => Float32Array.from(a));
+      return fc.record({
+        points: floats(3 * n),
+        thickness: fc.option(floats(n), { nil: undefined }),
+        transparency: fc.option(floats(n), { nil: undefined }),
+        colours: fc.option(floats(3 * n), { nil: undefined }),
+      }).map((arrays) => {
+        const firstPoint = new Uint32Array(lengths.length + 1);
+        lengths.forEach((l, i) => (firstPoint[i + 1] = firstPoint[i]! + l));
+        const groom: { -readonly [K in keyof HairStrands]: HairStrands[K] } = { strandCount: lengths.length, firstPoint, points: arrays.points };
+        if (arrays.thickness) groom.thickness = arrays.thickness;
+        if (arrays.transparency) groom.transparency = arrays.transparency;
+        if (arrays.colours) groom.colours = arrays.colours;
+        return groom;
+      });
+    });
+}
+
+/** A .tfx file of our own making, laid out as TressFX's exporter lays it: header, then each array in turn. */
+export function makeTfx(
+  perStrand: number,
+  positions: Float32Array,
+  arrays: { strandUV?: boolean; vertexUV?: boolean; thickness?: Float32Array; colours?: Float32Array } = {},
+  version = 4,
+): Uint8Array {
+  const points = positions.length / 3;
+  const strands = points / perStrand;
+  const sizes = [points * 16, arrays.strandUV ? strands * 8 : 0, arrays.vertexUV ? points * 8 : 0, arrays.thickness ? strands * 4 : 0, arrays.colours ? points * 16 : 0];
+  const out = new Uint8Array(160 + sizes.reduce((a, b) => a + b, 0));
+  const view = new DataView(out.buffer);
+  view.setFloat32(0, version, true);
+  view.setUint32(4, strands, true);
+  view.setUint32(8, perStrand, true);
+  let at = 160;
+  sizes.forEach((size, i) => {
+    if (size) view.setUint32(12 + 4 * i, at, true);
+    at += size;
+  });
+  at = 160;
+  for (let p = 0; p < points; p++, at += 16) {
+    for (let c = 0; c < 3; c++) view.setFloat32(at + 4 * c, positions[p * 3 + c]!, true);
+    view.setFloat32(at + 12, p % perStrand < 2 ? 0 : 1, true);
+  }
+  at += sizes[1]! + sizes[2]!;
+  if (arrays.thickness) for (let s = 0; s < strands; s++, at += 4) view.setFloat32(at, arrays.thickness[s]!, true);
+  if (arrays.colours) for (let i = 0; i < points * 4; i++, at += 4) view.setFloat32(at, i % 4 === 3 ? 1 : arrays.colours[(i >> 2) * 3 + (i % 4)]!, true);
+  return out;
+}
+
+/** A .data file of our own making: strand count, then each strand's point count and points. */
+export function makeData(strands: Strands): Uint8Array {
+  const out = new Uint8Array(4 + strands.reduce((a, s) => a + 4 + 4 * s.length, 0));
+  const view = new DataView(out.buffer);
+  view.setInt32(0, strands.length, true);
+  let at = 4;
+  for (const s of strands) {
+    view.setInt32(at, s.length / 3, true);
+    at += 4;
+    for (const v of s) (view.setFloat32(at, v, true), (at += 4));
+  }
+  return out;
+}
+
+/** Bit patterns of a float array, so that −0 and 0 differ and equality is exact. */
+export const bits = (a: Float32Array): Uint32Array => new Uint32Array(a.buffer, a.byteOffset, a.length);
+
+/** What every reader promises of a groom it returns, checked without trusting the reader's own code. */
+export function expectWholeGroom(g: Groom): void {
+  expect(['hair', 'tfx', 'data']).toContain(g.format);
+  expect(Number.isInteger(g.strandCount) && g.strandCount > 0).toBe(true);
+  expect(g.firstPoint).toBeInstanceOf(Uint32Array);
+  expect(g.firstPoint.length).toBe(g.strandCount + 1);
+  expect(g.firstPoint[0]).toBe(0);
+  for (let s = 0; s < g.strandCount; s++) if (!(g.firstPoint[s + 1]! > g.firstPoint[s]!)) expect.fail(`strand ${s} is empty or goes backwards`);
+  const pointCount = g.points.length / 3;
+  expect(Number.isInteger(pointCount)).toBe(true);
+  expect(g.firstPoint[g.strandCount]).toBe(pointCount);
+  const finite = (a: Float32Array | undefined, per: number, name: string) => {
+    if (!a) return;
+    expect(a.length, name).toBe(pointCount * per);
+    for (const v of a) if (!Number.isFinite(v)) expect.fail(`${name} holds ${v}`);
+  };
+  finite(g.points, 3, 'points');
+  finite(g.thickness, 1, 'thickness');
+  finite(g.transparency, 1, 'transparency');
+  finite(g.colours, 3, 'colours');
+  if (g.defaults) {
+    for (const v of [g.defaults.thickness, g.defaults.transparency, ...g.defaults.colour]) expect(Number.isFinite(v)).toBe(true);
+  }
+}
