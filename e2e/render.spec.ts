@@ -133,6 +133,29 @@ test.describe('the hair renderer', () => {
     expect(await rebuilds()).toBe(afterEdit + 1);
   });
 
+  test('strands under a pixel wide are drawn as lines that look like the ribbons they stand for', async ({ page }) => {
+    await openPreset(page, 'smooth-medium', 0.25);
+    await page.evaluate(() => {
+      window.__hair!.render.setRender({ shadows: true, antiAliasing: 'none' });
+      window.__hair!.setView('side');
+    });
+    await idle(page);
+    expect(await page.evaluate(() => window.__hair!.render.primitive())).toBe('lines');
+    const rect = (await page.evaluate(() => window.__hair!.render.hairRect()))!;
+    const lines = await page.evaluate((r) => window.__hair!.render.sceneMean(r), rect);
+    await page.evaluate(() => window.__hair!.render.setPrimitive('ribbons'));
+    await idle(page);
+    expect(await page.evaluate(() => window.__hair!.render.primitive())).toBe('ribbons');
+    const ribbons = await page.evaluate((r) => window.__hair!.render.sceneMean(r), rect);
+    // The same hair: as much colour and coverage over the hair's rectangle, within a few per cent.
+    for (let c = 0; c < 3; c++) expect(Math.abs(lines[c]! - ribbons[c]!) / ribbons[c]!, `channel ${c}`).toBeLessThan(0.04);
+    // Strands wider than a pixel (close up, or thick) are ribbons again.
+    await page.evaluate(() => window.__hair!.render.setPrimitive('auto'));
+    await show(page, strand([0.35, 0.05, 0], [0.35, -0.05, 0], 9), 9, 0.002, '#808080');
+    expect(await page.evaluate(() => window.__hair!.render.primitive())).toBe('ribbons');
+    expect(await page.evaluate(() => window.__hair!.glError())).toBe(0);
+  });
+
   test('every anti-aliasing mode renders; the post filters touch only the hair’s rectangle', async ({ page }) => {
     await openPreset(page, 'curly-short', 0.1);
     await page.evaluate(() => window.__hair!.render.setRender({ antiAliasing: 'none' }));

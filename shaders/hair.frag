@@ -24,14 +24,13 @@ layout(location = 0) out vec4 fragColour;
 void main() {
   vec3 T = normalize(vTangent);
   vec3 E = normalize(vToEye);
-  vec3 N = normalize(E - dot(E, T) * T);
   vec3 colour = vColour;
   float r2 = vVariation;
 #ifdef HAIR_MARSCHNER
   // Cuticle tilt varies a little from strand to strand, as the highlight shift does below.
   vec3 lit = marschner(T, uLightDirection, E, colour, MARSCHNER_ROUGHNESS, (r2 - 0.5) * 0.02);
 #else
-  vec3 lit = kajiya_kay(T, N, uLightDirection, E, colour, (r2 - 0.5) * 0.12, r2);
+  vec3 lit = kajiya_kay(T, uLightDirection, E, colour, (r2 - 0.5) * 0.12, r2);
 #endif
   float shadow = vCoverageLight.y;
   // Ambient light is dimmed a little by the hair around a strand too (deep hair is dark).

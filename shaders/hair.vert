@@ -1,5 +1,6 @@
 // Strand ribbons seen by the camera: expanded toward the eye from points
-// pulled out of the strand texture (see hair_ribbon).
+// pulled out of the strand texture (see hair_ribbon); with HAIR_LINES, the
+// strand's points themselves, drawn as 1-pixel lines (every strand under a pixel wide).
 precision highp float;
 precision highp int;
 
@@ -38,6 +39,17 @@ void main() {
 #else
   float light = 1.0;
 #endif
-  vCoverageLight = vec2(r.coverage, light);
+  float coverage = r.coverage;
+#ifdef HAIR_LINES
+  // A 1-pixel line lights one pixel per step along its major screen axis, so
+  // a diagonal one covers less than a ribbon 1 pixel across (1/sqrt(2) of it
+  // at 45 degrees): make up for it, so strands keep their weight at any angle.
+  vec4 ahead = projectionMatrix * viewMatrix * vec4(r.point + r.tangent * 1e-3, 1.0);
+  vec2 along = ahead.xy / ahead.w - r.clip.xy / r.clip.w;
+  along *= uViewport;
+  float run = max(abs(along.x), abs(along.y));
+  coverage = run > 1e-9 ? min(1.0, coverage * length(along) / run) : coverage;
+#endif
+  vCoverageLight = vec2(coverage, light);
   gl_Position = r.clip;
 }

@@ -5,7 +5,8 @@
 // filters); 3 a 2x2 box and 4 a 4x4 Gaussian over a twice-as-large frame
 // (supersampling, plain and with the paper's Gaussian); 5 FXAA in the form of
 // Lottes' FXAA 3.11 "console" variant: no edge search, one blend along the
-// edge's direction, so its cost is a fixed nine taps a pixel.
+// edge's direction, so its cost is a fixed nine taps a pixel (FXAA reads
+// the frame at the canvas's own pixels: it runs on frames of the canvas size).
 precision highp float;
 
 uniform highp sampler2D uScene;
@@ -31,31 +32,42 @@ vec3 tap(vec2 offset) {
 }
 
 #if OUTPUT_KERNEL == 5
-// Perceptual luma of a tone-mapped colour (sqrt approximates the sRGB curve).
+// Perceptual luma (sqrt approximates the sRGB curve) of a linear colour.
 float luma(vec3 c) {
-  return sqrt(dot(c, vec3(0.299, 0.587, 0.114)));
+  return sqrt(dot(min(c, vec3(1.0)), vec3(0.299, 0.587, 0.114)));
 }
 
+vec3 raw(vec2 offset) {
+  return texture(uScene, vUv + offset * uSourceTexel).rgb;
+}
+
+// Works on the linear frame and tone-maps once at the end: the roll-off is
+// the identity below its knee, where nearly all hair lies, and one exp a
+// pixel instead of nine is most of the filter's cost in software.
 vec3 fxaa() {
-  vec3 m = tap(vec2(0.0));
+  ivec2 p = ivec2(gl_FragCoord.xy);
+  // Neighbours clamped to the frame, as the filtered taps are by the sampler.
+  ivec2 lo2 = max(p - 1, ivec2(0));
+  ivec2 hi2 = min(p + 1, textureSize(uScene, 0) - 1);
+  vec3 m = texelFetch(uScene, p, 0).rgb;
   float lm = luma(m);
-  float nw = luma(tap(vec2(-1.0, 1.0)));
-  float ne = luma(tap(vec2(1.0, 1.0)));
-  float sw = luma(tap(vec2(-1.0, -1.0)));
-  float se = luma(tap(vec2(1.0, -1.0)));
+  float nw = luma(texelFetch(uScene, ivec2(lo2.x, hi2.y), 0).rgb);
+  float ne = luma(texelFetch(uScene, hi2, 0).rgb);
+  float sw = luma(texelFetch(uScene, lo2, 0).rgb);
+  float se = luma(texelFetch(uScene, ivec2(hi2.x, lo2.y), 0).rgb);
   float lo = min(lm, min(min(nw, ne), min(sw, se)));
   float hi = max(lm, max(max(nw, ne), max(sw, se)));
   // Flat neighbourhoods (most of the frame, inside and out) keep their pixel.
-  if (hi - lo < max(1.0 / 24.0, hi * 0.125)) return m;
+  if (hi - lo < max(1.0 / 24.0, hi * 0.125)) return neutral(m);
   // The edge runs across the luma gradient.
   vec2 dir = vec2(-((nw + ne) - (sw + se)), (nw + sw) - (ne + se));
   float reduce = max((nw + ne + sw + se) * (0.25 / 8.0), 1.0 / 128.0);
   dir = clamp(dir / (min(abs(dir.x), abs(dir.y)) + reduce), vec2(-8.0), vec2(8.0));
-  vec3 a = 0.5 * (tap(dir * (1.0 / 3.0 - 0.5)) + tap(dir * (2.0 / 3.0 - 0.5)));
-  vec3 b = 0.5 * a + 0.25 * (tap(dir * -0.5) + tap(dir * 0.5));
+  vec3 a = 0.5 * (raw(dir * (1.0 / 3.0 - 0.5)) + raw(dir * (2.0 / 3.0 - 0.5)));
+  vec3 b = 0.5 * a + 0.25 * (raw(dir * -0.5) + raw(dir * 0.5));
   float lb = luma(b);
   // The wider blend crossed another edge: keep the narrow one.
-  return lb < lo || lb > hi ? a : b;
+  return neutral(lb < lo || lb > hi ? a : b);
 }
 #endif
 

@@ -283,6 +283,7 @@ export class Studio {
     this.renderPanel.showStats({
       strands: counts.strands.toLocaleString('en'),
       segments: (counts.points - counts.strands).toLocaleString('en'),
+      drawnAs: this.scene.hair.primitive === 'lines' ? 'lines (under a pixel wide)' : 'ribbons',
       gpuMemory: `${(memory.bytes / 1048576).toFixed(1)} MB, ${memory.perPoint.toFixed(1)} B/point`,
       timing: `${timing}${this.viewport.timer.onGpu ? ' (GPU)' : ' (CPU)'}`,
     });

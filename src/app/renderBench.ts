@@ -143,6 +143,16 @@ export function renderBench(studio: Studio, frames: number, withBaselines: boole
   const frame = (key: string, changes: Parameters<typeof scene.apply>[0]): Row => ({ key, setup: () => scene.apply(changes), run: draw });
   rows.push(
     frame('render.ribbons_ms', { shadows: false, antiAliasing: 'none' }),
+    // The same with every strand drawn as triangles, however thin (the studio draws sub-pixel hair as lines).
+    {
+      key: 'render.ribbons_triangles_ms',
+      setup: () => scene.apply({ shadows: false, antiAliasing: 'none' }),
+      run: () => {
+        scene.primitiveChoice = 'ribbons';
+        draw();
+        scene.primitiveChoice = 'auto';
+      },
+    },
     frame('render.full_cached_ms', full),
     frame('render.aa_none_ms', { ...full, antiAliasing: 'none' }),
     frame('render.aa_box_ms', { ...full, antiAliasing: 'box' }),

@@ -1,5 +1,6 @@
 import { Vector3, type WebGLRenderer, type WebGLRenderTarget } from 'three';
 import type { WispId } from '../model/HairStyle';
+import type { StrandPrimitive } from '../render/hair/StrandGeometry';
 import type { RenderSettings } from '../render/StudioScene';
 import type { Studio } from './Studio';
 
@@ -33,6 +34,12 @@ export interface RenderTestHandle {
   takeUploadedBytes(): number;
   /** Hair GPU bytes per strand point. */
   gpuBytesPerPoint(): number;
+  /** How strands are drawn: 'auto' picks lines when every strand is under a pixel wide; tests can insist. */
+  setPrimitive(choice: 'auto' | StrandPrimitive): void;
+  /** How the last frame drew the strands. */
+  primitive(): StrandPrimitive;
+  /** Mean linear RGBA of the scene (before output) over a drawing-buffer rectangle. */
+  sceneMean(rect: { x: number; y: number; width: number; height: number }): [number, number, number, number];
   /** Whether the GL context is lost now, and how many times it was restored. */
   context(): { lost: boolean; restores: number };
 }
@@ -88,6 +95,23 @@ export function renderTestHandle(need: () => Studio): RenderTestHandle {
       const sum = [0, 0, 0, 0];
       for (let i = 0; i < data.length; i++) sum[i % 4]! += data[i]!;
       const n = size * size;
+      return [sum[0]! / n, sum[1]! / n, sum[2]! / n, sum[3]! / n];
+    },
+    setPrimitive(choice) {
+      need().scene.primitiveChoice = choice;
+      need().viewport.frames.request();
+    },
+    primitive() {
+      return need().scene.hair.primitive;
+    },
+    sceneMean(rect) {
+      const v = need().viewport;
+      const target = v.pipeline.sceneTarget;
+      if (!target) throw new Error('no frame drawn yet');
+      const data = readFloats(v.renderer, target, 0, rect.x, rect.y, rect.width, rect.height);
+      const sum = [0, 0, 0, 0];
+      for (let i = 0; i < data.length; i++) sum[i % 4]! += data[i]!;
+      const n = rect.width * rect.height;
       return [sum[0]! / n, sum[1]! / n, sum[2]! / n, sum[3]! / n];
     },
     lightDirection() {

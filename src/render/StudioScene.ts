@@ -1,6 +1,8 @@
 import { Box3, Vector2, type WebGLRenderer } from 'three';
 import type { HeadMesh } from '../geometry/head/HeadMesh';
 import { HairStrands } from './hair/HairStrands';
+import { MIN_RIBBON_PIXELS } from './hair/HairMaterial';
+import type { StrandPrimitive } from './hair/StrandGeometry';
 import { HeadModel } from './HeadModel';
 import { DEFAULT_KEY_LIGHT, StudioLighting, type KeyLightAngles } from './lighting/StudioLighting';
 import { ANTI_ALIASING, type AntiAliasing } from './post/FramePipeline';
@@ -65,7 +67,7 @@ export class StudioScene {
     Object.assign(this.headModel.mesh.material.uniforms, this.shadows.uniforms);
     Object.assign(this.hair.frames.material.uniforms, this.shadows.uniforms);
     this.headBounds = this.headModel.mesh.geometry.boundingBox!.clone();
-    viewport.scene.add(this.headModel.mesh, this.hair.mesh, this.hair.previewMesh);
+    viewport.scene.add(this.headModel.mesh, ...this.hair.objects);
     // While the camera moves, a quarter of the strands stand in for all; a
     // full-quality frame follows when it stops.
     viewport.controls.addEventListener('start', () => this.setInteracting(true));
@@ -95,14 +97,15 @@ export class StudioScene {
     if (this.shadows.placement !== next.placement) this.shadows.placement = next.placement;
     this.viewport.pipeline.mode = next.antiAliasing;
     if (shadingChanged) {
-      const material = this.hair.mesh.material;
-      if (next.shading === 'marschner') material.defines.HAIR_MARSCHNER = 1;
-      else delete material.defines.HAIR_MARSCHNER;
-      material.needsUpdate = true;
+      for (const material of this.hair.materials) {
+        if (next.shading === 'marschner') material.defines.HAIR_MARSCHNER = 1;
+        else delete material.defines.HAIR_MARSCHNER;
+        material.needsUpdate = true;
+      }
     }
     if (shadowsChanged) {
       this.relightPending = true;
-      for (const material of [this.hair.mesh.material, this.headModel.mesh.material, this.hair.frames.material]) {
+      for (const material of [...this.hair.materials, this.headModel.mesh.material, this.hair.frames.material]) {
         if (next.shadows) material.defines.HAIR_SHADOWS = 1;
         else delete material.defines.HAIR_SHADOWS;
         if (next.placement === 'deep') material.defines.OSM_DEEP = 1;
@@ -150,9 +153,29 @@ export class StudioScene {
     this.builtFor = '';
   }
 
+  /**
+   * Ribbons, or 1-pixel lines when even the widest strand (its root, at the
+   * hair nearest the camera) is under a pixel wide: such ribbons are drawn a
+   * pixel wide anyway, and lines draw the same picture far cheaper.
+   */
+  private primitiveFor(drawingHeight: number): StrandPrimitive {
+    const camera = this.viewport.camera;
+    const distance = this.hair.bounds.isEmpty() ? 0 : this.hair.bounds.distanceToPoint(camera.position);
+    if (distance <= 0) return 'ribbons';
+    const mode = this.current.antiAliasing;
+    const height = drawingHeight * (mode === 'ssaa2' || mode === 'ssaa2-gaussian' ? 2 : 1);
+    const pixelsPerMetre = (camera.projectionMatrix.elements[5]! * 0.5 * height) / distance;
+    const widest = (this.hair.mesh.material.uniforms.uRootWidth!.value as number) * pixelsPerMetre;
+    return widest < MIN_RIBBON_PIXELS ? 'lines' : 'ribbons';
+  }
+
+  /** 'auto' picks per frame (primitiveFor); tests and the benchmark can insist on one. */
+  primitiveChoice: 'auto' | StrandPrimitive = 'auto';
+
   private beforeDraw(renderer: WebGLRenderer): void {
     renderer.getDrawingBufferSize(this.size);
     this.hair.mesh.material.setViewport(this.size.x, this.size.y);
+    this.hair.primitive = this.primitiveChoice === 'auto' ? this.primitiveFor(this.size.y) : this.primitiveChoice;
     this.hair.prepare(renderer);
     // While something moves the maps wait; they depend on the hair, the light
     // and how they are made, not on the camera.

@@ -6,6 +6,8 @@ import type { RenderSettings } from '../render/StudioScene';
 export interface RenderStats {
   strands: string;
   segments: string;
+  /** How the strands are drawn now: ribbons, or 1-pixel lines when all are under a pixel wide. */
+  drawnAs: string;
   gpuMemory: string;
   timing: string;
 }
@@ -38,7 +40,7 @@ export class RenderPanel {
     azimuth: number;
     elevation: number;
   };
-  private readonly stats: RenderStats = { strands: '', segments: '', gpuMemory: '', timing: '' };
+  private readonly stats: RenderStats = { strands: '', segments: '', drawnAs: '', gpuMemory: '', timing: '' };
   private readonly statControllers: Array<{ updateDisplay(): unknown }> = [];
 
   constructor(container: HTMLElement, settings: RenderSettings, onChange: (changes: Partial<RenderSettings>) => void) {
@@ -80,6 +82,7 @@ export class RenderPanel {
     this.statControllers.push(
       statsFolder.add(this.stats, 'strands').name('Strands').disable(),
       statsFolder.add(this.stats, 'segments').name('Segments').disable(),
+      statsFolder.add(this.stats, 'drawnAs').name('Drawn as').disable(),
       statsFolder.add(this.stats, 'gpuMemory').name('Hair GPU memory').disable(),
       statsFolder.add(this.stats, 'timing').name('ms per pass').disable(),
     );

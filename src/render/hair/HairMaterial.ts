@@ -2,6 +2,7 @@ import { Color, GLSL3, RawShaderMaterial, Vector2, type IUniform, type Texture }
 import hairFragment from '../../../shaders/hair.frag?raw';
 import hairVertex from '../../../shaders/hair.vert?raw';
 import { registerShaderChunks } from '../shaderChunks';
+import type { StrandPrimitive } from './StrandGeometry';
 import { STRAND_TEXTURE_WIDTH } from './StrandTexture';
 
 /** Ribbons narrower than this many pixels are drawn this wide, with their coverage scaled down. */
@@ -19,15 +20,15 @@ export function ribbonUniforms(points: Texture): Record<string, IUniform> {
   };
 }
 
-/** The hair's shading: Kajiya-Kay ribbons pulled from the strand texture (linear output). */
+/** The hair's shading: Kajiya-Kay ribbons (or lines) pulled from the strand texture (linear output). */
 export class HairMaterial extends RawShaderMaterial {
-  constructor(ribbons: Record<string, IUniform>, shared: Record<string, IUniform> = {}) {
+  constructor(ribbons: Record<string, IUniform>, shared: Record<string, IUniform> = {}, primitive: StrandPrimitive = 'ribbons') {
     registerShaderChunks();
     super({
       glslVersion: GLSL3,
       vertexShader: hairVertex,
       fragmentShader: hairFragment,
-      defines: { HAIR_TEXTURE_WIDTH: STRAND_TEXTURE_WIDTH, HAIR_FRAMES: 1 },
+      defines: { HAIR_TEXTURE_WIDTH: STRAND_TEXTURE_WIDTH, HAIR_FRAMES: 1, ...(primitive === 'lines' ? { HAIR_LINES: 1 } : {}) },
       uniforms: {
         ...ribbons,
         ...shared,

@@ -1,10 +1,10 @@
-import { Box3, Mesh, type IUniform, type WebGLRenderer } from 'three';
+import { Box3, LineSegments, Mesh, type IUniform, type WebGLRenderer } from 'three';
 import type { WispId } from '../../model/HairStyle';
 import type { ArrivedStrands } from '../../worker/HairClient';
 import { HairMaterial, ribbonUniforms } from './HairMaterial';
 import { hash32 } from '../../geometry/random';
 import { StrandFrames } from './StrandFrames';
-import { StrandGeometry } from './StrandGeometry';
+import { StrandGeometry, type StrandPrimitive } from './StrandGeometry';
 import { StrandSlots } from './StrandSlots';
 import { StrandTexture } from './StrandTexture';
 
@@ -14,13 +14,18 @@ export const PREVIEW_FRACTION = 0.25;
 /**
  * The hair on the GPU: every wisp's strands in one strand texture (a run of
  * slots per wisp) with a texture of per-point tangents and light beside it,
- * drawn as instanced ribbons in one draw call. A new wisp
- * result rewrites that wisp's texture rows and nothing else.
+ * drawn as instanced ribbons (or, when every strand is under a pixel wide,
+ * 1-pixel lines) in one draw call. A new wisp result rewrites that wisp's
+ * texture rows and nothing else.
  */
 export class HairStrands {
   readonly mesh: Mesh<StrandGeometry, HairMaterial>;
   /** A stable subset of the strands, drawn instead of all of them while something moves. */
   readonly previewMesh: Mesh<StrandGeometry, HairMaterial>;
+  /** The same strands as 1-pixel lines, shaded alike (see StrandPrimitive). */
+  readonly lines: LineSegments<StrandGeometry, HairMaterial>;
+  readonly previewLines: LineSegments<StrandGeometry, HairMaterial>;
+  private primitiveShown: StrandPrimitive = 'ribbons';
   private readonly slots = new StrandSlots<WispId>();
   private readonly texture = new StrandTexture();
   /** Tangents and light per point, derived from the strand texture. */
@@ -45,6 +50,36 @@ export class HairStrands {
     this.previewMesh.name = 'hair preview';
     this.previewMesh.frustumCulled = false;
     this.previewMesh.visible = false;
+    // The line material shares the ribbon material's uniforms: one set of settings for both.
+    const lineMaterial = new HairMaterial(this.ribbonUniforms, shared, 'lines');
+    lineMaterial.uniforms = this.mesh.material.uniforms;
+    this.lines = new LineSegments(new StrandGeometry(2, 'lines'), lineMaterial);
+    this.previewLines = new LineSegments(new StrandGeometry(2, 'lines'), lineMaterial);
+    for (const object of [this.lines, this.previewLines]) {
+      object.name = object === this.lines ? 'hair lines' : 'hair preview lines';
+      object.frustumCulled = false;
+      object.visible = false;
+    }
+  }
+
+  /** The scene objects that draw the hair (one of them is shown at a time). */
+  get objects(): readonly (Mesh<StrandGeometry, HairMaterial> | LineSegments<StrandGeometry, HairMaterial>)[] {
+    return [this.mesh, this.previewMesh, this.lines, this.previewLines];
+  }
+
+  /** Both hair materials (ribbons, lines): render settings that change defines go to each. */
+  get materials(): readonly HairMaterial[] {
+    return [this.mesh.material, this.lines.material];
+  }
+
+  /** Ribbons, or lines where every strand is under a pixel wide (see StudioScene). */
+  get primitive(): StrandPrimitive {
+    return this.primitiveShown;
+  }
+
+  set primitive(primitive: StrandPrimitive) {
+    this.primitiveShown = primitive;
+    this.visible = this.shown;
   }
 
   /** Draws PREVIEW_FRACTION of the strands (their coverage raised to keep the look), or all of them. */
@@ -67,8 +102,11 @@ export class HairStrands {
 
   set visible(on: boolean) {
     this.shown = on;
-    this.mesh.visible = on && this.drawFull;
-    this.previewMesh.visible = on && !this.drawFull;
+    const ribbons = this.primitiveShown === 'ribbons';
+    this.mesh.visible = on && this.drawFull && ribbons;
+    this.previewMesh.visible = on && !this.drawFull && ribbons;
+    this.lines.visible = on && this.drawFull && !ribbons;
+    this.previewLines.visible = on && !this.drawFull && !ribbons;
   }
 
   private shown = true;
@@ -163,7 +201,7 @@ export class HairStrands {
 
   /** GPU bytes held for the hair: strand texture, slot lists, base ribbons. */
   get gpuBytes(): number {
-    return this.texture.bytes + this.frames.bytes + this.mesh.geometry.bytes + this.previewMesh.geometry.bytes;
+    return this.texture.bytes + this.frames.bytes + this.objects.reduce((sum, object) => sum + object.geometry.bytes, 0);
   }
 
   /** Bytes uploaded since the last call (tests check that an edit stays local). */
@@ -172,9 +210,8 @@ export class HairStrands {
   }
 
   dispose(): void {
-    this.mesh.geometry.dispose();
-    this.previewMesh.geometry.dispose();
-    this.mesh.material.dispose();
+    for (const object of this.objects) object.geometry.dispose();
+    for (const material of this.materials) material.dispose();
     this.texture.dispose();
     this.frames.dispose();
   }
@@ -186,8 +223,7 @@ export class HairStrands {
       this.slots.release(key);
       this.wispBounds.delete(key);
     }
-    this.mesh.geometry.setRibbon(pointsPerStrand);
-    this.previewMesh.geometry.setRibbon(pointsPerStrand);
+    for (const object of this.objects) object.geometry.setRibbon(pointsPerStrand);
     this.mesh.material.setPointsPerStrand(pointsPerStrand);
     this.slotListDirty = true;
   }
@@ -204,6 +240,7 @@ export class HairStrands {
       for (let s = 0; s < range.count; s++) this.slotList[n++] = range.start + s;
     }
     this.mesh.geometry.setSlots(this.slotList, n);
+    this.lines.geometry.setSlots(this.slotList, n);
     // The preview: the strands whose slot hashes below the fraction (stable while slots stay).
     let k = 0;
     for (let i = 0; i < n; i++) {
@@ -211,6 +248,7 @@ export class HairStrands {
       if (hash32(slot) / 4294967296 < PREVIEW_FRACTION) this.previewList[k++] = slot;
     }
     this.previewMesh.geometry.setSlots(this.previewList, k);
+    this.previewLines.geometry.setSlots(this.previewList, k);
     this.slotListDirty = false;
   }
 }

@@ -1,15 +1,25 @@
 import { BufferAttribute, InstancedBufferAttribute, InstancedBufferGeometry, Sphere, Vector3 } from 'three';
 
 /**
- * One ribbon per strand, instanced: the base mesh is a single strand's
- * ribbon (two vertices per point, indexed into triangles), and each instance
- * names the strand slot it draws. Everything else comes from the strand
- * texture, so the only per-strand GPU data is one float.
+ * How a strand is drawn: a ribbon (two vertices per point, indexed into
+ * triangles) or, where every strand is narrower than a pixel, a 1-pixel line
+ * through its points, which is what such a ribbon is drawn as anyway, at half
+ * the vertices and a fraction of the rasterising cost.
+ */
+export type StrandPrimitive = 'ribbons' | 'lines';
+
+/**
+ * One strand per instance: the base mesh is a single strand's ribbon or
+ * line, and each instance names the strand slot it draws. Everything else
+ * comes from the strand texture, so the only per-strand GPU data is one float.
  */
 export class StrandGeometry extends InstancedBufferGeometry {
   private slots: InstancedBufferAttribute;
 
-  constructor(pointsPerStrand: number) {
+  constructor(
+    pointsPerStrand: number,
+    readonly primitive: StrandPrimitive = 'ribbons',
+  ) {
     super();
     this.setRibbon(pointsPerStrand);
     this.slots = new InstancedBufferAttribute(new Float32Array(1), 1);
@@ -19,8 +29,18 @@ export class StrandGeometry extends InstancedBufferGeometry {
     this.boundingSphere = new Sphere(new Vector3(0, -0.05, 0), 0.6);
   }
 
-  /** Rebuilds the base ribbon for a new number of points per strand. */
+  /** Rebuilds the base ribbon (or line) for a new number of points per strand. */
   setRibbon(pointsPerStrand: number): void {
+    if (this.primitive === 'lines') {
+      // corner.y = 0: the vertex sits on the strand, not to a side of it.
+      const corners = new Float32Array(pointsPerStrand * 2);
+      for (let j = 0; j < pointsPerStrand; j++) corners[j * 2] = j;
+      const index = new Uint16Array((pointsPerStrand - 1) * 2);
+      for (let j = 0; j < pointsPerStrand - 1; j++) index.set([j, j + 1], j * 2);
+      this.setAttribute('corner', new BufferAttribute(corners, 2));
+      this.setIndex(new BufferAttribute(index, 1));
+      return;
+    }
     const corners = new Float32Array(pointsPerStrand * 2 * 2);
     for (let j = 0; j < pointsPerStrand; j++) {
       corners.set([j, -1, j, 1], j * 4);

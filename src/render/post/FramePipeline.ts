@@ -34,6 +34,21 @@ export interface PixelRect {
 
 const KERNEL = { tap: 0, box: 1, gaussian: 2, down2: 3, down2Gaussian: 4, fxaa: 5 } as const;
 
+/** The parts of a width x height frame outside `rect` (up to four bands: below, above, left, right). */
+export function bandsAround(rect: PixelRect, frame: { width: number; height: number }): PixelRect[] {
+  const x0 = Math.max(0, Math.min(frame.width, rect.x));
+  const y0 = Math.max(0, Math.min(frame.height, rect.y));
+  const x1 = Math.max(x0, Math.min(frame.width, rect.x + rect.width));
+  const y1 = Math.max(y0, Math.min(frame.height, rect.y + rect.height));
+  const bands: PixelRect[] = [
+    { x: 0, y: 0, width: frame.width, height: y0 },
+    { x: 0, y: y1, width: frame.width, height: frame.height - y1 },
+    { x: 0, y: y0, width: x0, height: y1 - y0 },
+    { x: x1, y: y0, width: frame.width - x1, height: y1 - y0 },
+  ];
+  return bands.filter((band) => band.width > 0 && band.height > 0);
+}
+
 function fullscreenTriangle(): BufferGeometry {
   const geometry = new BufferGeometry();
   geometry.setAttribute('position', new BufferAttribute(new Float32Array([-1, -1, 0, 3, -1, 0, -1, 3, 0]), 3));
@@ -107,10 +122,14 @@ export class FramePipeline {
       case 'box':
       case 'gaussian':
       case 'fxaa':
-        // The frame goes to the screen, then the hair's rectangle is filtered
-        // over again from the frame's linear copy.
-        this.output(renderer, source, KERNEL.tap, null);
-        if (hairRect) this.output(renderer, source, KERNEL[this.mode], hairRect);
+        // The frame around the hair's rectangle goes to the screen as it is,
+        // the rectangle through the filter, each pixel once.
+        if (!hairRect) {
+          this.output(renderer, source, KERNEL.tap, null);
+          return;
+        }
+        for (const band of bandsAround(hairRect, source.image as { width: number; height: number })) this.output(renderer, source, KERNEL.tap, band);
+        this.output(renderer, source, KERNEL[this.mode], hairRect);
         return;
     }
   }
