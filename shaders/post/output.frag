@@ -7,6 +7,11 @@
 // Lottes' FXAA 3.11 "console" variant: no edge search, one blend along the
 // edge's direction, so its cost is a fixed nine taps a pixel (FXAA reads
 // the frame at the canvas's own pixels: it runs on frames of the canvas size).
+// OUTPUT_ALPHA (exports with a transparent background, kernels 0 and 3
+// only): the scene was cleared to (0,0,0,0) and hair blended over it, so its
+// colour is premultiplied by coverage and its alpha is the coverage. Taps
+// are tone-mapped as colours (un-premultiplied), averaged premultiplied,
+// then un-premultiplied for sRGB encoding, with alpha written out.
 precision highp float;
 
 uniform highp sampler2D uScene;
@@ -71,6 +76,24 @@ vec3 fxaa() {
 }
 #endif
 
+#ifdef OUTPUT_ALPHA
+vec4 tapPremultiplied(vec2 offset) {
+  vec4 s = texture(uScene, vUv + offset * uSourceTexel);
+  return vec4(neutral(s.rgb / max(s.a, 1e-4)) * s.a, s.a);
+}
+
+void main() {
+#if OUTPUT_KERNEL == 0
+  vec4 c = tapPremultiplied(vec2(0.0));
+#elif OUTPUT_KERNEL == 3
+  vec4 c = (tapPremultiplied(vec2(-0.5, -0.5)) + tapPremultiplied(vec2(0.5, -0.5)) + tapPremultiplied(vec2(-0.5, 0.5)) + tapPremultiplied(vec2(0.5, 0.5))) * 0.25;
+#else
+#error OUTPUT_ALPHA has the one-tap and 2x2 kernels only
+#endif
+  float a = clamp(c.a, 0.0, 1.0);
+  fragColour = a > 0.0 ? vec4(encode(c.rgb / a), a) : vec4(0.0);
+}
+#else
 void main() {
 #if OUTPUT_KERNEL == 0
   vec3 c = tap(vec2(0.0));
@@ -99,3 +122,4 @@ void main() {
 #endif
   fragColour = vec4(encode(c), 1.0);
 }
+#endif

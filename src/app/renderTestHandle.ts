@@ -2,6 +2,7 @@ import { Vector3, type WebGLRenderer, type WebGLRenderTarget } from 'three';
 import type { WispId } from '../model/HairStyle';
 import type { StrandPrimitive } from '../render/hair/StrandGeometry';
 import type { RenderSettings } from '../render/StudioScene';
+import { encodePng, renderViewPixels, type PngBackground } from '../render/exportPng';
 import type { Studio } from './Studio';
 
 /** The wisp id synthetic test strands are shown under. */
@@ -42,6 +43,50 @@ export interface RenderTestHandle {
   sceneMean(rect: { x: number; y: number; width: number; height: number }): [number, number, number, number];
   /** Whether the GL context is lost now, and how many times it was restored. */
   context(): { lost: boolean; restores: number };
+  /**
+   * Exports the view as a PNG (renderViewToPng's two steps) and decodes it
+   * again: its size from the IHDR chunk, its length, alpha at the top-left
+   * pixel and at the centre, and how the export drew the strands.
+   * `extra.withData` adds the file itself, base64 (keep such exports small);
+   * `extra.tileLimit` draws it in tiles of at most that many scene pixels a side.
+   */
+  exportPng(width: number, height: number, background: PngBackground, extra?: { withData?: boolean; tileLimit?: number }): Promise<PngExportProbe>;
+}
+
+export interface PngExportProbe {
+  width: number;
+  height: number;
+  bytes: number;
+  cornerAlpha: number;
+  centreAlpha: number;
+  pngSignature: boolean;
+  primitive: StrandPrimitive;
+  base64?: string;
+}
+
+const PNG_SIGNATURE = [137, 80, 78, 71, 13, 10, 26, 10];
+
+async function probePng(blob: Blob, primitive: StrandPrimitive, withData: boolean): Promise<PngExportProbe> {
+  const bytes = new Uint8Array(await blob.arrayBuffer());
+  const pngSignature = PNG_SIGNATURE.every((b, i) => bytes[i] === b);
+  // The first chunk is IHDR: length, type, then width and height, big-endian.
+  const header = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
+  const width = header.getUint32(16);
+  const height = header.getUint32(20);
+  const bitmap = await createImageBitmap(blob, { premultiplyAlpha: 'none', colorSpaceConversion: 'none' });
+  if (bitmap.width !== width || bitmap.height !== height) throw new Error(`IHDR says ${width}x${height}, the decoded picture is ${bitmap.width}x${bitmap.height}`);
+  const canvas = new OffscreenCanvas(width, height);
+  const context = canvas.getContext('2d')!;
+  context.drawImage(bitmap, 0, 0);
+  bitmap.close();
+  const alphaAt = (x: number, y: number): number => context.getImageData(x, y, 1, 1).data[3]!;
+  const probe: PngExportProbe = { width, height, bytes: bytes.length, cornerAlpha: alphaAt(0, 0), centreAlpha: alphaAt(width >> 1, height >> 1), pngSignature, primitive };
+  if (withData) {
+    let text = '';
+    for (let i = 0; i < bytes.length; i += 0x8000) text += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
+    probe.base64 = btoa(text);
+  }
+  return probe;
 }
 
 function readFloats(renderer: WebGLRenderer, target: WebGLRenderTarget, attachment: number, x: number, y: number, width: number, height: number): Float32Array {
@@ -181,6 +226,14 @@ export function renderTestHandle(need: () => Studio): RenderTestHandle {
     context() {
       const v = need().viewport;
       return { lost: v.lost, restores: v.restores };
+    },
+    async exportPng(width, height, background, extra = {}) {
+      const { withData = false, tileLimit } = extra;
+      const s = need();
+      const pixels = renderViewPixels(s.viewport, { width, height, background, ...(tileLimit ? { tileLimit } : {}) });
+      // Read before the screen's next frame picks its own.
+      const primitive = s.scene.hair.primitive;
+      return probePng(await encodePng(pixels), primitive, withData);
     },
   };
 }

@@ -16,6 +16,7 @@ import {
 } from 'three';
 import { centripetalCatmullRom, curveEnd, evaluateCurve } from '../geometry/spline/catmullRom';
 import type { Vec3 } from '../model/HairStyle';
+import { SCREEN_ONLY } from './Viewport';
 
 /** Drawn after the hair, over everything: handles must stay visible and pickable behind hair. */
 const ORDER = 100;
@@ -66,6 +67,7 @@ export class EditorOverlay {
 
   constructor() {
     this.group.name = 'editor overlay';
+    this.group.userData[SCREEN_ONLY] = true; // handles, not part of the picture: exports leave them out
     this.gizmo.add(...this.arrows);
     this.gizmo.visible = false;
     const ring = new Float32Array(64 * 3);

@@ -8,7 +8,7 @@ import { DEFAULT_KEY_LIGHT, StudioLighting, type KeyLightAngles } from './lighti
 import { ANTI_ALIASING, type AntiAliasing } from './post/FramePipeline';
 import { screenRect } from './post/screenRect';
 import { OpacityShadowMaps, type LayerPlacement, type ShadowMapBuild } from './shadows/OpacityShadowMaps';
-import type { Viewport } from './Viewport';
+import type { OffscreenFrame, Viewport } from './Viewport';
 
 /** How the studio draws the hair: the choices of the render panel. */
 export interface RenderSettings {
@@ -72,7 +72,7 @@ export class StudioScene {
     // full-quality frame follows when it stops.
     viewport.controls.addEventListener('start', () => this.setInteracting(true));
     viewport.controls.addEventListener('end', () => this.setInteracting(false));
-    viewport.beforeDraw.push((renderer) => this.beforeDraw(renderer));
+    viewport.beforeDraw.push((renderer, offscreen) => this.beforeDraw(renderer, offscreen));
     viewport.contextRestored.push(() => this.restore());
     viewport.hairRect = () => {
       if (!this.hair.visible) return null;
@@ -157,13 +157,12 @@ export class StudioScene {
    * Ribbons, or 1-pixel lines when even the widest strand (its root, at the
    * hair nearest the camera) is under a pixel wide: such ribbons are drawn a
    * pixel wide anyway, and lines draw the same picture far cheaper.
+   * `height`: the height the scene is rasterised at, pixels.
    */
-  private primitiveFor(drawingHeight: number): StrandPrimitive {
+  private primitiveFor(height: number): StrandPrimitive {
     const camera = this.viewport.camera;
     const distance = this.hair.bounds.isEmpty() ? 0 : this.hair.bounds.distanceToPoint(camera.position);
     if (distance <= 0) return 'ribbons';
-    const mode = this.current.antiAliasing;
-    const height = drawingHeight * (mode === 'ssaa2' || mode === 'ssaa2-gaussian' ? 2 : 1);
     const pixelsPerMetre = (camera.projectionMatrix.elements[5]! * 0.5 * height) / distance;
     const widest = (this.hair.mesh.material.uniforms.uRootWidth!.value as number) * pixelsPerMetre;
     return widest < MIN_RIBBON_PIXELS ? 'lines' : 'ribbons';
@@ -172,10 +171,21 @@ export class StudioScene {
   /** 'auto' picks per frame (primitiveFor); tests and the benchmark can insist on one. */
   primitiveChoice: 'auto' | StrandPrimitive = 'auto';
 
-  private beforeDraw(renderer: WebGLRenderer): void {
-    renderer.getDrawingBufferSize(this.size);
+  private beforeDraw(renderer: WebGLRenderer, offscreen?: OffscreenFrame): void {
+    let rasterHeight: number;
+    if (offscreen) {
+      // An export: every strand (nothing moves while it is made), ribbons
+      // sized in its own pixels, lines only where strands are under one.
+      if (this.hair.previewing) this.setInteracting(false);
+      this.size.set(offscreen.width, offscreen.height);
+      rasterHeight = offscreen.height;
+    } else {
+      renderer.getDrawingBufferSize(this.size);
+      const mode = this.current.antiAliasing;
+      rasterHeight = this.size.y * (mode === 'ssaa2' || mode === 'ssaa2-gaussian' ? 2 : 1);
+    }
     this.hair.mesh.material.setViewport(this.size.x, this.size.y);
-    this.hair.primitive = this.primitiveChoice === 'auto' ? this.primitiveFor(this.size.y) : this.primitiveChoice;
+    this.hair.primitive = this.primitiveChoice === 'auto' ? this.primitiveFor(rasterHeight) : this.primitiveChoice;
     this.hair.prepare(renderer);
     // While something moves the maps wait; they depend on the hair, the light
     // and how they are made, not on the camera.

@@ -10,6 +10,15 @@ const MAX_PIXEL_RATIO = 2;
 const BACKGROUND = new Color('#2a2c31');
 const scratchSize = new Vector2();
 
+/** userData flag of scene objects drawn on screen only (the editor's handles): exports leave them out. */
+export const SCREEN_ONLY = 'screenOnly';
+
+/** The size of a scene drawn off screen (an export's tile), pixels: ribbon widths and the lines-or-ribbons choice follow it. */
+export interface OffscreenFrame {
+  readonly width: number;
+  readonly height: number;
+}
+
 /**
  * The canvas, its renderer, camera and orbit controls. It draws only when
  * asked: after a camera move, a resize or a scene change.
@@ -62,8 +71,12 @@ export class Viewport {
     this.resize();
   }
 
-  /** Called before every frame is drawn (uploads, shadow maps, uniforms that follow the drawing size). */
-  readonly beforeDraw: Array<(renderer: WebGLRenderer) => void> = [];
+  /**
+   * Called before every frame is drawn (uploads, shadow maps, uniforms that
+   * follow the drawing size); `offscreen` is given for a scene drawn at a
+   * size of its own rather than the screen's (see prepareOffscreen).
+   */
+  readonly beforeDraw: Array<(renderer: WebGLRenderer, offscreen?: OffscreenFrame) => void> = [];
   readonly pipeline = new FramePipeline();
   readonly timer: PassTimer;
   /** Calls after every frame (the stats panel). */
@@ -84,6 +97,16 @@ export class Viewport {
   drawNow(): void {
     if (this.lost) return;
     this.draw();
+  }
+
+  /**
+   * Readies the scene for drawing at `frame`'s size somewhere other than the
+   * screen (an export), as a frame would: uploads, current shadow maps, all
+   * the strands. The next screen frame sets the screen's sizes back.
+   */
+  prepareOffscreen(frame: OffscreenFrame): void {
+    for (const hook of this.beforeDraw) hook(this.renderer, frame);
+    this.camera.updateMatrixWorld();
   }
 
   /** Whether the GL context is lost (nothing is drawn until the browser restores it). */

@@ -69,7 +69,7 @@ export class FramePipeline {
   private readonly quadScene = new Scene();
   private readonly quad: Mesh;
   private readonly quadCamera = new OrthographicCamera(-1, 1, 1, -1, 0, 1);
-  private readonly outputs = new Map<number, RawShaderMaterial>();
+  private readonly outputs = new Map<string, RawShaderMaterial>();
   private readonly size = new Vector2();
   private readonly scissor = new Vector4();
 
@@ -134,25 +134,37 @@ export class FramePipeline {
     }
   }
 
+  /**
+   * An export's last step: `source`, a scene drawn at twice the size of
+   * `into`, averaged 2x2 into it (RGBA8). The 2x2 box reads only its own
+   * block, so tiles of one picture filtered apart meet without seams.
+   * `alpha`: the scene was cleared to transparent; colour and coverage come
+   * out as straight (un-premultiplied) RGBA, as PNG has them.
+   */
+  resolveExport(renderer: WebGLRenderer, source: Texture, into: WebGLRenderTarget, alpha: boolean): void {
+    this.output(renderer, source, KERNEL.down2, null, into, alpha);
+  }
+
   dispose(): void {
     this.scene?.dispose();
     for (const material of this.outputs.values()) material.dispose();
     this.quad.geometry.dispose();
   }
 
-  private output(renderer: WebGLRenderer, source: Texture, kernel: number, rect: PixelRect | null, into: WebGLRenderTarget | null = null): void {
-    let material = this.outputs.get(kernel);
+  private output(renderer: WebGLRenderer, source: Texture, kernel: number, rect: PixelRect | null, into: WebGLRenderTarget | null = null, alpha = false): void {
+    const key = `${kernel}${alpha ? ' alpha' : ''}`;
+    let material = this.outputs.get(key);
     if (!material) {
       material = new RawShaderMaterial({
         glslVersion: GLSL3,
         vertexShader: fullscreenVertex,
         fragmentShader: outputFragment,
-        defines: { OUTPUT_KERNEL: kernel },
+        defines: alpha ? { OUTPUT_KERNEL: kernel, OUTPUT_ALPHA: 1 } : { OUTPUT_KERNEL: kernel },
         uniforms: { uScene: { value: null }, uSourceTexel: { value: new Vector2() } },
         depthTest: false,
         depthWrite: false,
       });
-      this.outputs.set(kernel, material);
+      this.outputs.set(key, material);
     }
     const image = source.image as { width: number; height: number };
     (material.uniforms.uSourceTexel!.value as Vector2).set(1 / image.width, 1 / image.height);
