@@ -3,6 +3,7 @@ import { installTestHandle, testHandleEnabled } from './app/testHandle';
 import type { HeadMesh } from './geometry/head/HeadMesh';
 import { buildMannequinHead } from './geometry/head/mannequin';
 import { Autosaver } from './app/Autosaver';
+import { Interchange } from './app/Interchange';
 import { Documents } from './app/Documents';
 import { LocalStore } from './io/localStore';
 import { loadPreset, loadPresetIndex, type PresetEntry } from './io/presets';
@@ -24,6 +25,7 @@ function element(id: string): HTMLElement {
 
 let studio: Studio | null = null;
 let documentsRef: Documents | null = null;
+let interchangeRef: Interchange | null = null;
 let bootError: string | null = null;
 
 function describe(error: unknown): string {
@@ -76,15 +78,24 @@ async function boot(): Promise<void> {
   }
   try {
     let documents: Documents | null = null;
+    let interchange: Interchange | null = null;
     studio = new Studio(
       { viewport: element('viewport'), toolbar: element('toolbar'), tools: element('tools'), status: element('status'), panels: element('panels') },
       head,
       initial,
-      { documentItems: Documents.toolbarItems(() => documents) },
+      { documentItems: [...Documents.toolbarItems(() => documents), ...Interchange.toolbarItems(() => interchange)] },
     );
     studio.openStyle(initial);
     documents = new Documents(studio, head, presets, store, restored);
     documentsRef = documents;
+    const exchange = new Interchange(studio, head, element('panels'));
+    interchange = exchange;
+    interchangeRef = exchange;
+    documents.otherFiles = (file) => {
+      if (!exchange.takes(file)) return false;
+      void exchange.importFile(file);
+      return true;
+    };
     if (kept && !kept.ok) void showProblem('Your last session could not be restored', `${kept.error.message} It is kept in this browser, untouched; the studio starts afresh.`);
     if (link) void documents.openFromAddress();
     else if (restored && wanted === EMPTY) void documents.newStyle();
@@ -98,4 +109,4 @@ async function boot(): Promise<void> {
 }
 
 const ready = boot();
-if (testHandleEnabled()) installTestHandle(ready, () => studio, () => bootError, () => documentsRef);
+if (testHandleEnabled()) installTestHandle(ready, () => studio, () => bootError, () => documentsRef, () => interchangeRef);

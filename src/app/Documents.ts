@@ -8,6 +8,7 @@ import type { SavedSession } from '../io/savedSession';
 import { chooseFromGallery, confirmDiscard, showLink, showProblem } from '../ui/Dialogs';
 import { openStyleDialog } from '../ui/OpenDialog';
 import type { ToolbarItem } from '../ui/Toolbar';
+import { download } from '../ui/download';
 import { Autosaver } from './Autosaver';
 import type { Studio } from './Studio';
 
@@ -61,6 +62,9 @@ export class Documents {
       { id: 'link', label: 'Link', title: 'A link that opens this style, to share', run: () => void get()?.shareLink() },
     ];
   }
+
+  /** Files dropped on the studio that are not styles (strand files, meshes): true when taken. */
+  otherFiles: ((file: File) => boolean) | null = null;
 
   get unsaved(): boolean {
     return this.studio.store.current !== this.baseline;
@@ -141,18 +145,12 @@ export class Documents {
   /** Downloads the style as a `.json` file; the work counts as saved. */
   save(): void {
     const style = this.studio.store.current;
-    const url = URL.createObjectURL(new Blob([styleToText(style)], { type: 'application/json' }));
-    const a = document.createElement('a');
-    a.href = url;
-    a.download = styleFileName(style);
-    document.body.appendChild(a);
-    a.click();
-    a.remove();
-    setTimeout(() => URL.revokeObjectURL(url), 10_000);
+    const fileName = styleFileName(style);
+    download(new Blob([styleToText(style)], { type: 'application/json' }), fileName);
     this.baseline = style;
     this.autosaver.schedule();
     this.showTitle();
-    this.studio.notice.show(`Saved as ${a.download}.`);
+    this.studio.notice.show(`Saved as ${fileName}.`);
   }
 
   /** The link that opens the current style. */
@@ -198,7 +196,7 @@ export class Documents {
   private listenForDrops(): void {
     const target = document.createElement('div');
     target.id = 'drop-target';
-    target.textContent = 'Drop a style file (.json) to open it';
+    target.textContent = 'Drop a style (.json), a strand file (.hair, .tfx, .data) or a head mesh (.glb, .obj, .ply)';
     target.hidden = true;
     document.getElementById('studio')?.appendChild(target);
     const hasFiles = (event: DragEvent): boolean => event.dataTransfer?.types.includes('Files') ?? false;
@@ -216,7 +214,9 @@ export class Documents {
       event.preventDefault();
       target.hidden = true;
       const file = event.dataTransfer?.files[0];
-      if (file) void this.openFile(file);
+      if (!file) return;
+      if (this.otherFiles?.(file)) return;
+      void this.openFile(file);
     });
   }
 

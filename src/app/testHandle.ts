@@ -7,6 +7,9 @@ import { benchHeadBuild, benchWispRoundtrip } from './benchInPage';
 import { benchEditUpdate } from './editBench';
 import { renderBench as benchRender } from './renderBench';
 import { editorTestHandle, type EditorTestHandle } from './editorTestHandle';
+import type { GroomUp } from '../io/groom/groomPlacement';
+import { GROOM_KEY } from './GroomImport';
+import type { Interchange } from './Interchange';
 import { renderTestHandle, type RenderTestHandle } from './renderTestHandle';
 import type { Documents } from './Documents';
 import type { Studio, StudioState } from './Studio';
@@ -55,6 +58,30 @@ export interface StudioTestHandle {
     /** The undo and redo steps held now. */
     steps(): { undo: number; redo: number };
   };
+  /** Imported grooms and exports. */
+  readonly interchange: {
+    /** The imported groom now, or null. */
+    groom(): {
+      file: string;
+      format: string;
+      strands: number;
+      points: number;
+      unit: string;
+      up: string;
+      turn: number;
+      scale: number;
+      offset: [number, number, number];
+      drawnStrands: number;
+      styledShown: boolean;
+      /** Bounds of the strands as drawn (placed on the head), metres. */
+      drawnBounds: { min: [number, number, number]; max: [number, number, number] } | null;
+    } | null;
+    /** Places the imported groom anew (scale per file unit, offset in metres); resolves when drawn. */
+    placeGroom(scale: number, offset: readonly [number, number, number]): Promise<void>;
+    /** Turns the imported groom to another file up axis ('+y', '-z', …) and turn (degrees), fitted again. */
+    orientGroom(up: string, turn: number): Promise<void>;
+    showStyled(on: boolean): void;
+  };
   /** Renderer probes: synthetic strands, read-backs, counters. */
   readonly render: RenderTestHandle;
   /** Editor probes: selection, gizmo, screen positions. */
@@ -84,7 +111,18 @@ export function testHandleEnabled(): boolean {
   return import.meta.env.DEV || import.meta.env.MODE === 'test';
 }
 
-export function installTestHandle(ready: Promise<void>, studio: () => Studio | null, bootError: () => string | null, documents: () => Documents | null): void {
+export function installTestHandle(
+  ready: Promise<void>,
+  studio: () => Studio | null,
+  bootError: () => string | null,
+  documents: () => Documents | null,
+  interchange: () => Interchange | null,
+): void {
+  const exchange = (): Interchange => {
+    const i = interchange();
+    if (!i) throw new Error(bootError() ?? 'the studio has not started');
+    return i;
+  };
   const docs = (): Documents => {
     const d = documents();
     if (!d) throw new Error(bootError() ?? 'the studio has not started');
@@ -143,6 +181,32 @@ export function installTestHandle(ready: Promise<void>, studio: () => Studio | n
         const snapshot = need().session.history.snapshot();
         return { undo: snapshot.undo.length, redo: snapshot.redo.length };
       },
+    },
+    interchange: {
+      groom: () => {
+        const g = exchange().groom.state;
+        if (!g) return null;
+        return {
+          file: g.file,
+          format: g.summary.format,
+          strands: g.summary.strandCount,
+          points: g.summary.pointCount,
+          unit: g.placement.unit,
+          up: g.placement.up,
+          turn: g.placement.turn,
+          scale: g.placement.scale,
+          offset: [...g.placement.offset] as [number, number, number],
+          drawnStrands: need().scene.hair.strandCount(GROOM_KEY),
+          drawnBounds: (() => {
+            const box = need().scene.hair.wispBox(GROOM_KEY);
+            return box ? { min: box.min.toArray(), max: box.max.toArray() } : null;
+          })(),
+          styledShown: g.styledShown,
+        };
+      },
+      placeGroom: (scale, offset) => exchange().groom.place({ scale, offset }),
+      orientGroom: (up, turn) => exchange().groom.orient(up as GroomUp, turn),
+      showStyled: (on) => exchange().groom.showStyled(on),
     },
     render: renderTestHandle(need),
     editor: editorTestHandle(need),

@@ -182,7 +182,10 @@ export class StudioScene {
     } else {
       renderer.getDrawingBufferSize(this.size);
       const mode = this.current.antiAliasing;
-      rasterHeight = this.size.y * (mode === 'ssaa2' || mode === 'ssaa2-gaussian' ? 2 : 1);
+      // Supersampled on screen, ribbons are sized in canvas pixels (two of the
+      // frame's), where a line would be one frame pixel and carry half the
+      // weight: always ribbons.
+      rasterHeight = mode === 'ssaa2' || mode === 'ssaa2-gaussian' ? Infinity : this.size.y;
     }
     this.hair.mesh.material.setViewport(this.size.x, this.size.y);
     this.hair.primitive = this.primitiveChoice === 'auto' ? this.primitiveFor(rasterHeight) : this.primitiveChoice;

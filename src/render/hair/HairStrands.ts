@@ -119,6 +119,11 @@ export class HairStrands {
     this.mesh.material.setStrandWidth(metres);
   }
 
+  /** Width at the tip as a share of the root's. */
+  get tipFraction(): number {
+    return this.ribbonUniforms.uTipWidth!.value as number;
+  }
+
   /** Bumped whenever the hair's geometry changes: what the shadow maps depend on. */
   get version(): number {
     return this.changes;
@@ -128,9 +133,27 @@ export class HairStrands {
   get bounds(): Box3 {
     if (!this.boundsCache) {
       this.boundsCache = new Box3();
-      for (const box of this.wispBounds.values()) this.boundsCache.union(box);
+      for (const [key, box] of this.wispBounds) if (this.isShown(key)) this.boundsCache.union(box);
     }
     return this.boundsCache;
+  }
+
+  /**
+   * Which wisps are drawn (and cast shadows): all by default; an imported
+   * groom can be shown instead of the styled hair. Hidden wisps keep their
+   * strands on the GPU, so showing them again costs nothing.
+   */
+  setShown(shown: ((key: WispId) => boolean) | null): void {
+    this.shownFilter = shown;
+    this.changes++;
+    this.boundsCache = null;
+    this.slotListDirty = true;
+  }
+
+  private shownFilter: ((key: WispId) => boolean) | null = null;
+
+  private isShown(key: WispId): boolean {
+    return this.shownFilter === null || this.shownFilter(key);
   }
 
   /** Replaces one wisp's strands (null removes the wisp). */
@@ -189,10 +212,23 @@ export class HairStrands {
     return this.texture.read(range.start * this.pointsPerStrand, range.count * this.pointsPerStrand);
   }
 
+  /** Wisps, strands and points drawn (hidden wisps left out). */
+  /** Bounds of one wisp's strands, or null. */
+  wispBox(wispId: WispId | string): Box3 | null {
+    return this.wispBounds.get(wispId as WispId) ?? null;
+  }
+
+  /** Strands held for a wisp (0 when none). */
+  strandCount(wispId: WispId | string): number {
+    return this.slots.get(wispId as WispId)?.count ?? 0;
+  }
+
+  /** Wisps, strands and points drawn (hidden wisps left out). */
   counts(): { wisps: number; strands: number; points: number } {
     let wisps = 0;
     let strands = 0;
-    for (const [, range] of this.slots.entries()) {
+    for (const [key, range] of this.slots.entries()) {
+      if (!this.isShown(key)) continue;
       wisps++;
       strands += range.count;
     }
@@ -230,13 +266,14 @@ export class HairStrands {
 
   private rebuildSlotList(): void {
     let total = 0;
-    for (const [, range] of this.slots.entries()) total += range.count;
+    for (const [key, range] of this.slots.entries()) if (this.isShown(key)) total += range.count;
     if (this.slotList.length < total) {
       this.slotList = new Float32Array(Math.ceil(total * 1.25));
       this.previewList = new Float32Array(this.slotList.length);
     }
     let n = 0;
-    for (const [, range] of this.slots.entries()) {
+    for (const [key, range] of this.slots.entries()) {
+      if (!this.isShown(key)) continue;
       for (let s = 0; s < range.count; s++) this.slotList[n++] = range.start + s;
     }
     this.mesh.geometry.setSlots(this.slotList, n);

@@ -1,0 +1,144 @@
+import { existsSync, readFileSync } from 'node:fs';
+import { resolve } from 'node:path';
+import { expect, test, type Page } from '@playwright/test';
+import { PNG } from 'pngjs';
+import { readHair } from '../src/io/groom/readHair';
+import { canvasPixels, idle, openPreset, openStudio, studioState } from './studio';
+
+const DATA = resolve(process.cwd(), '../shared/data');
+const HAVE_DATA = existsSync(DATA);
+if (!HAVE_DATA) console.log(`interchange tests with real files skip: ${DATA} is absent`);
+
+/** Drops a file with these bytes on the studio, as a person dragging it from their desktop would. */
+async function dropFile(page: Page, bytes: Uint8Array, name: string): Promise<void> {
+  const transfer = await page.evaluateHandle(
+    ([base64, fileName]) => {
+      const binary = atob(base64);
+      const data = new Uint8Array(binary.length);
+      for (let i = 0; i < binary.length; i++) data[i] = binary.charCodeAt(i);
+      const transfer = new DataTransfer();
+      transfer.items.add(new File([data], fileName));
+      return transfer;
+    },
+    [Buffer.from(bytes).toString('base64'), name] as const,
+  );
+  await page.dispatchEvent('#viewport', 'dragover', { dataTransfer: transfer });
+  await page.dispatchEvent('#viewport', 'drop', { dataTransfer: transfer });
+}
+
+async function groom(page: Page) {
+  return page.evaluate(() => window.__hair!.interchange.groom());
+}
+
+async function problemText(page: Page): Promise<string> {
+  const dialog = page.getByTestId('problem');
+  await expect(dialog).toBeVisible();
+  const text = (await dialog.getByTestId('problem-text').textContent()) ?? '';
+  await dialog.getByRole('button', { name: 'OK' }).click();
+  return text;
+}
+
+test.describe('strand files dropped on the studio', () => {
+  test.skip(!HAVE_DATA, 'needs ../shared/data');
+
+  for (const [file, format, strands, points, unit] of [
+    ['hair/Bangs_100.hair', 'hair', 100, 1165, 'mm'],
+    ['hair/Bangs_100.data', 'data', 100, 1165, 'mm'],
+    ['hair/Ratboy_mohawk.tfx', 'tfx', 2228, 2228 * 32, 'm'],
+  ] as const) {
+    test(`${file} is imported as a groom and drawn on the head`, async ({ page }) => {
+      await openStudio(page, '/?style=empty');
+      await dropFile(page, readFileSync(resolve(DATA, file)), file.split('/')[1]!);
+      await expect.poll(() => groom(page)).not.toBeNull();
+      await idle(page);
+      const g = (await groom(page))!;
+      expect(g).toMatchObject({ format, strands, points, unit, drawnStrands: strands, styledShown: true });
+      expect((await studioState(page)).hair.strands).toBe(strands);
+      await expect(page.locator('#groom-panel')).toBeVisible();
+      expect(await page.evaluate(() => window.__hair!.render.hairRect())).not.toBeNull();
+      expect(await page.evaluate(() => window.__hair!.glError())).toBe(0);
+    });
+  }
+
+  test('the groom is placed on the head, can be moved, and shown instead of the styled hair', async ({ page }) => {
+    await openPreset(page, 'short-crop', 0.05);
+    const styled = (await studioState(page)).hair.strands;
+    await dropFile(page, readFileSync(resolve(DATA, 'hair/Bangs_100.hair')), 'Bangs_100.hair');
+    await expect.poll(() => groom(page)).not.toBeNull();
+    await idle(page);
+    const g = (await groom(page))!;
+    expect(g.scale).toBe(0.001);
+    expect((await studioState(page)).hair.strands).toBe(styled + 100);
+    await page.evaluate(() => window.__hair!.setView('front'));
+    await idle(page);
+    const before = await canvasPixels(page);
+    await page.evaluate(([s, o]) => window.__hair!.interchange.placeGroom(s, o), [g.scale, [g.offset[0] + 0.02, g.offset[1] + 0.01, g.offset[2]]] as const);
+    await idle(page);
+    expect((await groom(page))!.offset[0]).toBeCloseTo(g.offset[0] + 0.02, 6);
+    const after = await canvasPixels(page);
+    let changed = 0;
+    for (let i = 0; i < after.data.length; i += 4) if (Math.abs(after.data[i]! - before.data[i]!) > 8) changed++;
+    expect(changed, 'the fringe moved on screen').toBeGreaterThan(20);
+    await page.evaluate(() => window.__hair!.interchange.showStyled(false));
+    await idle(page);
+    expect((await studioState(page)).hair.strands).toBe(100);
+    // The style itself is untouched by all of this.
+    expect((await studioState(page)).style.name).toBe('Short crop');
+  });
+});
+
+test('a broken strand file says what is wrong and leaves the studio as it was', async ({ page }) => {
+  await openPreset(page, 'short-crop', 0.05);
+  const strands = (await studioState(page)).hair.strands;
+  // A .hair header promising 100 strands with no arrays after it.
+  const bytes = new Uint8Array(128);
+  bytes.set([0x48, 0x41, 0x49, 0x52]);
+  new DataView(bytes.buffer).setUint32(4, 100, true);
+  new DataView(bytes.buffer).setUint32(8, 1165, true);
+  new DataView(bytes.buffer).setUint32(12, 3, true);
+  await dropFile(page, bytes, 'cut.hair');
+  expect(await problemText(page)).toMatch(/bytes.*Your style is unchanged\.$/s);
+  await idle(page);
+  expect(await groom(page)).toBeNull();
+  expect((await studioState(page)).hair.strands).toBe(strands);
+});
+
+test('Export writes the generated strands as a .hair file a reader accepts', async ({ page }) => {
+  await openPreset(page, 'short-crop', 0.05);
+  const state = await studioState(page);
+  const downloading = page.waitForEvent('download');
+  await page.locator('button[data-command="export"]').click();
+  await page.getByTestId('export').getByRole('button', { name: 'Strands (.hair)' }).click();
+  const download = await downloading;
+  expect(download.suggestedFilename()).toBe('short-crop.hair');
+  const path = test.info().outputPath('short-crop.hair');
+  await download.saveAs(path);
+  const file = new Uint8Array(readFileSync(path));
+  const read = readHair(file);
+  expect(read.strandCount).toBe(state.hair.strands);
+  expect(read.points.length / 3).toBe(state.hair.points);
+  expect(read.thickness?.length).toBe(state.hair.points);
+  expect(read.colours?.length).toBe(state.hair.points * 3);
+  // Metres on the mannequin: every point within half a metre of the head's centre.
+  for (let i = 0; i < read.points.length; i++) expect(Math.abs(read.points[i]!)).toBeLessThan(0.5);
+});
+
+test('Export → Picture downloads a PNG of the requested size', async ({ page }) => {
+  await openPreset(page, 'short-crop', 0.05);
+  await page.locator('button[data-command="export"]').click();
+  await page.getByTestId('export').getByRole('button', { name: 'Picture (.png)…' }).click();
+  const dialog = page.getByTestId('export-png');
+  await dialog.getByLabel('Keep the view’s shape').uncheck();
+  await dialog.getByRole('textbox', { name: 'Width' }).or(dialog.getByLabel('Width')).first().fill('400');
+  await dialog.getByRole('textbox', { name: 'Height' }).or(dialog.getByLabel('Height')).first().fill('300');
+  const downloading = page.waitForEvent('download');
+  await dialog.getByRole('button', { name: 'Export' }).click();
+  const download = await downloading;
+  expect(download.suggestedFilename()).toBe('short-crop.png');
+  const path = test.info().outputPath('short-crop.png');
+  await download.saveAs(path);
+  const png = PNG.sync.read(readFileSync(path));
+  expect([png.width, png.height]).toEqual([400, 300]);
+  await idle(page);
+  expect(await page.evaluate(() => window.__hair!.glError())).toBe(0);
+});

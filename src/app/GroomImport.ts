@@ -1,0 +1,196 @@
+import type { HeadMesh } from '../geometry/head/HeadMesh';
+import { GROOM_LIMITS, grouped } from '../io/groom/Groom';
+import { GROOM_UNITS, fitGroomToHead, type GroomPlacement, type GroomUp, type PlacementTarget } from '../io/groom/groomPlacement';
+import type { WispId } from '../model/HairStyle';
+import { showProblem } from '../ui/Dialogs';
+import { download } from '../ui/download';
+import { GroomPanel } from '../ui/GroomPanel';
+import { GroomClient } from '../worker/GroomClient';
+import type { GroomSummary } from '../worker/groomProtocol';
+import type { Studio } from './Studio';
+
+/** The key the imported groom's strands are held under beside the styled wisps. */
+export const GROOM_KEY = '__imported-groom' as WispId;
+
+/** File names the groom importer takes (the readers decide by extension). */
+export const GROOM_EXTENSIONS = ['.hair', '.tfx', '.data'] as const;
+
+export function isGroomFile(name: string): boolean {
+  const lower = name.toLowerCase();
+  return GROOM_EXTENSIONS.some((ext) => lower.endsWith(ext));
+}
+
+/** What is imported now, for the test handle and the panel. */
+export interface ImportedGroomState {
+  readonly file: string;
+  readonly summary: GroomSummary;
+  /** The first point of every strand, file units (placement is fitted to them). */
+  readonly roots: Float32Array;
+  readonly placement: GroomPlacement;
+  readonly styledShown: boolean;
+}
+
+/**
+ * An imported groom (.hair, .tfx, .data) shown on the head beside the styled
+ * wisps, or instead of them, drawn by the same renderer. The file is read and
+ * resampled in a worker; placement is fitted to the head and adjustable; the
+ * file's own numbers are what export writes. A bad file says what is wrong
+ * and leaves the studio as it was.
+ */
+export class GroomImport {
+  private readonly client = new GroomClient();
+  private current: ImportedGroomState | null = null;
+  private panel: GroomPanel | null = null;
+  private placing: Promise<void> = Promise.resolve();
+  private pointsPerStrand = 0;
+
+  constructor(
+    private readonly studio: Studio,
+    private readonly head: HeadMesh,
+    private readonly panels: HTMLElement,
+  ) {
+    // A new number of points per strand starts the renderer afresh: draw the groom again to match.
+    studio.store.subscribe((style) => {
+      if (this.current && style.hair.pointsPerStrand !== this.pointsPerStrand) void this.place(this.current.placement);
+    });
+  }
+
+  get state(): ImportedGroomState | null {
+    return this.current;
+  }
+
+  /** Imports a strand file; resolves whether it was shown. */
+  async importFile(file: File): Promise<boolean> {
+    const end = this.studio.idle.begin();
+    try {
+      if (file.size > GROOM_LIMITS.fileBytes) {
+        return this.refuse(`${file.name} is ${grouped(file.size)} bytes; the studio reads strand files of at most ${grouped(GROOM_LIMITS.fileBytes)}.`);
+      }
+      const progress = (stage: string, fraction: number): void => this.studio.notice.show(`Importing ${file.name}: ${stage} ${Math.round(fraction * 100)} %`);
+      progress('loading', 0);
+      const bytes = new Uint8Array(await file.arrayBuffer());
+      const read = await this.client.read(bytes, file.name, progress);
+      if (!read.ok) return this.refuse(read.message);
+      const placement = fitGroomToHead(read.roots, read.summary.bounds, read.summary.hang, this.target());
+      this.current = { file: file.name, summary: read.summary, roots: read.roots, placement, styledShown: true };
+      await this.place(placement, progress);
+      this.showPanel();
+      const unit = placement.unit === 'fitted' ? `scaled by ${placement.scale.toPrecision(3)} to a head's size` : `read in ${placement.unit}`;
+      this.studio.notice.show(`Imported ${file.name}: ${grouped(read.summary.strandCount)} strands, ${unit}.`);
+      return true;
+    } finally {
+      end();
+    }
+  }
+
+  /** Turns the groom to another up axis or turn and fits it to the head again (keeping its scale). */
+  async orient(up: GroomUp, turn: number): Promise<void> {
+    const current = this.current;
+    if (!current) return;
+    const { scale, unit } = current.placement;
+    await this.place(fitGroomToHead(current.roots, current.summary.bounds, current.summary.hang, this.target(), { up, turn, scale, unit }));
+    this.showPanel();
+  }
+
+  /** Places the groom anew (scale per file unit, offset in metres) and draws it. */
+  async place(placement: Partial<GroomPlacement>, progress?: (stage: string, fraction: number) => void): Promise<void> {
+    const current = this.current;
+    if (!current) return;
+    const next: GroomPlacement = { ...current.placement, ...placement };
+    this.current = { ...current, placement: next };
+    const P = this.studio.store.current.hair.pointsPerStrand;
+    const end = this.studio.idle.begin();
+    // One placement at a time, in order: the last one asked for is what shows.
+    this.placing = this.placing.then(async () => {
+      try {
+        const placed = await this.client.place(next, P, progress);
+        if (this.current?.file !== current.file) return;
+        this.pointsPerStrand = P;
+        this.studio.scene.hair.setWisp(GROOM_KEY, placed);
+        this.studio.viewport.frames.request();
+      } catch (error) {
+        this.studio.notice.show(`The groom could not be drawn: ${error instanceof Error ? error.message : String(error)}`);
+      } finally {
+        end();
+      }
+    });
+    await this.placing;
+  }
+
+  /** Shows the styled wisps beside the groom, or the groom alone. */
+  showStyled(on: boolean): void {
+    if (!this.current) return;
+    this.current = { ...this.current, styledShown: on };
+    this.studio.scene.hair.setShown(on ? null : (key) => key === GROOM_KEY);
+    this.studio.viewport.frames.request();
+  }
+
+  /** Downloads the groom as `.hair`, written from the file's own numbers (not the placed ones). */
+  async exportHair(): Promise<void> {
+    if (!this.current) return;
+    const bytes = await this.client.exportHair();
+    download(new Blob([bytes as Uint8Array<ArrayBuffer>], { type: 'application/octet-stream' }), this.current.file.replace(/\.[^.]*$/, '') + '.hair');
+  }
+
+  remove(): void {
+    if (!this.current) return;
+    this.current = null;
+    this.studio.scene.hair.setShown(null);
+    this.studio.scene.hair.setWisp(GROOM_KEY, null);
+    this.panel?.dispose();
+    this.panel = null;
+    this.studio.viewport.frames.request();
+  }
+
+  private target(): PlacementTarget {
+    return { scalp: scalpBounds(this.head), distance: this.head.distance };
+  }
+
+  private async refuse(message: string): Promise<false> {
+    await showProblem('The groom could not be imported', `${message} Your style is unchanged.`);
+    return false;
+  }
+
+  private showPanel(): void {
+    const current = this.current!;
+    this.panel?.dispose();
+    const { placement, summary } = current;
+    this.panel = new GroomPanel(
+      this.panels,
+      {
+        file: current.file,
+        strands: summary.strandCount,
+        points: summary.pointCount,
+        units: placement.unit === 'fitted' ? `no known unit (× ${placement.scale.toPrecision(3)})` : `${placement.unit} (× ${GROOM_UNITS[placement.unit]})`,
+        scale: placement.scale,
+        offsetX: placement.offset[0] * 1000,
+        offsetY: placement.offset[1] * 1000,
+        offsetZ: placement.offset[2] * 1000,
+        showStyled: current.styledShown,
+        up: placement.up,
+        turn: placement.turn,
+      },
+      {
+        place: (scale, offset) => void this.place({ scale, offset, unit: scale === placement.scale ? placement.unit : 'fitted' }),
+        orient: (up, turn) => void this.orient(up, turn),
+        showStyled: (on) => this.showStyled(on),
+        exportHair: () => void this.exportHair(),
+        remove: () => this.remove(),
+      },
+    );
+  }
+}
+
+/** Bounds of the head's scalp (its triangles' centres), metres. */
+function scalpBounds(head: HeadMesh): { min: [number, number, number]; max: [number, number, number] } {
+  const min: [number, number, number] = [Infinity, Infinity, Infinity];
+  const max: [number, number, number] = [-Infinity, -Infinity, -Infinity];
+  const c = head.topology.centroids;
+  for (const t of head.scalpTriangles) {
+    for (let k = 0; k < 3; k++) {
+      min[k] = Math.min(min[k]!, c[t * 3 + k]!);
+      max[k] = Math.max(max[k]!, c[t * 3 + k]!);
+    }
+  }
+  return { min, max };
+}

@@ -1,0 +1,59 @@
+import GUI from 'lil-gui';
+import { GROOM_UPS, type GroomUp } from '../io/groom/groomPlacement';
+
+/** What the imported-groom panel shows and lets the user change. */
+export interface GroomPanelModel {
+  readonly file: string;
+  readonly strands: number;
+  readonly points: number;
+  /** The unit the file was taken to be in, and the scale that gave, e.g. "mm (× 0.001)". */
+  readonly units: string;
+  scale: number;
+  offsetX: number;
+  offsetY: number;
+  offsetZ: number;
+  showStyled: boolean;
+  up: GroomUp;
+  /** Degrees about the head's vertical. */
+  turn: number;
+}
+
+export interface GroomPanelActions {
+  readonly place: (scale: number, offset: [number, number, number]) => void;
+  readonly orient: (up: GroomUp, turn: number) => void;
+  readonly showStyled: (on: boolean) => void;
+  readonly exportHair: () => void;
+  readonly remove: () => void;
+}
+
+/** The imported groom's panel (lil-gui): what was read, how it is placed on the head, and what to do with it. */
+export class GroomPanel {
+  private readonly gui: GUI;
+
+  constructor(container: HTMLElement, model: GroomPanelModel, actions: GroomPanelActions) {
+    this.gui = new GUI({ container, title: 'Imported groom' });
+    this.gui.domElement.id = 'groom-panel';
+    // First in the column, where it is seen right after an import.
+    container.prepend(this.gui.domElement);
+    const shown = { ...model, exportHair: actions.exportHair, remove: actions.remove };
+    this.gui.add(shown, 'file').name('File').disable();
+    this.gui.add({ strands: `${shown.strands.toLocaleString('en')} strands, ${shown.points.toLocaleString('en')} points` }, 'strands').name('Holds').disable();
+    this.gui.add(shown, 'units').name('Read as').disable();
+    // Files come from y-up and z-up tools alike; the guess is that hair hangs from its roots.
+    this.gui.add(shown, 'up', GROOM_UPS).name('Up axis (file)').onChange(() => actions.orient(shown.up, shown.turn));
+    this.gui.add(shown, 'turn', { '0°': 0, '90°': 90, '180°': 180, '270°': 270 }).name('Turn').onChange(() => actions.orient(shown.up, Number(shown.turn)));
+    const place = (): void => actions.place(shown.scale, [shown.offsetX / 1000, shown.offsetY / 1000, shown.offsetZ / 1000]);
+    // Scale per file unit, and offsets in millimetres: what a user nudges by hand.
+    this.gui.add(shown, 'scale', shown.scale / 10, shown.scale * 10).name('Scale').onFinishChange(place);
+    this.gui.add(shown, 'offsetX', -300, 300, 0.5).name('Offset x (mm)').onFinishChange(place);
+    this.gui.add(shown, 'offsetY', -300, 300, 0.5).name('Offset y (mm)').onFinishChange(place);
+    this.gui.add(shown, 'offsetZ', -300, 300, 0.5).name('Offset z (mm)').onFinishChange(place);
+    this.gui.add(shown, 'showStyled').name('Styled hair shown').onChange((on: boolean) => actions.showStyled(on));
+    this.gui.add(shown, 'exportHair').name('Export as .hair (file numbers)');
+    this.gui.add(shown, 'remove').name('Remove groom');
+  }
+
+  dispose(): void {
+    this.gui.destroy();
+  }
+}
