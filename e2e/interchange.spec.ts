@@ -3,7 +3,7 @@ import { resolve } from 'node:path';
 import { expect, test, type Page } from '@playwright/test';
 import { PNG } from 'pngjs';
 import { readHair } from '../src/io/groom/readHair';
-import { canvasPixels, idle, openPreset, openStudio, studioState } from './studio';
+import { idle, openPreset, openStudio, studioState } from './studio';
 
 const DATA = resolve(process.cwd(), '../shared/data');
 const HAVE_DATA = existsSync(DATA);
@@ -69,16 +69,15 @@ test.describe('strand files dropped on the studio', () => {
     const g = (await groom(page))!;
     expect(g.scale).toBe(0.001);
     expect((await studioState(page)).hair.strands).toBe(styled + 100);
-    await page.evaluate(() => window.__hair!.setView('front'));
+    // Moved 2 cm up and 1 cm aside: the strands as drawn move with it, exactly.
+    await page.evaluate(([s, o]) => window.__hair!.interchange.placeGroom(s, o), [g.scale, [g.offset[0] + 0.01, g.offset[1] + 0.02, g.offset[2]]] as const);
     await idle(page);
-    const before = await canvasPixels(page);
-    await page.evaluate(([s, o]) => window.__hair!.interchange.placeGroom(s, o), [g.scale, [g.offset[0] + 0.02, g.offset[1] + 0.01, g.offset[2]]] as const);
-    await idle(page);
-    expect((await groom(page))!.offset[0]).toBeCloseTo(g.offset[0] + 0.02, 6);
-    const after = await canvasPixels(page);
-    let changed = 0;
-    for (let i = 0; i < after.data.length; i += 4) if (Math.abs(after.data[i]! - before.data[i]!) > 8) changed++;
-    expect(changed, 'the fringe moved on screen').toBeGreaterThan(20);
+    const moved = (await groom(page))!;
+    expect(moved.offset[1]).toBeCloseTo(g.offset[1] + 0.02, 6);
+    for (const [k, delta] of [[0, 0.01], [1, 0.02], [2, 0]] as const) {
+      expect(moved.drawnBounds!.min[k] - g.drawnBounds!.min[k]).toBeCloseTo(delta, 5);
+      expect(moved.drawnBounds!.max[k] - g.drawnBounds!.max[k]).toBeCloseTo(delta, 5);
+    }
     await page.evaluate(() => window.__hair!.interchange.showStyled(false));
     await idle(page);
     expect((await studioState(page)).hair.strands).toBe(100);
@@ -120,7 +119,9 @@ test('Export writes the generated strands as a .hair file a reader accepts', asy
   expect(read.thickness?.length).toBe(state.hair.points);
   expect(read.colours?.length).toBe(state.hair.points * 3);
   // Metres on the mannequin: every point within half a metre of the head's centre.
-  for (let i = 0; i < read.points.length; i++) expect(Math.abs(read.points[i]!)).toBeLessThan(0.5);
+  let farthest = 0;
+  for (let i = 0; i < read.points.length; i++) farthest = Math.max(farthest, Math.abs(read.points[i]!));
+  expect(farthest).toBeLessThan(0.5);
 });
 
 test('Export → Picture downloads a PNG of the requested size', async ({ page }) => {

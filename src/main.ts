@@ -1,9 +1,11 @@
 import { Studio } from './app/Studio';
 import { installTestHandle, testHandleEnabled } from './app/testHandle';
 import type { HeadMesh } from './geometry/head/HeadMesh';
-import { buildMannequinHead } from './geometry/head/mannequin';
 import { Autosaver } from './app/Autosaver';
 import { Interchange } from './app/Interchange';
+import { headForKeptWork } from './app/HeadLibrary';
+import { moveToHead, showImportedHead } from './app/headSwitch';
+import type { ScalpPainting } from './app/ScalpPainting';
 import { Documents } from './app/Documents';
 import { LocalStore } from './io/localStore';
 import { loadPreset, loadPresetIndex, type PresetEntry } from './io/presets';
@@ -26,6 +28,7 @@ function element(id: string): HTMLElement {
 let studio: Studio | null = null;
 let documentsRef: Documents | null = null;
 let interchangeRef: Interchange | null = null;
+let scalpPaintingRef: ScalpPainting | null = null;
 let bootError: string | null = null;
 
 function describe(error: unknown): string {
@@ -60,8 +63,10 @@ async function boot(): Promise<void> {
     );
     return;
   }
-  const head = buildMannequinHead();
   const store = new LocalStore();
+  // The head the kept work was made on (an imported one, or the mannequin).
+  const loaded = await headForKeptWork(store);
+  const head = loaded.head;
   const wanted = requestedPreset();
   const link = isShareFragment(location.hash);
   // The work kept from last time comes first; a link or ?style= then asks before replacing it.
@@ -91,6 +96,10 @@ async function boot(): Promise<void> {
     const exchange = new Interchange(studio, head, element('panels'));
     interchange = exchange;
     interchangeRef = exchange;
+    const docs = documents;
+    exchange.switchHead = (imported) => moveToHead(imported.head, imported.record, imported.record.name, docs, store);
+    scalpPaintingRef = showImportedHead(studio, loaded, documents, store);
+    if (loaded.problem) void showProblem('The head of your last session could not be loaded', `${loaded.problem} The studio starts on the mannequin.`);
     documents.otherFiles = (file) => {
       if (!exchange.takes(file)) return false;
       void exchange.importFile(file);
@@ -109,4 +118,4 @@ async function boot(): Promise<void> {
 }
 
 const ready = boot();
-if (testHandleEnabled()) installTestHandle(ready, () => studio, () => bootError, () => documentsRef, () => interchangeRef);
+if (testHandleEnabled()) installTestHandle(ready, () => studio, () => bootError, () => documentsRef, () => interchangeRef, () => scalpPaintingRef);

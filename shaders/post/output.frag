@@ -94,31 +94,35 @@ void main() {
   fragColour = a > 0.0 ? vec4(encode(c.rgb / a), a) : vec4(0.0);
 }
 #else
+// The linear kernels filter the linear frame and tone-map once: the roll-off
+// is the identity below its knee, where nearly all hair lies, and with the
+// filtering in linear light the sampler's bilinear taps do most of the work
+// (a 3x3 binomial is four of them, the 4x4 one four, a 2x2 box one).
+vec3 linearTap(vec2 offset) {
+  return texture(uScene, vUv + offset * uSourceTexel).rgb;
+}
+
 void main() {
 #if OUTPUT_KERNEL == 0
   vec3 c = tap(vec2(0.0));
 #elif OUTPUT_KERNEL == 1
   vec3 c = vec3(0.0);
   for (int y = -1; y <= 1; y++)
-    for (int x = -1; x <= 1; x++) c += tap(vec2(x, y));
-  c /= 9.0;
+    for (int x = -1; x <= 1; x++) c += linearTap(vec2(x, y));
+  c = neutral(c / 9.0);
 #elif OUTPUT_KERNEL == 2
-  vec3 c = tap(vec2(0.0)) * 4.0
-    + (tap(vec2(1.0, 0.0)) + tap(vec2(-1.0, 0.0)) + tap(vec2(0.0, 1.0)) + tap(vec2(0.0, -1.0))) * 2.0
-    + tap(vec2(1.0, 1.0)) + tap(vec2(-1.0, 1.0)) + tap(vec2(1.0, -1.0)) + tap(vec2(-1.0, -1.0));
-  c /= 16.0;
+  // (1 2 1) x (1 2 1) / 16: each tap halfway between two texels averages them.
+  vec3 c = neutral(0.25 * (linearTap(vec2(-0.5, -0.5)) + linearTap(vec2(0.5, -0.5)) + linearTap(vec2(-0.5, 0.5)) + linearTap(vec2(0.5, 0.5))));
 #elif OUTPUT_KERNEL == 5
   vec3 c = fxaa();
 #elif OUTPUT_KERNEL == 3
-  // vUv is the centre of a 2x2 block of the large frame.
-  vec3 c = (tap(vec2(-0.5, -0.5)) + tap(vec2(0.5, -0.5)) + tap(vec2(-0.5, 0.5)) + tap(vec2(0.5, 0.5))) * 0.25;
+  // vUv is the centre of a 2x2 block of the large frame: one bilinear tap is its mean.
+  vec3 c = neutral(linearTap(vec2(0.0)));
 #else
-  // 4x4 taps around the block, binomial weights 1 3 3 1.
-  vec3 c = vec3(0.0);
-  float w[4] = float[4](1.0, 3.0, 3.0, 1.0);
-  for (int y = 0; y < 4; y++)
-    for (int x = 0; x < 4; x++) c += tap(vec2(float(x) - 1.5, float(y) - 1.5)) * w[x] * w[y];
-  c /= 64.0;
+  // 4x4 binomial (1 3 3 1) around the block (texels at ±0.5 and ±1.5): per
+  // axis, 1 3 and 3 1 are each one tap at ±0.75, three quarters of the way to
+  // the inner texel.
+  vec3 c = neutral(0.25 * (linearTap(vec2(-0.75, -0.75)) + linearTap(vec2(0.75, -0.75)) + linearTap(vec2(-0.75, 0.75)) + linearTap(vec2(0.75, 0.75))));
 #endif
   fragColour = vec4(encode(c), 1.0);
 }

@@ -2,9 +2,11 @@ import type { HeadMesh } from '../geometry/head/HeadMesh';
 import type { History } from '../editor/History';
 import type { HairStyle } from '../model/HairStyle';
 import type { LocalStore } from '../io/localStore';
-import { decodeSession, encodeSession, type SessionResult } from '../io/savedSession';
+import { decodeSession, encodeSession, type SavedSession, type SessionResult } from '../io/savedSession';
 
-const KEY = 'session';
+/** The storage key of the kept work. */
+export const SESSION_KEY = 'session';
+const KEY = SESSION_KEY;
 /** Quiet time after a committed change before it is written (a burst of edits is one write). */
 const DEBOUNCE_MS = 400;
 
@@ -72,9 +74,29 @@ export class Autosaver {
   }
 
   /** Writes now what is committed (a drag under way is not). */
+  /**
+   * Writes `session` as the kept work instead of the history and stops
+   * keeping anything after it: the studio is about to reload onto another
+   * head, and the page's last moments must not write the old head's work over it.
+   */
+  async replaceAndStop(session: SavedSession): Promise<void> {
+    this.stopped = true;
+    if (this.timer) clearTimeout(this.timer);
+    this.timer = null;
+    await this.writing;
+    await this.store.put(KEY, encodeSession(session));
+  }
+
+  private stopped = false;
+
   async flush(): Promise<void> {
     if (this.timer) clearTimeout(this.timer);
     this.timer = null;
+    if (this.stopped) {
+      this.settle?.();
+      this.settle = null;
+      return;
+    }
     const end = this.settle;
     this.settle = null;
     const text = encodeSession({ history: this.history.snapshot(), unsaved: this.unsaved(), savedAt: Date.now() });

@@ -11,6 +11,11 @@ import { download } from '../ui/download';
 import { chooseExport, chooseImportFile } from '../ui/InterchangeDialogs';
 import type { ToolbarItem } from '../ui/Toolbar';
 import { GroomImport, isGroomFile } from './GroomImport';
+import { importHeadFile, isHeadFile } from './HeadLibrary';
+import type { ImportReport } from '../geometry/head/importedHead';
+import type { HeadRecord } from '../io/head/headRecord';
+import { HeadFileError } from '../io/head/HeadFileError';
+import { HEAD_FILE_LIMITS } from '../io/head/headFileLimits';
 import type { Studio } from './Studio';
 
 /**
@@ -35,15 +40,40 @@ export class Interchange {
     ];
   }
 
+  /** Called with an imported head to style on (the studio restarts on it); set by the app. */
+  switchHead: ((imported: { record: HeadRecord; head: HeadMesh; report: ImportReport }) => Promise<boolean>) | null = null;
+
   /** Whether this file is one Import takes (the rest are styles). */
   takes(file: File): boolean {
-    return isGroomFile(file.name);
+    return isGroomFile(file.name) || isHeadFile(file.name);
   }
 
   async importFile(file: File): Promise<boolean> {
     if (isGroomFile(file.name)) return this.groom.importFile(file);
+    if (isHeadFile(file.name)) return this.importHead(file);
     await showProblem('The file could not be imported', `${file.name} is not a strand file (.hair, .tfx, .data) or a head mesh (.glb, .gltf, .obj, .ply). Your style is unchanged.`);
     return false;
+  }
+
+  /** Reads a head mesh and, if it can be a head, moves the studio onto it. */
+  async importHead(file: File): Promise<boolean> {
+    if (file.size > HEAD_FILE_LIMITS.fileBytes) {
+      await showProblem('The head could not be imported', `${file.name} is ${file.size.toLocaleString('en')} bytes; the studio reads meshes of at most ${HEAD_FILE_LIMITS.fileBytes.toLocaleString('en')}. Your style is unchanged.`);
+      return false;
+    }
+    const end = this.studio.idle.begin();
+    let imported: Awaited<ReturnType<typeof importHeadFile>>;
+    try {
+      this.studio.notice.show(`Importing ${file.name}…`);
+      imported = await importHeadFile(file);
+    } catch (error) {
+      const message = error instanceof HeadFileError ? error.message : `It could not be read (${error instanceof Error ? error.message : String(error)}).`;
+      await showProblem('The head could not be imported', `${message} Your style is unchanged.`);
+      return false;
+    } finally {
+      end();
+    }
+    return this.switchHead ? this.switchHead(imported) : false;
   }
 
   async importDialog(): Promise<boolean> {

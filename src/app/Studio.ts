@@ -77,12 +77,16 @@ export class Studio {
   /** Called as each wisp's new strands reach the renderer (benchmarks wait on it). */
   readonly strandsArrived = new Set<(wispId: string) => void>();
 
+  /** Where the panels (render, wisp, imported things) stack. */
+  readonly panelsElement: HTMLElement;
+
   constructor(
     elements: StudioElements,
     readonly head: HeadMesh,
     style: HairStyle,
     options: StudioOptions,
   ) {
+    this.panelsElement = elements.panels;
     this.viewport = new Viewport(elements.viewport, this.idle);
     this.scene = new StudioScene(this.viewport, head);
     this.scene.apply(loadRenderPreferences());

@@ -22,8 +22,13 @@ import type { ToolbarItem } from '../ui/Toolbar';
  * undo. Each is a button with a tooltip and a shortcut; each changes the
  * document through one op in the edit session (one undo step).
  */
+/** Why Mirror and Symmetry are off on a head without a mirror map. */
+export const NO_MIRROR = 'Mirror and Symmetry are off on this head: its triangles have no mirror images across its middle (see the Head panel).';
+
 export function editCommands(editor: Editor, showHelp: () => void, report: (message: string) => void): ToolbarItem[] {
   const { state, session, head } = editor;
+  // An imported head that is not laid out in mirror pairs has no mirror map at all.
+  const noMirror = head.mirror.every((m) => m < 0) ? NO_MIRROR : null;
   let clipboard: KeyStrandShape | null = null;
   const doc = () => session.current;
   const selectedWisp = () => (state.wisp ? doc().wisps.find((w) => w.id === state.wisp) : undefined);
@@ -121,9 +126,10 @@ export function editCommands(editor: Editor, showHelp: () => void, report: (mess
       id: 'wisp-mirror',
       label: 'Mirror',
       key: 'm',
-      title: 'A mirror image of each selected wisp on the other side of the head',
-      enabled: () => state.wisps.length > 0,
+      title: noMirror ?? 'A mirror image of each selected wisp on the other side of the head',
+      enabled: () => !noMirror && state.wisps.length > 0,
       run: () => {
+        if (noMirror) return report(noMirror);
         const ids = [...state.wisps];
         if (ids.length === 0) return report('Select the wisps to mirror.');
         let made: WispId[] = [];
@@ -158,8 +164,10 @@ export function editCommands(editor: Editor, showHelp: () => void, report: (mess
       id: 'symmetry',
       label: 'Symmetry',
       key: 'l',
-      title: "Symmetry mode: every edit to a wisp is made to its mirror twin too",
+      title: noMirror ?? 'Symmetry mode: every edit to a wisp is made to its mirror twin too',
+      enabled: () => !noMirror,
       run: () => {
+        if (noMirror) return report(noMirror);
         state.symmetry = !state.symmetry;
         state.changed();
       },

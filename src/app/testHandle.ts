@@ -10,6 +10,7 @@ import { editorTestHandle, type EditorTestHandle } from './editorTestHandle';
 import type { GroomUp } from '../io/groom/groomPlacement';
 import { GROOM_KEY } from './GroomImport';
 import type { Interchange } from './Interchange';
+import type { ScalpPainting } from './ScalpPainting';
 import { renderTestHandle, type RenderTestHandle } from './renderTestHandle';
 import type { Documents } from './Documents';
 import type { Studio, StudioState } from './Studio';
@@ -82,6 +83,13 @@ export interface StudioTestHandle {
     orientGroom(up: string, turn: number): Promise<void>;
     showStyled(on: boolean): void;
   };
+  /** Painting the scalp of an imported head. */
+  readonly scalp: {
+    /** Paints (or erases) under a brush of `radiusMm` at a head point, as a drag there would. */
+    paint(point: [number, number, number], radiusMm: number, erase: boolean): number;
+    /** Keeps the painted scalp (the page starts again on it); false with a message when the style would not fit it. */
+    apply(): Promise<boolean>;
+  };
   /** Renderer probes: synthetic strands, read-backs, counters. */
   readonly render: RenderTestHandle;
   /** Editor probes: selection, gizmo, screen positions. */
@@ -117,7 +125,13 @@ export function installTestHandle(
   bootError: () => string | null,
   documents: () => Documents | null,
   interchange: () => Interchange | null,
+  scalpPainting: () => ScalpPainting | null = () => null,
 ): void {
+  const painting = (): ScalpPainting => {
+    const p = scalpPainting();
+    if (!p) throw new Error('the head is not an imported one: there is no scalp to paint');
+    return p;
+  };
   const exchange = (): Interchange => {
     const i = interchange();
     if (!i) throw new Error(bootError() ?? 'the studio has not started');
@@ -207,6 +221,16 @@ export function installTestHandle(
       placeGroom: (scale, offset) => exchange().groom.place({ scale, offset }),
       orientGroom: (up, turn) => exchange().groom.orient(up as GroomUp, turn),
       showStyled: (on) => exchange().groom.showStyled(on),
+    },
+    scalp: {
+      paint: (point, radiusMm, erase) => {
+        const p = painting();
+        p.radius = radiusMm / 1000;
+        p.erase = erase;
+        p.paint(point);
+        return p.scalpTriangles();
+      },
+      apply: () => painting().applyHere(),
     },
     render: renderTestHandle(need),
     editor: editorTestHandle(need),

@@ -38,7 +38,7 @@ export class LocalStore {
     return request(db.transaction(STORE, 'readonly').objectStore(STORE).get(key));
   }
 
-  async put(key: string, value: string): Promise<void> {
+  async put(key: string, value: string | object): Promise<void> {
     const db = await this.open();
     const tx = db.transaction(STORE, 'readwrite');
     tx.objectStore(STORE).put(value, key);

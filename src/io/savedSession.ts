@@ -221,3 +221,22 @@ export function decodeSession(text: string, head: HeadMesh, budgetMs = 1500, now
     return fail(`it could not be read (${error instanceof Error ? error.message : String(error)})`.slice(0, 300));
   }
 }
+
+/**
+ * The head the kept session's current document was made on, read without
+ * validating anything else (the studio needs the head before it can check
+ * the session against it); null when it cannot be told.
+ */
+export function sessionHead(text: unknown): { id: string; version: number } | null {
+  if (typeof text !== 'string' || text.length > IO_LIMITS.autosaveChars) return null;
+  try {
+    const raw = JSON.parse(text) as { parts?: { meta?: unknown[] }; docs?: Array<{ meta?: number }>; current?: number };
+    const doc = Array.isArray(raw.docs) && typeof raw.current === 'number' ? raw.docs[raw.current] : undefined;
+    const meta = doc && Array.isArray(raw.parts?.meta) && typeof doc.meta === 'number' ? raw.parts.meta[doc.meta] : undefined;
+    const head = (meta as { head?: { id?: unknown; version?: unknown } } | undefined)?.head;
+    if (head && typeof head.id === 'string' && head.id.length <= 200 && typeof head.version === 'number') return { id: head.id, version: head.version };
+  } catch {
+    // Not JSON: the session's own reading will say so.
+  }
+  return null;
+}

@@ -59,6 +59,14 @@ export class HeadModel {
     this.paint();
   }
 
+  /** A scalp being painted (1 per scalp triangle), tinted instead of the head's own, or null. */
+  setScalpPreview(mask: Uint8Array | null): void {
+    this.preview = mask;
+    this.paint();
+  }
+
+  private preview: Uint8Array | null = null;
+
   /** Per-triangle marks (TRIANGLE_MARK), or null for none: selection and wisp ownership. */
   setMarks(marks: Uint8Array | null): void {
     this.marks = marks;
@@ -72,14 +80,14 @@ export class HeadModel {
 
   private paint(): void {
     const rgb = this.colors.array as Uint8Array;
-    const { scalpMask } = this.head;
+    const scalpMask = this.preview ?? this.head.scalpMask;
     const skin = [SKIN.r, SKIN.g, SKIN.b].map((c) => Math.round(c * 255));
     const tint = [SCALP_TINT.r, SCALP_TINT.g, SCALP_TINT.b].map((c) => Math.round(c * 255));
     const marked = MARK_COLOURS.map((c) => (c ? [c.r, c.g, c.b].map((v) => Math.round(v * 255)) : null));
     const marks = this.marks;
     for (let t = 0; t < scalpMask.length; t++) {
       const mark = marks ? marked[marks[t]!] : null;
-      const color = mark ?? (this.scalpTinted && scalpMask[t] ? tint : skin);
+      const color = mark ?? ((this.scalpTinted || this.preview) && scalpMask[t] ? tint : skin);
       for (let corner = 0; corner < 3; corner++) rgb.set(color, t * 9 + corner * 3);
     }
     this.colors.needsUpdate = true;

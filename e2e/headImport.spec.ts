@@ -1,0 +1,100 @@
+import { existsSync, readFileSync } from 'node:fs';
+import { resolve } from 'node:path';
+import { expect, test, type Page } from '@playwright/test';
+import { growWispAt } from './editing';
+import { idle, openStudio, studioState } from './studio';
+
+const DATA = resolve(process.cwd(), '../shared/data');
+const HEAD = resolve(DATA, 'heads/LeePerrySmith.glb');
+if (!existsSync(HEAD)) console.log(`head import tests with the scanned head skip: ${HEAD} is absent`);
+
+async function dropFile(page: Page, bytes: Uint8Array, name: string): Promise<void> {
+  const transfer = await page.evaluateHandle(
+    ([base64, fileName]) => {
+      const binary = atob(base64);
+      const data = new Uint8Array(binary.length);
+      for (let i = 0; i < binary.length; i++) data[i] = binary.charCodeAt(i);
+      const transfer = new DataTransfer();
+      transfer.items.add(new File([data], fileName));
+      return transfer;
+    },
+    [Buffer.from(bytes).toString('base64'), name] as const,
+  );
+  await page.dispatchEvent('#viewport', 'drop', { dataTransfer: transfer });
+}
+
+/** Waits for the studio to start again (a new head restarts it) and go quiet. */
+async function restarted(page: Page, reload: Promise<unknown>): Promise<void> {
+  await reload;
+  await page.waitForFunction(() => window.__hair !== undefined);
+  await page.evaluate(() => window.__hair!.ready);
+  await idle(page);
+}
+
+test.describe('your own head', () => {
+  test.skip(!existsSync(HEAD), 'needs ../shared/data/heads/LeePerrySmith.glb');
+  // Wide enough that the panels leave the middle of the view free to click.
+  test.use({ viewport: { width: 800, height: 600 } });
+
+  test('the scanned head imports, its scalp is painted, and a wisp grows on it', async ({ page }) => {
+    test.setTimeout(240_000);
+    await openStudio(page, '/?style=empty');
+    await restarted(page, Promise.all([page.waitForEvent('load'), dropFile(page, readFileSync(HEAD), 'LeePerrySmith.glb')]));
+    const state = await studioState(page);
+    expect(state.head.key).toMatch(/^imported-[0-9a-f]{8}-1$/);
+    expect(state.head.triangles).toBeGreaterThan(17_000);
+    expect(state.head.scalpTriangles).toBeGreaterThan(1_000);
+    await expect(page.locator('#head-panel')).toBeVisible();
+    // Its triangles are not laid out in mirror pairs: Mirror is off, and says why.
+    const mirror = page.locator('button[data-command="wisp-mirror"]');
+    await expect(mirror).toBeDisabled();
+    await expect(mirror).toHaveAttribute('title', /no mirror images/);
+
+    // Erase a patch of scalp on the upper left side and keep it: the head comes back with that scalp.
+    const left = await page.evaluate(() => window.__hair!.scalp.paint([0.06, 0.09, -0.02], 20, true));
+    expect(left).toBeLessThan(state.head.scalpTriangles);
+    await restarted(page, Promise.all([page.waitForEvent('load'), page.evaluate(() => window.__hair!.scalp.apply())]));
+    expect((await studioState(page)).head.scalpTriangles).toBe(left);
+
+    // A wisp grown on the side of the head, as on the mannequin.
+    await page.evaluate(() => window.__hair!.setView('top'));
+    await idle(page);
+    const box = (await page.locator('#viewport canvas').boundingBox())!;
+    // Scalp seen from above, where no panel covers the view.
+    let at: { x: number; y: number } | null = null;
+    for (let gy = 0.45; gy < 0.7 && !at; gy += 0.05) {
+      for (let gx = 0.45; gx < 0.56 && !at; gx += 0.05) {
+        const p = { x: box.x + box.width * gx, y: box.y + box.height * gy };
+        if ((await page.evaluate(([x, y]) => window.__hair!.editor.scalpAt(x, y), [p.x, p.y] as const)) !== null) at = p;
+      }
+    }
+    expect(at, 'some scalp in the top view').not.toBeNull();
+    await growWispAt(page, at!);
+    await idle(page);
+    const grown = await studioState(page);
+    expect(grown.style.wisps).toBe(1);
+    expect(grown.hair.strands).toBeGreaterThan(50);
+    expect(await page.evaluate(() => window.__hair!.glError())).toBe(0);
+    await page.evaluate(() => window.__hair!.setView('side'));
+    await idle(page);
+    await expect(page.locator('#viewport canvas')).toHaveScreenshot('lee-perry-smith-wisp.png');
+
+    // A style made on the mannequin says it was made on another head.
+    const problem = await page.evaluate(async () => {
+      const doc = await (await fetch('styles/short-crop.json')).json();
+      return window.__hair!.openStyle(doc);
+    });
+    expect(problem).toMatch(/made on head "mannequin" version 1, but the loaded head is "imported-/);
+  });
+});
+
+test('a mesh that is not one says what is wrong and keeps the head', async ({ page }) => {
+  await openStudio(page, '/?style=empty');
+  const before = await studioState(page);
+  await dropFile(page, new TextEncoder().encode('v 0 0 0\nv 1 0 0\nf 1 2 9\n'), 'broken.obj');
+  const dialog = page.getByTestId('problem');
+  await expect(dialog).toBeVisible();
+  await expect(dialog.getByTestId('problem-text')).toHaveText(/Your style is unchanged\.$/);
+  await dialog.getByRole('button', { name: 'OK' }).click();
+  expect((await studioState(page)).head.key).toBe(before.head.key);
+});

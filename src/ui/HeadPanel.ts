@@ -1,0 +1,49 @@
+import GUI from 'lil-gui';
+
+/** What the Head panel shows about an imported head. */
+export interface HeadPanelInfo {
+  readonly file: string;
+  readonly triangles: number;
+  readonly scalpTriangles: number;
+  /** Mirror on, or why it is off. */
+  readonly mirror: string;
+  readonly scale: number;
+}
+
+export interface HeadPanelActions {
+  readonly paint: (on: boolean) => void;
+  readonly brush: (radiusMm: number, erase: boolean) => void;
+  readonly apply: () => void;
+  readonly discard: () => void;
+  readonly mannequin: () => void;
+}
+
+/** The imported head's panel (lil-gui): what it is, and painting its scalp. */
+export class HeadPanel {
+  private readonly gui: GUI;
+  private readonly model: { paint: boolean; radius: number; erase: boolean; scalp: string };
+  private readonly scalpController: { updateDisplay(): unknown };
+
+  constructor(container: HTMLElement, info: HeadPanelInfo, actions: HeadPanelActions) {
+    this.gui = new GUI({ container, title: 'Head' });
+    this.gui.domElement.id = 'head-panel';
+    container.prepend(this.gui.domElement);
+    this.model = { paint: false, radius: 12, erase: false, scalp: `${info.scalpTriangles.toLocaleString('en')} triangles` };
+    this.gui.add({ file: info.file }, 'file').name('Mesh').disable();
+    this.gui.add({ size: `${info.triangles.toLocaleString('en')} triangles, × ${info.scale.toPrecision(3)} m/unit` }, 'size').name('Holds').disable();
+    const mirror = this.gui.add({ mirror: info.mirror }, 'mirror').name('Mirror').disable();
+    mirror.domElement.title = info.mirror;
+    this.scalpController = this.gui.add(this.model, 'scalp').name('Scalp').disable();
+    this.gui.add(this.model, 'paint').name('Paint the scalp').onChange((on: boolean) => actions.paint(on));
+    this.gui.add(this.model, 'radius', 2, 40, 1).name('Brush (mm)').onChange(() => actions.brush(this.model.radius, this.model.erase));
+    this.gui.add(this.model, 'erase').name('Erase').onChange(() => actions.brush(this.model.radius, this.model.erase));
+    this.gui.add({ apply: actions.apply }, 'apply').name('Apply the painted scalp');
+    this.gui.add({ discard: actions.discard }, 'discard').name('Discard the painting');
+    this.gui.add({ mannequin: actions.mannequin }, 'mannequin').name('Back to the mannequin');
+  }
+
+  showScalp(triangles: number): void {
+    this.model.scalp = `${triangles.toLocaleString('en')} triangles`;
+    this.scalpController.updateDisplay();
+  }
+}

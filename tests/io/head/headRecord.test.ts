@@ -1,0 +1,49 @@
+import { describe, expect, it } from 'vitest';
+import { importedHeadId, readHeadRecord, type HeadRecord } from '../../../src/io/head/headRecord';
+import { encodeSession, sessionHead } from '../../../src/io/savedSession';
+import { emptyStyle } from '../../../src/model/HairStyle';
+
+function tetrahedron(): HeadRecord {
+  const positions = Float32Array.from([0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1]);
+  const indices = Uint32Array.from([0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3]);
+  return { format: 'hair-studio-head', version: 1, id: importedHeadId({ positions, indices }), name: 'tetra.obj', positions, indices, scalp: Uint8Array.from([1, 1, 0, 0]) };
+}
+
+describe('head records', () => {
+  it('names a mesh by its content', () => {
+    const a = tetrahedron();
+    expect(a.id).toMatch(/^imported-[0-9a-f]{8}$/);
+    const moved = Float32Array.from(a.positions);
+    moved[0] = 0.5;
+    expect(importedHeadId({ positions: moved, indices: a.indices })).not.toBe(a.id);
+  });
+
+  it('reads a good record back and refuses a changed or broken one with a reason', () => {
+    const good = tetrahedron();
+    expect(readHeadRecord(good)).toEqual({ ok: true, record: good });
+    const cases: Array<[unknown, RegExp]> = [
+      [null, /not a record/],
+      [{ ...good, format: 'other' }, /not a head record/],
+      [{ ...good, id: 'mannequin' }, /id/],
+      [{ ...good, positions: [0, 0, 0] }, /vertices/],
+      [{ ...good, indices: Uint32Array.from([0, 1, 9]) }, /names a vertex/],
+      [{ ...good, positions: Float32Array.from([NaN, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1]) }, /vertex 0/],
+      [{ ...good, scalp: Uint8Array.from([2]) }, /scalp/],
+      [{ ...good, positions: Float32Array.from([0, 0, 0, 2, 0, 0, 0, 1, 0, 0, 0, 1]) }, /does not match its id/],
+    ];
+    for (const [value, message] of cases) {
+      const read = readHeadRecord(value);
+      expect(read.ok).toBe(false);
+      if (!read.ok) expect(read.message).toMatch(message);
+    }
+  });
+
+  it('tells the head a kept session was made on, without reading the rest', () => {
+    const style = emptyStyle({ id: 'imported-0123abcd', version: 1 }, 'On a scan');
+    const text = encodeSession({ history: { current: style, undo: [], redo: [] }, unsaved: false, savedAt: 1 });
+    expect(sessionHead(text)).toEqual({ id: 'imported-0123abcd', version: 1 });
+    expect(sessionHead('not json')).toBeNull();
+    expect(sessionHead(42)).toBeNull();
+    expect(sessionHead('{"docs":[{"meta":5}],"current":0,"parts":{"meta":[]}}')).toBeNull();
+  });
+});
