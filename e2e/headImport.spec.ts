@@ -2,26 +2,12 @@ import { existsSync, readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { expect, test, type Page } from '@playwright/test';
 import { growWispAt } from './editing';
-import { idle, openStudio, studioState } from './studio';
+import { dropFile, idle, openStudio, studioState } from './studio';
 
 const DATA = resolve(process.cwd(), '../shared/data');
 const HEAD = resolve(DATA, 'heads/LeePerrySmith.glb');
 if (!existsSync(HEAD)) console.log(`head import tests with the scanned head skip: ${HEAD} is absent`);
 
-async function dropFile(page: Page, bytes: Uint8Array, name: string): Promise<void> {
-  const transfer = await page.evaluateHandle(
-    ([base64, fileName]) => {
-      const binary = atob(base64);
-      const data = new Uint8Array(binary.length);
-      for (let i = 0; i < binary.length; i++) data[i] = binary.charCodeAt(i);
-      const transfer = new DataTransfer();
-      transfer.items.add(new File([data], fileName));
-      return transfer;
-    },
-    [Buffer.from(bytes).toString('base64'), name] as const,
-  );
-  await page.dispatchEvent('#viewport', 'drop', { dataTransfer: transfer });
-}
 
 /** Waits for the studio to start again (a new head restarts it) and go quiet. */
 async function restarted(page: Page, reload: Promise<unknown>): Promise<void> {

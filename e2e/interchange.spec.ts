@@ -3,28 +3,12 @@ import { resolve } from 'node:path';
 import { expect, test, type Page } from '@playwright/test';
 import { PNG } from 'pngjs';
 import { readHair } from '../src/io/groom/readHair';
-import { idle, openPreset, openStudio, studioState } from './studio';
+import { dropFile, idle, openPreset, openStudio, studioState } from './studio';
 
 const DATA = resolve(process.cwd(), '../shared/data');
 const HAVE_DATA = existsSync(DATA);
 if (!HAVE_DATA) console.log(`interchange tests with real files skip: ${DATA} is absent`);
 
-/** Drops a file with these bytes on the studio, as a person dragging it from their desktop would. */
-async function dropFile(page: Page, bytes: Uint8Array, name: string): Promise<void> {
-  const transfer = await page.evaluateHandle(
-    ([base64, fileName]) => {
-      const binary = atob(base64);
-      const data = new Uint8Array(binary.length);
-      for (let i = 0; i < binary.length; i++) data[i] = binary.charCodeAt(i);
-      const transfer = new DataTransfer();
-      transfer.items.add(new File([data], fileName));
-      return transfer;
-    },
-    [Buffer.from(bytes).toString('base64'), name] as const,
-  );
-  await page.dispatchEvent('#viewport', 'dragover', { dataTransfer: transfer });
-  await page.dispatchEvent('#viewport', 'drop', { dataTransfer: transfer });
-}
 
 async function groom(page: Page) {
   return page.evaluate(() => window.__hair!.interchange.groom());

@@ -103,3 +103,20 @@ export function differingAround(a: PNG, b: PNG, cx: number, cy: number, r: numbe
   }
   return n > 0 ? differ / n : 0;
 }
+
+/** Drops a file with these bytes on the studio, as a person dragging it from their desktop would. */
+export async function dropFile(page: Page, bytes: Uint8Array, name: string): Promise<void> {
+  const transfer = await page.evaluateHandle(
+    ([base64, fileName]) => {
+      const binary = atob(base64);
+      const data = new Uint8Array(binary.length);
+      for (let i = 0; i < binary.length; i++) data[i] = binary.charCodeAt(i);
+      const transfer = new DataTransfer();
+      transfer.items.add(new File([data], fileName));
+      return transfer;
+    },
+    [Buffer.from(bytes).toString('base64'), name] as const,
+  );
+  await page.dispatchEvent('#viewport', 'dragover', { dataTransfer: transfer });
+  await page.dispatchEvent('#viewport', 'drop', { dataTransfer: transfer });
+}

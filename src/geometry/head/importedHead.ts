@@ -31,7 +31,7 @@
 import { count, HeadFileError } from '../../io/head/HeadFileError';
 import { checkRawMesh, type RawMesh } from '../../io/head/rawMesh';
 import { hilbertPermutation } from '../mesh/hilbertOrder';
-import { computeTriangleTopology, triangleCentroids } from '../mesh/triangleTopology';
+import { computeTriangleTopology, triangleCentroids, triangleCross } from '../mesh/triangleTopology';
 import type { HeadMesh } from './HeadMesh';
 import { meanEdgeLength, orientOutward, vertexNormals, weldMesh } from './importedHeadMesh';
 import {
@@ -268,23 +268,16 @@ export function buildImportedHead(raw: RawMesh, options: ImportOptions): Importe
 function guessScalp(positions: Float32Array, indices: Uint32Array, centroids: Float64Array): Uint8Array {
   const triangles = indices.length / 3;
   const mask = new Uint8Array(triangles);
+  const cross = new Float64Array(3);
   for (let t = 0; t < triangles; t++) {
     const x = centroids[t * 3]!;
     const y = centroids[t * 3 + 1]!;
     const z = centroids[t * 3 + 2]!;
     if (!isScalpPoint(x, y, z)) continue;
-    const a = indices[t * 3]! * 3;
-    const b = indices[t * 3 + 1]! * 3;
-    const c = indices[t * 3 + 2]! * 3;
-    const abx = positions[b]! - positions[a]!;
-    const aby = positions[b + 1]! - positions[a + 1]!;
-    const abz = positions[b + 2]! - positions[a + 2]!;
-    const acx = positions[c]! - positions[a]!;
-    const acy = positions[c + 1]! - positions[a + 1]!;
-    const acz = positions[c + 2]! - positions[a + 2]!;
-    const nx = aby * acz - abz * acy;
-    const ny = abz * acx - abx * acz;
-    const nz = abx * acy - aby * acx;
+    triangleCross(positions, indices, t, cross);
+    const nx = cross[0]!;
+    const ny = cross[1]!;
+    const nz = cross[2]!;
     const ox = x - CRANIUM_CENTRE[0];
     const oy = y - CRANIUM_CENTRE[1];
     const oz = z - CRANIUM_CENTRE[2];

@@ -1,3 +1,4 @@
+import { triangleCross } from '../mesh/triangleTopology';
 /**
  * Cleaning a mesh read from a file into one hair can grow on: coincident
  * vertices joined, flat and repeated triangles dropped, unused vertices
@@ -242,20 +243,16 @@ export function orientOutward(positions: Float64Array, indices: Uint32Array): nu
 export function vertexNormals(positions: ArrayLike<number>, indices: ArrayLike<number>): Float64Array {
   const n = positions.length / 3;
   const normals = new Float64Array(n * 3);
+  const cross = new Float64Array(3);
   for (let t = 0; t < indices.length / 3; t++) {
     const a = indices[t * 3]! * 3;
     const b = indices[t * 3 + 1]! * 3;
     const c = indices[t * 3 + 2]! * 3;
-    const abx = positions[b]! - positions[a]!;
-    const aby = positions[b + 1]! - positions[a + 1]!;
-    const abz = positions[b + 2]! - positions[a + 2]!;
-    const acx = positions[c]! - positions[a]!;
-    const acy = positions[c + 1]! - positions[a + 1]!;
-    const acz = positions[c + 2]! - positions[a + 2]!;
     // The cross product's length is twice the area: an area-weighted sum.
-    const nx = aby * acz - abz * acy;
-    const ny = abz * acx - abx * acz;
-    const nz = abx * acy - aby * acx;
+    triangleCross(positions, indices, t, cross);
+    const nx = cross[0]!;
+    const ny = cross[1]!;
+    const nz = cross[2]!;
     for (const v of [a, b, c]) {
       normals[v] = normals[v]! + nx;
       normals[v + 1] = normals[v + 1]! + ny;

@@ -18,6 +18,25 @@ function edgeKey(a: number, b: number): number {
   return a < b ? a * 67108864 + b : b * 67108864 + a;
 }
 
+/**
+ * Triangle t's (b − a) × (c − a) into `out`: its normal, as long as twice its
+ * area, counter-clockwise corners seen from outside.
+ */
+export function triangleCross(positions: ArrayLike<number>, indices: ArrayLike<number>, t: number, out: number[] | Float64Array): void {
+  const a = indices[t * 3]! * 3;
+  const b = indices[t * 3 + 1]! * 3;
+  const c = indices[t * 3 + 2]! * 3;
+  const abx = positions[b]! - positions[a]!;
+  const aby = positions[b + 1]! - positions[a + 1]!;
+  const abz = positions[b + 2]! - positions[a + 2]!;
+  const acx = positions[c]! - positions[a]!;
+  const acy = positions[c + 1]! - positions[a + 1]!;
+  const acz = positions[c + 2]! - positions[a + 2]!;
+  out[0] = aby * acz - abz * acy;
+  out[1] = abz * acx - abx * acz;
+  out[2] = abx * acy - aby * acx;
+}
+
 /** Centroid xyz of every triangle. */
 export function triangleCentroids(positions: ArrayLike<number>, indices: ArrayLike<number>): Float64Array {
   const triangleCount = indices.length / 3;
@@ -35,20 +54,10 @@ export function computeTriangleTopology(positions: ArrayLike<number>, indices: A
   const triangleCount = indices.length / 3;
   const areas = new Float64Array(triangleCount);
   const centroids = triangleCentroids(positions, indices);
+  const n = new Float64Array(3);
   for (let t = 0; t < triangleCount; t++) {
-    const a = indices[t * 3]! * 3;
-    const b = indices[t * 3 + 1]! * 3;
-    const c = indices[t * 3 + 2]! * 3;
-    const abx = positions[b]! - positions[a]!;
-    const aby = positions[b + 1]! - positions[a + 1]!;
-    const abz = positions[b + 2]! - positions[a + 2]!;
-    const acx = positions[c]! - positions[a]!;
-    const acy = positions[c + 1]! - positions[a + 1]!;
-    const acz = positions[c + 2]! - positions[a + 2]!;
-    const nx = aby * acz - abz * acy;
-    const ny = abz * acx - abx * acz;
-    const nz = abx * acy - aby * acx;
-    areas[t] = 0.5 * Math.sqrt(nx * nx + ny * ny + nz * nz);
+    triangleCross(positions, indices, t, n);
+    areas[t] = 0.5 * Math.sqrt(n[0]! * n[0]! + n[1]! * n[1]! + n[2]! * n[2]!);
   }
 
   const adjacency = findEdgeNeighbours(indices, triangleCount);
