@@ -61,7 +61,7 @@ export async function benchInBrowser(): Promise<BenchResults> {
         [strands, points] as const,
       );
     const paperStrands = await strandsAt(16_215, 23);
-    const paper = await render.evaluate(() => window.__hair!.bench.render(5, true));
+    const paper = await render.evaluate(() => window.__hair!.bench.render(9, true));
     const fullStrands = await strandsAt(100_000, 32);
     const full = await render.evaluate(() => window.__hair!.bench.render(3, false, true));
     await render.close();
