@@ -1,6 +1,6 @@
 import { readFileSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';
-import { idle, openPreset, openStudio, studioState } from './studio';
+import { idle, openPreset, openStudio, studioState, problemText } from './studio';
 
 /**
  * Styles as documents, through the real UI: share links, files (picker,
@@ -14,15 +14,6 @@ const styleJson = (page: Page): Promise<string> => page.evaluate(() => JSON.stri
 async function edit(page: Page, colour = '#a05a2c'): Promise<void> {
   await page.evaluate((c) => window.__hair!.setHair({ colour: c }), colour);
   await idle(page);
-}
-
-async function problemText(page: Page): Promise<string> {
-  const dialog = page.getByTestId('problem');
-  await expect(dialog).toBeVisible();
-  const text = (await dialog.getByTestId('problem-text').textContent()) ?? '';
-  await dialog.getByRole('button', { name: 'OK' }).click();
-  await expect(dialog).toBeHidden();
-  return text;
 }
 
 test('a share link opens the same style in a fresh browser', async ({ page, browser }) => {

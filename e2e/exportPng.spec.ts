@@ -14,7 +14,8 @@ async function exportPng(page: Page, width: number, height: number, background: 
 
 /** The exported file, decoded; also kept in scratch/ (ignored by git) for looking at. */
 function decode(base64: string | undefined, keepAs: string): PNG {
-  expect(base64).toBeTruthy();
+  // A PNG file's first eight bytes (its signature), in base64.
+  expect(base64, 'the export handed back a PNG file').toMatch(/^iVBORw0KGgo/);
   const bytes = Buffer.from(base64!, 'base64');
   mkdirSync('scratch/export-png', { recursive: true });
   writeFileSync(`scratch/export-png/${keepAs}`, bytes);

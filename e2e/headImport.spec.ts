@@ -1,7 +1,7 @@
 import { existsSync, readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { expect, test, type Page } from '@playwright/test';
-import { growWispAt } from './editing';
+import { growWispAt, press } from './editing';
 import { dropFile, idle, openStudio, studioState } from './studio';
 
 const DATA = resolve(process.cwd(), '../shared/data');
@@ -55,12 +55,17 @@ test.describe('your own head', () => {
       }
     }
     expect(at, 'some scalp in the top view').not.toBeNull();
+    // A brush of about 2.5 cm, so the wisp is a tuft one can see.
+    await press(page, 's');
+    for (let i = 0; i < 5; i++) await press(page, ']');
     await growWispAt(page, at!);
     await idle(page);
     const grown = await studioState(page);
     expect(grown.style.wisps).toBe(1);
     expect(grown.hair.strands).toBeGreaterThan(50);
     expect(await page.evaluate(() => window.__hair!.glError())).toBe(0);
+    // The hair itself, not the wisp's handles.
+    await press(page, 'Escape');
     await page.evaluate(() => window.__hair!.setView('side'));
     await idle(page);
     await expect(page.locator('#viewport canvas')).toHaveScreenshot('lee-perry-smith-wisp.png');

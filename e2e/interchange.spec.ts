@@ -3,7 +3,7 @@ import { resolve } from 'node:path';
 import { expect, test, type Page } from '@playwright/test';
 import { PNG } from 'pngjs';
 import { readHair } from '../src/io/groom/readHair';
-import { dropFile, idle, openPreset, openStudio, studioState } from './studio';
+import { dropFile, idle, openPreset, openStudio, studioState, problemText } from './studio';
 
 const DATA = resolve(process.cwd(), '../shared/data');
 const HAVE_DATA = existsSync(DATA);
@@ -12,14 +12,6 @@ if (!HAVE_DATA) console.log(`interchange tests with real files skip: ${DATA} is 
 
 async function groom(page: Page) {
   return page.evaluate(() => window.__hair!.interchange.groom());
-}
-
-async function problemText(page: Page): Promise<string> {
-  const dialog = page.getByTestId('problem');
-  await expect(dialog).toBeVisible();
-  const text = (await dialog.getByTestId('problem-text').textContent()) ?? '';
-  await dialog.getByRole('button', { name: 'OK' }).click();
-  return text;
 }
 
 test.describe('strand files dropped on the studio', () => {

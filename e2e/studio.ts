@@ -120,3 +120,13 @@ export async function dropFile(page: Page, bytes: Uint8Array, name: string): Pro
   await page.dispatchEvent('#viewport', 'dragover', { dataTransfer: transfer });
   await page.dispatchEvent('#viewport', 'drop', { dataTransfer: transfer });
 }
+
+/** The problem dialog's text, after which it is closed with OK. */
+export async function problemText(page: Page): Promise<string> {
+  const dialog = page.getByTestId('problem');
+  await expect(dialog).toBeVisible();
+  const text = (await dialog.getByTestId('problem-text').textContent()) ?? '';
+  await dialog.getByRole('button', { name: 'OK' }).click();
+  await expect(dialog).toBeHidden();
+  return text;
+}

@@ -10,8 +10,8 @@ import { choosePngExport } from '../ui/ExportPngDialog';
 import { download } from '../ui/download';
 import { chooseExport, chooseImportFile } from '../ui/InterchangeDialogs';
 import type { ToolbarItem } from '../ui/Toolbar';
-import { GroomImport, isGroomFile } from './GroomImport';
-import { importHeadFile, isHeadFile } from './HeadLibrary';
+import { GROOM_EXTENSIONS, GroomImport, isGroomFile } from './GroomImport';
+import { HEAD_FILE_EXTENSIONS, importHeadFile, isHeadFile } from './HeadLibrary';
 import type { ImportReport } from '../geometry/head/importedHead';
 import type { HeadRecord } from '../io/head/headRecord';
 import { HeadFileError } from '../io/head/HeadFileError';
@@ -77,7 +77,7 @@ export class Interchange {
   }
 
   async importDialog(): Promise<boolean> {
-    const file = await chooseImportFile();
+    const file = await chooseImportFile([...GROOM_EXTENSIONS, ...HEAD_FILE_EXTENSIONS].join(','));
     return file ? this.importFile(file) : false;
   }
 

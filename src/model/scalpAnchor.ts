@@ -1,4 +1,5 @@
 import type { HeadMesh } from '../geometry/head/HeadMesh';
+import { triangleCross } from '../geometry/mesh/triangleTopology';
 import type { Vec3 } from './HairStyle';
 
 /** Centroid of triangle `t` of the head, head space (m). */
@@ -25,18 +26,9 @@ export function anchorNormal(head: HeadMesh, t: number): Vec3 {
   }
   let length = Math.hypot(x, y, z);
   if (length < 1e-6) {
-    const a = indices[t * 3]! * 3;
-    const b = indices[t * 3 + 1]! * 3;
-    const c = indices[t * 3 + 2]! * 3;
-    const abx = positions[b]! - positions[a]!;
-    const aby = positions[b + 1]! - positions[a + 1]!;
-    const abz = positions[b + 2]! - positions[a + 2]!;
-    const acx = positions[c]! - positions[a]!;
-    const acy = positions[c + 1]! - positions[a + 1]!;
-    const acz = positions[c + 2]! - positions[a + 2]!;
-    x = aby * acz - abz * acy;
-    y = abz * acx - abx * acz;
-    z = abx * acy - aby * acx;
+    const n = [0, 0, 0];
+    triangleCross(positions, indices, t, n);
+    [x, y, z] = n as [number, number, number];
     length = Math.hypot(x, y, z) || 1;
   }
   return [x / length, y / length, z / length];

@@ -1,10 +1,7 @@
 import { button, element, modal } from './Dialogs';
 
-/** The files Import takes: strand files become an imported groom, meshes a head to style on. */
-export const IMPORT_ACCEPT = '.hair,.tfx,.data,.glb,.gltf,.obj,.ply';
-
-/** Choose a strand file or a head mesh to import. */
-export function chooseImportFile(): Promise<File | null> {
+/** Choose a strand file or a head mesh to import; `accept`: the file types, as an input's accept list. */
+export function chooseImportFile(accept: string): Promise<File | null> {
   return modal<File | null>(
     'Import',
     (close) => {
@@ -16,7 +13,7 @@ export function chooseImportFile(): Promise<File | null> {
       );
       const input = element('input');
       input.type = 'file';
-      input.accept = IMPORT_ACCEPT;
+      input.accept = accept;
       input.setAttribute('aria-label', 'File to import');
       input.addEventListener('change', () => {
         const file = input.files?.[0];

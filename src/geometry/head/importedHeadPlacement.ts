@@ -12,6 +12,8 @@
  * front-to-back middle at the mannequin's.
  */
 
+import { triangleCross } from '../mesh/triangleTopology';
+
 /** The mannequin's cranium band, as measureCranium measures it on buildMannequinHead() (checked by a test). */
 export const MANNEQUIN_CRANIUM = Object.freeze({
   /** Highest point, metres. */
@@ -76,18 +78,14 @@ export function measureCranium(positions: ArrayLike<number>): Cranium {
 export function bandMeanX(positions: ArrayLike<number>, indices: ArrayLike<number>, bottom: number): number {
   let sum = 0;
   let weight = 0;
+  const cross = new Float64Array(3);
   for (let t = 0; t < indices.length / 3; t++) {
     const a = indices[t * 3]! * 3;
     const b = indices[t * 3 + 1]! * 3;
     const c = indices[t * 3 + 2]! * 3;
     if ((positions[a + 1]! + positions[b + 1]! + positions[c + 1]!) / 3 < bottom) continue;
-    const abx = positions[b]! - positions[a]!;
-    const aby = positions[b + 1]! - positions[a + 1]!;
-    const abz = positions[b + 2]! - positions[a + 2]!;
-    const acx = positions[c]! - positions[a]!;
-    const acy = positions[c + 1]! - positions[a + 1]!;
-    const acz = positions[c + 2]! - positions[a + 2]!;
-    const area = Math.hypot(aby * acz - abz * acy, abz * acx - abx * acz, abx * acy - aby * acx);
+    triangleCross(positions, indices, t, cross);
+    const area = Math.hypot(cross[0]!, cross[1]!, cross[2]!);
     sum += area * (positions[a]! + positions[b]! + positions[c]!) / 3;
     weight += area;
   }

@@ -1,3 +1,4 @@
+import { composeAffine } from '../../geometry/head/importedHeadPlacement';
 import { count, HeadFileError } from './HeadFileError';
 import { checkCounts, coordinateProblem, tooFewTriangles, type RawMesh } from './rawMesh';
 
@@ -105,18 +106,6 @@ function identity(): Matrix {
   return Float64Array.of(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1);
 }
 
-function multiply(a: Matrix, b: Matrix): Matrix {
-  const out = new Float64Array(16);
-  for (let c = 0; c < 4; c++) {
-    for (let r = 0; r < 4; r++) {
-      let s = 0;
-      for (let k = 0; k < 4; k++) s += a[k * 4 + r]! * b[c * 4 + k]!;
-      out[c * 4 + r] = s;
-    }
-  }
-  return out;
-}
-
 function numbers(value: unknown, length: number, what: string): number[] | undefined {
   if (value === undefined) return undefined;
   if (!Array.isArray(value) || value.length !== length || !value.every((v) => typeof v === 'number' && Number.isFinite(v))) {
@@ -183,7 +172,7 @@ function instances(gltf: Json): Instance[] {
     if (++visits > MAX_NODE_VISITS) throw damaged(`it places more than ${count(MAX_NODE_VISITS)} nodes`);
     if (depth > MAX_DEPTH) throw damaged(`its nodes nest more than ${MAX_DEPTH} deep (or loop)`);
     const node = item(nodes, index, 'node');
-    const matrix = multiply(parent, localMatrix(node, index as number));
+    const matrix = composeAffine(parent, localMatrix(node, index as number));
     if (node.mesh !== undefined) {
       item(meshes, node.mesh, 'mesh');
       out.push({ mesh: node.mesh as number, matrix });

@@ -60,17 +60,15 @@ export class HairStrands {
       object.frustumCulled = false;
       object.visible = false;
     }
+    this.objects = [this.mesh, this.previewMesh, this.lines, this.previewLines];
+    this.materials = [this.mesh.material, lineMaterial];
   }
 
   /** The scene objects that draw the hair (one of them is shown at a time). */
-  get objects(): readonly (Mesh<StrandGeometry, HairMaterial> | LineSegments<StrandGeometry, HairMaterial>)[] {
-    return [this.mesh, this.previewMesh, this.lines, this.previewLines];
-  }
+  readonly objects: readonly (Mesh<StrandGeometry, HairMaterial> | LineSegments<StrandGeometry, HairMaterial>)[];
 
   /** Both hair materials (ribbons, lines): render settings that change defines go to each. */
-  get materials(): readonly HairMaterial[] {
-    return [this.mesh.material, this.lines.material];
-  }
+  readonly materials: readonly HairMaterial[];
 
   /** Ribbons, or lines where every strand is under a pixel wide (see StudioScene). */
   get primitive(): StrandPrimitive {
@@ -277,7 +275,7 @@ export class HairStrands {
       for (let s = 0; s < range.count; s++) this.slotList[n++] = range.start + s;
     }
     this.mesh.geometry.setSlots(this.slotList, n);
-    this.lines.geometry.setSlots(this.slotList, n);
+    this.lines.geometry.shareSlots(this.mesh.geometry);
     // The preview: the strands whose slot hashes below the fraction (stable while slots stay).
     let k = 0;
     for (let i = 0; i < n; i++) {
@@ -285,7 +283,7 @@ export class HairStrands {
       if (hash32(slot) / 4294967296 < PREVIEW_FRACTION) this.previewList[k++] = slot;
     }
     this.previewMesh.geometry.setSlots(this.previewList, k);
-    this.previewLines.geometry.setSlots(this.previewList, k);
+    this.previewLines.geometry.shareSlots(this.previewMesh.geometry);
     this.slotListDirty = false;
   }
 }

@@ -73,9 +73,26 @@ export class StrandGeometry extends InstancedBufferGeometry {
     this.instanceCount = count;
   }
 
-  /** GPU bytes of the per-strand list and the base ribbon. */
+  /**
+   * Draws the strands `other` draws, from the same slot buffer (one upload
+   * and one GPU copy for both, e.g. the ribbons and the lines of one hair).
+   */
+  shareSlots(other: StrandGeometry): void {
+    if (this.slots !== other.slots) {
+      this.deleteAttribute('aSlot');
+      this.slots = other.slots;
+      this.setAttribute('aSlot', other.slots);
+      (this as unknown as { _maxInstanceCount?: number })._maxInstanceCount = undefined;
+      this.sharesSlots = true;
+    }
+    this.instanceCount = other.instanceCount;
+  }
+
+  private sharesSlots = false;
+
+  /** GPU bytes of the per-strand list (unless shared: counted once, where it is owned) and the base ribbon. */
   get bytes(): number {
     const corner = this.getAttribute('corner');
-    return this.slots.array.byteLength + (corner ? corner.array.byteLength : 0) + (this.index ? this.index.array.byteLength : 0);
+    return (this.sharesSlots ? 0 : this.slots.array.byteLength) + (corner ? corner.array.byteLength : 0) + (this.index ? this.index.array.byteLength : 0);
   }
 }

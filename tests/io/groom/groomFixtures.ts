@@ -2,7 +2,7 @@ import { existsSync, readFileSync } from 'node:fs';
 import path from 'node:path';
 import fc from 'fast-check';
 import { expect } from 'vitest';
-import type { Groom } from '../../../src/io/groom/Groom';
+import { GroomError, type Groom } from '../../../src/io/groom/Groom';
 import type { HairStrands } from '../../../src/io/groom/writeHair';
 
 /** The workplace's real strand files (../shared/data from the project root); absent in a clone elsewhere. */
@@ -118,4 +118,15 @@ export function expectWholeGroom(g: Groom): void {
   if (g.defaults) {
     for (const v of [g.defaults.thickness, g.defaults.transparency, ...g.defaults.colour]) expect(Number.isFinite(v)).toBe(true);
   }
+}
+
+/** The GroomError `run` throws (failing the test if it throws anything else or nothing). */
+export function groomError(run: () => unknown): GroomError {
+  try {
+    run();
+  } catch (error) {
+    expect(error).toBeInstanceOf(GroomError);
+    return error as GroomError;
+  }
+  return expect.fail('expected a GroomError');
 }

@@ -3,18 +3,7 @@ import { describe, expect, it } from 'vitest';
 import { GROOM_LIMITS, GroomError } from '../../../src/io/groom/Groom';
 import { readHair } from '../../../src/io/groom/readHair';
 import { writeHair } from '../../../src/io/groom/writeHair';
-import { bits, expectWholeGroom, flatten, smallGroom } from './groomFixtures';
-
-/** The GroomError `run` throws (failing the test if it throws anything else or nothing). */
-function groomError(run: () => unknown): GroomError {
-  try {
-    run();
-  } catch (error) {
-    expect(error).toBeInstanceOf(GroomError);
-    return error as GroomError;
-  }
-  return expect.fail('expected a GroomError');
-}
+import { bits, expectWholeGroom, flatten, smallGroom, groomError } from './groomFixtures';
 
 /** Two strands: a line of 3 points and a single point. */
 const twoStrands = flatten([

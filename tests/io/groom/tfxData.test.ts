@@ -5,17 +5,7 @@ import { readData } from '../../../src/io/groom/readData';
 import { readGroom } from '../../../src/io/groom/readGroomFile';
 import { readTfx } from '../../../src/io/groom/readTfx';
 import { writeHair } from '../../../src/io/groom/writeHair';
-import { bits, expectWholeGroom, flatten, makeData, makeTfx } from './groomFixtures';
-
-function groomError(run: () => unknown): GroomError {
-  try {
-    run();
-  } catch (error) {
-    expect(error).toBeInstanceOf(GroomError);
-    return error as GroomError;
-  }
-  return expect.fail('expected a GroomError');
-}
+import { bits, expectWholeGroom, flatten, makeData, makeTfx, groomError } from './groomFixtures';
 
 /** Two strands of 4 points: x counts up, y is the strand. */
 const positions = Float32Array.from({ length: 24 }, (_, i) => (i % 3 === 0 ? i / 3 : i % 3 === 1 ? Math.floor(i / 12) : 0.5));
