@@ -1,15 +1,10 @@
 import { Studio } from './app/Studio';
-import { installTestHandle, testHandleEnabled } from './app/testHandle';
 import type { HeadMesh } from './geometry/head/HeadMesh';
 import { Autosaver } from './app/Autosaver';
-import { Interchange } from './app/Interchange';
 import { headForKeptWork } from './app/HeadLibrary';
-import { moveToHead, showImportedHead } from './app/headSwitch';
-import type { ScalpPainting } from './app/ScalpPainting';
-import { Documents } from './app/Documents';
 import { LocalStore } from './io/localStore';
 import { loadPreset, loadPresetIndex, type PresetEntry } from './io/presets';
-import { isShareFragment } from './io/shareLink';
+import { isShareFragment } from './io/shareFragment';
 import { showProblem } from './ui/Dialogs';
 import { emptyStyle, type HairStyle } from './model/HairStyle';
 import { supportsWebGL2 } from './render/webgl2Support';
@@ -26,9 +21,6 @@ function element(id: string): HTMLElement {
 }
 
 let studio: Studio | null = null;
-let documentsRef: Documents | null = null;
-let interchangeRef: Interchange | null = null;
-let scalpPaintingRef: ScalpPainting | null = null;
 let bootError: string | null = null;
 
 function describe(error: unknown): string {
@@ -82,29 +74,12 @@ async function boot(): Promise<void> {
     showMessage(message, 'The style could not be opened', `${describe(error)}. The studio starts with an empty style.`);
   }
   try {
-    let documents: Documents | null = null;
-    let interchange: Interchange | null = null;
     studio = new Studio(
-      { viewport: element('viewport'), toolbar: element('toolbar'), tools: element('tools'), status: element('status'), panels: element('panels') },
-      head,
-      initial,
-      { documentItems: [...Documents.toolbarItems(() => documents), ...Interchange.toolbarItems(() => interchange)] },
+      { root: element('studio'), viewport: element('viewport'), toolbar: element('toolbar'), tools: element('tools'), status: element('status'), panels: element('panels') },
+      { loaded, initial, presets, localStore: store, restored },
     );
-    studio.openStyle(initial);
-    documents = new Documents(studio, head, presets, store, restored);
-    documentsRef = documents;
-    const exchange = new Interchange(studio, head, element('panels'));
-    interchange = exchange;
-    interchangeRef = exchange;
-    const docs = documents;
-    exchange.switchHead = (imported) => moveToHead(imported.head, imported.record, imported.record.name, docs, store);
-    scalpPaintingRef = showImportedHead(studio, loaded, documents, store);
+    const { documents } = studio;
     if (loaded.problem) void showProblem('The head of your last session could not be loaded', `${loaded.problem} The studio starts on the mannequin.`);
-    documents.otherFiles = (file) => {
-      if (!exchange.takes(file)) return false;
-      void exchange.importFile(file);
-      return true;
-    };
     if (kept && !kept.ok) void showProblem('Your last session could not be restored', `${kept.error.message} It is kept in this browser, untouched; the studio starts afresh.`);
     if (link) void documents.openFromAddress();
     else if (restored && wanted === EMPTY) void documents.newStyle();
@@ -118,4 +93,7 @@ async function boot(): Promise<void> {
 }
 
 const ready = boot();
-if (testHandleEnabled()) installTestHandle(ready, () => studio, () => bootError, () => documentsRef, () => interchangeRef, () => scalpPaintingRef);
+// The browser tests' handle (window.__hair) exists in development and test builds only: a production build drops this branch and the module with it.
+if (import.meta.env.DEV || import.meta.env.MODE === 'test') {
+  void import('./testing/testHandle').then(({ installTestHandle }) => installTestHandle(ready, () => studio, () => bootError));
+}

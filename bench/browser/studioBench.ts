@@ -43,6 +43,18 @@ export async function benchInBrowser(): Promise<BenchResults> {
     const editUpdate = await edit.evaluate(() => window.__hair!.bench.editUpdate(20));
     await edit.close();
 
+    // Density dabs on the smooth medium style at its full density (107k strands), against the whole style regrown.
+    const density = await openStudio(browser, '?style=empty');
+    const densityRun = await density.evaluate(async () => {
+      const doc = await (await fetch('styles/smooth-medium.json')).json();
+      doc.hair.densityScale = 1;
+      const problem = window.__hair!.openStyle(doc);
+      if (problem) throw new Error(problem);
+      await window.__hair!.whenIdle();
+      return window.__hair!.bench.densityDab(20, 7);
+    });
+    await density.close();
+
     // Rendering at the paper's scale (16,215 strands x 23 points), then a full head.
     const render = await openStudio(browser, '?style=empty');
     const strandsAt = async (strands: number, points: number): Promise<number> =>
@@ -72,6 +84,9 @@ export async function benchInBrowser(): Promise<BenchResults> {
       'worker.wisp1k_roundtrip_ms': median(roundtrip.times),
       'edit.wisp_strands': editUpdate.strands,
       'edit.update_ms': median(editUpdate.times),
+      'edit.density_strands': densityRun.strands,
+      'edit.density_dab_ms': median(densityRun.dab),
+      'edit.full_regen_ms': median(densityRun.full),
       'render.paper_strands': paperStrands,
       ...paper,
       'render.full100k_strands': fullStrands,

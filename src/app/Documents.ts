@@ -3,14 +3,29 @@ import { emptyStyle, type HairStyle } from '../model/HairStyle';
 import { LocalStore } from '../io/localStore';
 import { loadPreset, type PresetEntry } from '../io/presets';
 import { readStyleFile, readStyleText, styleFileName, styleToText, type ReadResult } from '../io/readStyle';
-import { isShareFragment, readShareFragment, shareFragment } from '../io/shareLink';
+import { isShareFragment } from '../io/shareFragment';
 import type { SavedSession } from '../io/savedSession';
 import { chooseFromGallery, confirmDiscard, showLink, showProblem } from '../ui/Dialogs';
 import { openStyleDialog } from '../ui/OpenDialog';
 import type { ToolbarItem } from '../ui/Toolbar';
 import { download } from '../ui/download';
+import type { History } from '../editor/History';
 import { Autosaver } from './Autosaver';
-import type { Studio } from './Studio';
+import type { IdleTracker } from './IdleTracker';
+import type { StyleStore } from './StyleStore';
+
+/** What Documents works with: the style and its undo history, and how to say things. */
+export interface DocumentsHost {
+  readonly head: HeadMesh;
+  readonly store: Pick<StyleStore, 'current' | 'subscribe'>;
+  readonly history: History<HairStyle>;
+  /** Replaces the whole style: undo starts again from it. */
+  openStyle(style: HairStyle): void;
+  /** The work kept from last time comes back, undo and redo steps included. */
+  restoreHistory(snapshot: SavedSession['history']): void;
+  readonly notify: (message: string) => void;
+  readonly idle: IdleTracker;
+}
 
 /** Where a style being opened came from, for the questions and messages about it. */
 type Source = 'preset' | 'file' | 'text' | 'link' | 'new';
@@ -35,54 +50,52 @@ export class Documents {
   readonly autosaver: Autosaver;
   private busy = false;
 
+  private readonly head: HeadMesh;
+
   constructor(
-    private readonly studio: Studio,
-    private readonly head: HeadMesh,
+    private readonly host: DocumentsHost,
     private readonly presets: readonly PresetEntry[],
     store: LocalStore,
     restored: SavedSession | null,
   ) {
-    if (restored) studio.restoreHistory(restored.history);
-    this.baseline = restored?.unsaved ? null : studio.store.current;
-    this.autosaver = new Autosaver(store, studio.session.history, () => this.unsaved, (m) => studio.notice.show(m));
-    studio.store.subscribe(() => this.showTitle());
+    this.head = host.head;
+    if (restored) host.restoreHistory(restored.history);
+    this.baseline = restored?.unsaved ? null : host.store.current;
+    this.autosaver = new Autosaver(store, host.history, () => this.unsaved, host.notify);
+    host.store.subscribe(() => this.showTitle());
     this.showTitle();
-    this.listenForDrops();
     this.listenForPaste();
     window.addEventListener('hashchange', () => void this.openFromAddress());
   }
 
-  /** The file commands on the top toolbar. `get` returns the Documents once made (the toolbar is built first). */
-  static toolbarItems(get: () => Documents | null): ToolbarItem[] {
+  /** The file commands on the top toolbar. */
+  toolbarItems(): ToolbarItem[] {
     return [
-      { id: 'gallery', label: 'Styles', title: 'Open a built-in style from the gallery', run: () => void get()?.openGallery() },
-      { id: 'new', label: 'New', title: 'Start a new style on a bald head', run: () => void get()?.newStyle() },
-      { id: 'open', label: 'Open', title: 'Open a style file (.json), or paste a style', key: 'mod+o', run: () => void get()?.openDialog() },
-      { id: 'save', label: 'Save', title: 'Save the style as a .json file', key: 'mod+s', run: () => get()?.save() },
-      { id: 'link', label: 'Link', title: 'A link that opens this style, to share', run: () => void get()?.shareLink() },
+      { id: 'gallery', label: 'Styles', title: 'Open a built-in style from the gallery', run: () => void this.openGallery() },
+      { id: 'new', label: 'New', title: 'Start a new style on a bald head', run: () => void this.newStyle() },
+      { id: 'open', label: 'Open', title: 'Open a style file (.json), or paste a style', key: 'mod+o', run: () => void this.openDialog() },
+      { id: 'save', label: 'Save', title: 'Save the style as a .json file', key: 'mod+s', run: () => this.save() },
+      { id: 'link', label: 'Link', title: 'A link that opens this style, to share', run: () => void this.shareLink() },
     ];
   }
 
-  /** Files dropped on the studio that are not styles (strand files, meshes): true when taken. */
-  otherFiles: ((file: File) => boolean) | null = null;
-
   get unsaved(): boolean {
-    return this.studio.store.current !== this.baseline;
+    return this.host.store.current !== this.baseline;
   }
 
   /** Replaces the style, asking first when that would discard unsaved work. Resolves whether it was opened. */
   async open(style: HairStyle, source: Source, ask = true): Promise<boolean> {
-    if (ask && this.unsaved && this.studio.store.current !== style) {
+    if (ask && this.unsaved && this.host.store.current !== style) {
       const what = source === 'new' ? 'Start a new style' : `Open “${style.name || 'Untitled'}”`;
       const go = await confirmDiscard(
         `${what}?`,
-        `“${this.studio.store.current.name || 'Untitled'}” has changes that are not saved to a file. They will be replaced (save them first to keep them).`,
+        `“${this.host.store.current.name || 'Untitled'}” has changes that are not saved to a file. They will be replaced (save them first to keep them).`,
         source === 'new' ? 'Discard and start anew' : 'Discard and open',
       );
       if (!go) return false;
     }
     // Opening resets the undo history, which schedules the autosave.
-    this.studio.openStyle(style);
+    this.host.openStyle(style);
     this.baseline = style;
     this.showTitle();
     return true;
@@ -131,6 +144,7 @@ export class Documents {
 
   /** A `#s=…` fragment: the style it carries, or a message; the current style stays either way until the person agrees. */
   async openFragment(fragment: string): Promise<boolean> {
+    const { readShareFragment } = await import('../io/shareLink');
     return this.openResult(readShareFragment(fragment, this.head), 'link');
   }
 
@@ -144,22 +158,23 @@ export class Documents {
 
   /** Downloads the style as a `.json` file; the work counts as saved. */
   save(): void {
-    const style = this.studio.store.current;
+    const style = this.host.store.current;
     const fileName = styleFileName(style);
     download(new Blob([styleToText(style)], { type: 'application/json' }), fileName);
     this.baseline = style;
     this.autosaver.schedule();
     this.showTitle();
-    this.studio.notice.show(`Saved as ${fileName}.`);
+    this.host.notify(`Saved as ${fileName}.`);
   }
 
-  /** The link that opens the current style. */
-  link(): string {
-    return `${location.origin}${location.pathname}#${shareFragment(this.studio.store.current, this.head)}`;
+  /** The link that opens the current style (the link codec loads the first time one is made or opened). */
+  async link(): Promise<string> {
+    const { shareFragment } = await import('../io/shareLink');
+    return `${location.origin}${location.pathname}#${shareFragment(this.host.store.current, this.head)}`;
   }
 
   async shareLink(): Promise<void> {
-    const url = this.link();
+    const url = await this.link();
     let copied = false;
     try {
       await navigator.clipboard.writeText(url);
@@ -179,7 +194,7 @@ export class Documents {
   }
 
   private async withIdle<T>(work: () => Promise<T>): Promise<T> {
-    const end = this.studio.idle.begin();
+    const end = this.host.idle.begin();
     try {
       return await work();
     } finally {
@@ -188,36 +203,8 @@ export class Documents {
   }
 
   private showTitle(): void {
-    const name = this.studio.store.current.name || 'Untitled';
+    const name = this.host.store.current.name || 'Untitled';
     document.title = `${this.unsaved ? '• ' : ''}${name} — Hair Studio`;
-  }
-
-  /** A `.json` file dropped anywhere on the studio opens it. */
-  private listenForDrops(): void {
-    const target = document.createElement('div');
-    target.id = 'drop-target';
-    target.textContent = 'Drop a style (.json), a strand file (.hair, .tfx, .data) or a head mesh (.glb, .obj, .ply)';
-    target.hidden = true;
-    document.getElementById('studio')?.appendChild(target);
-    const hasFiles = (event: DragEvent): boolean => event.dataTransfer?.types.includes('Files') ?? false;
-    window.addEventListener('dragover', (event) => {
-      if (!hasFiles(event)) return;
-      event.preventDefault();
-      if (event.dataTransfer) event.dataTransfer.dropEffect = 'copy';
-      target.hidden = false;
-    });
-    window.addEventListener('dragleave', (event) => {
-      if (event.relatedTarget === null) target.hidden = true;
-    });
-    window.addEventListener('drop', (event) => {
-      if (!hasFiles(event)) return;
-      event.preventDefault();
-      target.hidden = true;
-      const file = event.dataTransfer?.files[0];
-      if (!file) return;
-      if (this.otherFiles?.(file)) return;
-      void this.openFile(file);
-    });
   }
 
   /** Style text pasted onto the studio (not into a field) opens it; anything else is left alone. */

@@ -1,23 +1,24 @@
 import type { HeadMesh } from '../geometry/head/HeadMesh';
 import { GROOM_LIMITS, grouped } from '../io/groom/Groom';
 import { GROOM_UNITS, fitGroomToHead, type GroomPlacement, type GroomUp, type PlacementTarget } from '../io/groom/groomPlacement';
-import type { WispId } from '../model/HairStyle';
 import { showProblem } from '../ui/Dialogs';
 import { download } from '../ui/download';
 import { GroomPanel } from '../ui/GroomPanel';
 import { GroomClient } from '../worker/GroomClient';
 import type { GroomSummary } from '../worker/groomProtocol';
-import type { Studio } from './Studio';
+import { GROOM_KEY } from './groomFiles';
+import type { ExtraStrands } from './HairFlow';
+import type { IdleTracker } from './IdleTracker';
+import type { StyleStore } from './StyleStore';
 
-/** The key the imported groom's strands are held under beside the styled wisps. */
-export const GROOM_KEY = '__imported-groom' as WispId;
-
-/** File names the groom importer takes (the readers decide by extension). */
-export const GROOM_EXTENSIONS = ['.hair', '.tfx', '.data'] as const;
-
-export function isGroomFile(name: string): boolean {
-  const lower = name.toLowerCase();
-  return GROOM_EXTENSIONS.some((ext) => lower.endsWith(ext));
+/** What the groom import works with: the head, where its panel goes, the style's points per strand, the drawn strands, and how to say things. */
+export interface GroomImportHost {
+  readonly head: HeadMesh;
+  readonly panels: HTMLElement;
+  readonly store: Pick<StyleStore, 'current' | 'subscribe'>;
+  readonly hair: ExtraStrands;
+  readonly idle: IdleTracker;
+  readonly notify: (message: string) => void;
 }
 
 /** What is imported now, for the test handle and the panel. */
@@ -44,13 +45,12 @@ export class GroomImport {
   private placing: Promise<void> = Promise.resolve();
   private pointsPerStrand = 0;
 
-  constructor(
-    private readonly studio: Studio,
-    private readonly head: HeadMesh,
-    private readonly panels: HTMLElement,
-  ) {
+  private readonly head: HeadMesh;
+
+  constructor(private readonly host: GroomImportHost) {
+    this.head = host.head;
     // A new number of points per strand starts the renderer afresh: draw the groom again to match.
-    studio.store.subscribe((style) => {
+    host.store.subscribe((style) => {
       if (this.current && style.hair.pointsPerStrand !== this.pointsPerStrand) void this.place(this.current.placement);
     });
   }
@@ -61,12 +61,12 @@ export class GroomImport {
 
   /** Imports a strand file; resolves whether it was shown. */
   async importFile(file: File): Promise<boolean> {
-    const end = this.studio.idle.begin();
+    const end = this.host.idle.begin();
     try {
       if (file.size > GROOM_LIMITS.fileBytes) {
         return this.refuse(`${file.name} is ${grouped(file.size)} bytes; the studio reads strand files of at most ${grouped(GROOM_LIMITS.fileBytes)}.`);
       }
-      const progress = (stage: string, fraction: number): void => this.studio.notice.show(`Importing ${file.name}: ${stage} ${Math.round(fraction * 100)} %`);
+      const progress = (stage: string, fraction: number): void => this.host.notify(`Importing ${file.name}: ${stage} ${Math.round(fraction * 100)} %`);
       progress('loading', 0);
       const bytes = new Uint8Array(await file.arrayBuffer());
       const read = await this.client.read(bytes, file.name, progress);
@@ -76,7 +76,7 @@ export class GroomImport {
       await this.place(placement, progress);
       this.showPanel();
       const unit = placement.unit === 'fitted' ? `scaled by ${placement.scale.toPrecision(3)} to a head's size` : `read in ${placement.unit}`;
-      this.studio.notice.show(`Imported ${file.name}: ${grouped(read.summary.strandCount)} strands, ${unit}.`);
+      this.host.notify(`Imported ${file.name}: ${grouped(read.summary.strandCount)} strands, ${unit}.`);
       return true;
     } finally {
       end();
@@ -98,18 +98,17 @@ export class GroomImport {
     if (!current) return;
     const next: GroomPlacement = { ...current.placement, ...placement };
     this.current = { ...current, placement: next };
-    const P = this.studio.store.current.hair.pointsPerStrand;
-    const end = this.studio.idle.begin();
+    const P = this.host.store.current.hair.pointsPerStrand;
+    const end = this.host.idle.begin();
     // One placement at a time, in order: the last one asked for is what shows.
     this.placing = this.placing.then(async () => {
       try {
         const placed = await this.client.place(next, P, progress);
         if (this.current?.file !== current.file) return;
         this.pointsPerStrand = P;
-        this.studio.scene.hair.setWisp(GROOM_KEY, placed);
-        this.studio.viewport.frames.request();
+        this.host.hair.draw(GROOM_KEY, placed);
       } catch (error) {
-        this.studio.notice.show(`The groom could not be drawn: ${error instanceof Error ? error.message : String(error)}`);
+        this.host.notify(`The groom could not be drawn: ${error instanceof Error ? error.message : String(error)}`);
       } finally {
         end();
       }
@@ -121,8 +120,7 @@ export class GroomImport {
   showStyled(on: boolean): void {
     if (!this.current) return;
     this.current = { ...this.current, styledShown: on };
-    this.studio.scene.hair.setShown(on ? null : (key) => key === GROOM_KEY);
-    this.studio.viewport.frames.request();
+    this.host.hair.showOnly(on ? null : GROOM_KEY);
   }
 
   /** Downloads the groom as `.hair`, written from the file's own numbers (not the placed ones). */
@@ -135,11 +133,10 @@ export class GroomImport {
   remove(): void {
     if (!this.current) return;
     this.current = null;
-    this.studio.scene.hair.setShown(null);
-    this.studio.scene.hair.setWisp(GROOM_KEY, null);
+    this.host.hair.showOnly(null);
+    this.host.hair.draw(GROOM_KEY, null);
     this.panel?.dispose();
     this.panel = null;
-    this.studio.viewport.frames.request();
   }
 
   private target(): PlacementTarget {
@@ -156,7 +153,7 @@ export class GroomImport {
     this.panel?.dispose();
     const { placement, summary } = current;
     this.panel = new GroomPanel(
-      this.panels,
+      this.host.panels,
       {
         file: current.file,
         strands: summary.strandCount,

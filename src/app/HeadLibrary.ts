@@ -1,8 +1,7 @@
 import type { HeadMesh } from '../geometry/head/HeadMesh';
-import { buildImportedHead, type ImportReport } from '../geometry/head/importedHead';
+import type { ImportReport } from '../geometry/head/importedHead';
 import { buildMannequinHead } from '../geometry/head/mannequin';
-import { headRecordKey, IMPORTED_HEAD_PREFIX, importedHeadId, readHeadRecord, type HeadRecord } from '../io/head/headRecord';
-import { readHeadFile } from '../io/head/readHeadFile';
+import { headRecordKey, IMPORTED_HEAD_PREFIX, readHeadRecord, type HeadRecord } from '../io/head/headRecord';
 import type { LocalStore } from '../io/localStore';
 import { sessionHead } from '../io/savedSession';
 import { SESSION_KEY } from './Autosaver';
@@ -23,11 +22,6 @@ export function isHeadFile(name: string): boolean {
   return HEAD_FILE_EXTENSIONS.some((ext) => lower.endsWith(ext));
 }
 
-/** Builds an imported head from its record (the same record gives the same head, triangle for triangle). */
-export function buildFromRecord(record: HeadRecord): { head: HeadMesh; report: ImportReport } {
-  return buildImportedHead({ positions: record.positions, indices: record.indices }, { id: record.id, ...(record.scalp ? { scalpMask: record.scalp } : {}) });
-}
-
 /**
  * The head the kept work was made on: an imported head kept in this browser,
  * or the mannequin. Where the imported head cannot be read back, the
@@ -46,21 +40,12 @@ export async function headForKeptWork(store: LocalStore): Promise<LoadedHead> {
   try {
     const read = readHeadRecord(await store.get(headRecordKey(wanted.id)));
     if (!read.ok) return mannequin(read.message);
+    const { buildFromRecord } = await import('./headImport');
     const built = buildFromRecord(read.record);
     return { head: built.head, record: read.record, report: built.report, problem: null };
   } catch (error) {
     return mannequin(`The imported head your work was made on could not be built again: ${error instanceof Error ? error.message : String(error)}`);
   }
-}
-
-/** Reads and builds a head from a mesh file; throws a HeadFileError with a message for people. */
-export async function importHeadFile(file: File): Promise<{ record: HeadRecord; head: HeadMesh; report: ImportReport }> {
-  const bytes = new Uint8Array(await file.arrayBuffer());
-  const raw = await readHeadFile(bytes, file.name);
-  const id = importedHeadId(raw);
-  const record: HeadRecord = { format: 'hair-studio-head', version: 1, id, name: file.name.slice(0, 300), positions: raw.positions, indices: raw.indices, scalp: null };
-  const built = buildFromRecord(record);
-  return { record, ...built };
 }
 
 export async function saveHeadRecord(store: LocalStore, record: HeadRecord): Promise<void> {

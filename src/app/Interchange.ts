@@ -1,47 +1,67 @@
-import { Color } from 'three';
 import type { HeadMesh } from '../geometry/head/HeadMesh';
-import { generatedHairStrands } from '../io/groom/styleToHair';
-import { writeHair } from '../io/groom/writeHair';
-import { GroomError } from '../io/groom/Groom';
-import { styleFileName } from '../io/readStyle';
-import { renderViewToPng } from '../render/exportPng';
-import { showProblem } from '../ui/Dialogs';
-import { choosePngExport } from '../ui/ExportPngDialog';
-import { download } from '../ui/download';
-import { chooseExport, chooseImportFile } from '../ui/InterchangeDialogs';
-import type { ToolbarItem } from '../ui/Toolbar';
-import { GROOM_EXTENSIONS, GroomImport, isGroomFile } from './GroomImport';
-import { HEAD_FILE_EXTENSIONS, importHeadFile, isHeadFile } from './HeadLibrary';
 import type { ImportReport } from '../geometry/head/importedHead';
 import type { HeadRecord } from '../io/head/headRecord';
-import { HeadFileError } from '../io/head/HeadFileError';
 import { HEAD_FILE_LIMITS } from '../io/head/headFileLimits';
-import type { Studio } from './Studio';
+import type { PngExportRequest } from '../io/pngExport';
+import { styleFileName } from '../io/readStyle';
+import { showProblem } from '../ui/Dialogs';
+import { download } from '../ui/download';
+import type { ToolbarItem } from '../ui/Toolbar';
+import type { GroomImport, GroomImportHost, ImportedGroomState } from './GroomImport';
+import { GROOM_EXTENSIONS, isGroomFile } from './groomFiles';
+import type { ExtraStrands } from './HairFlow';
+import { HEAD_FILE_EXTENSIONS, isHeadFile } from './HeadLibrary';
+
+/** A head read from a file, ready to style on. */
+export interface ImportedHead {
+  readonly record: HeadRecord;
+  readonly head: HeadMesh;
+  readonly report: ImportReport;
+}
+
+/** What Interchange works with: the style, its drawn strands, the view as a picture, and moving to another head. */
+export interface InterchangeHost extends GroomImportHost {
+  readonly hair: ExtraStrands & {
+    wispPositions(wispId: string): Float32Array | null;
+    readonly tipFraction: number;
+  };
+  /** The view's drawing-buffer size, pixels (where an exported picture's size starts). */
+  canvasSize(): { width: number; height: number };
+  /** The view drawn as a PNG file. */
+  renderPng(request: PngExportRequest): Promise<Blob>;
+  /** Moves the studio onto an imported head (asking first when the work is unsaved); resolves whether it did. */
+  switchHead(imported: ImportedHead): Promise<boolean>;
+}
 
 /**
- * Files in and out of other tools: strand files imported as a groom, the
- * style's generated strands exported as `.hair`, pictures of the view.
+ * Files in and out of other tools: strand files imported as a groom, head
+ * meshes to style on, the style's generated strands exported as `.hair`,
+ * pictures of the view. The readers, writers and their dialogs load when
+ * first used, not with the studio.
  */
 export class Interchange {
-  readonly groom: GroomImport;
+  private groomImport: Promise<GroomImport> | null = null;
+  private loadedGroom: GroomImport | null = null;
 
-  constructor(
-    private readonly studio: Studio,
-    head: HeadMesh,
-    panels: HTMLElement,
-  ) {
-    this.groom = new GroomImport(studio, head, panels);
-  }
+  constructor(private readonly host: InterchangeHost) {}
 
-  static toolbarItems(get: () => Interchange | null): ToolbarItem[] {
+  toolbarItems(): ToolbarItem[] {
     return [
-      { id: 'import', label: 'Import', title: 'Import a strand file (.hair, .tfx, .data) or a head mesh (.glb, .gltf, .obj, .ply)', key: 'mod+i', run: () => void get()?.importDialog() },
-      { id: 'export', label: 'Export', title: 'Export the strands as .hair, or a picture of the view', key: 'mod+e', run: () => void get()?.exportDialog() },
+      { id: 'import', label: 'Import', title: 'Import a strand file (.hair, .tfx, .data) or a head mesh (.glb, .gltf, .obj, .ply)', key: 'mod+i', run: () => void this.importDialog() },
+      { id: 'export', label: 'Export', title: 'Export the strands as .hair, or a picture of the view', key: 'mod+e', run: () => void this.exportDialog() },
     ];
   }
 
-  /** Called with an imported head to style on (the studio restarts on it); set by the app. */
-  switchHead: ((imported: { record: HeadRecord; head: HeadMesh; report: ImportReport }) => Promise<boolean>) | null = null;
+  /** The imported groom now, or null. */
+  get groom(): ImportedGroomState | null {
+    return this.loadedGroom?.state ?? null;
+  }
+
+  /** The groom importer, loaded on first use (tests place and turn the groom through it). */
+  grooms(): Promise<GroomImport> {
+    this.groomImport ??= import('./GroomImport').then(({ GroomImport }) => (this.loadedGroom = new GroomImport(this.host)));
+    return this.groomImport;
+  }
 
   /** Whether this file is one Import takes (the rest are styles). */
   takes(file: File): boolean {
@@ -49,7 +69,7 @@ export class Interchange {
   }
 
   async importFile(file: File): Promise<boolean> {
-    if (isGroomFile(file.name)) return this.groom.importFile(file);
+    if (isGroomFile(file.name)) return (await this.grooms()).importFile(file);
     if (isHeadFile(file.name)) return this.importHead(file);
     await showProblem('The file could not be imported', `${file.name} is not a strand file (.hair, .tfx, .data) or a head mesh (.glb, .gltf, .obj, .ply). Your style is unchanged.`);
     return false;
@@ -61,27 +81,32 @@ export class Interchange {
       await showProblem('The head could not be imported', `${file.name} is ${file.size.toLocaleString('en')} bytes; the studio reads meshes of at most ${HEAD_FILE_LIMITS.fileBytes.toLocaleString('en')}. Your style is unchanged.`);
       return false;
     }
-    const end = this.studio.idle.begin();
-    let imported: Awaited<ReturnType<typeof importHeadFile>>;
+    const end = this.host.idle.begin();
+    let imported: ImportedHead;
     try {
-      this.studio.notice.show(`Importing ${file.name}…`);
-      imported = await importHeadFile(file);
-    } catch (error) {
-      const message = error instanceof HeadFileError ? error.message : `It could not be read (${error instanceof Error ? error.message : String(error)}).`;
-      await showProblem('The head could not be imported', `${message} Your style is unchanged.`);
-      return false;
+      this.host.notify(`Importing ${file.name}…`);
+      const { importHeadFile, HeadFileError } = await import('./headImport');
+      try {
+        imported = await importHeadFile(file);
+      } catch (error) {
+        const message = error instanceof HeadFileError ? error.message : `It could not be read (${error instanceof Error ? error.message : String(error)}).`;
+        await showProblem('The head could not be imported', `${message} Your style is unchanged.`);
+        return false;
+      }
     } finally {
       end();
     }
-    return this.switchHead ? this.switchHead(imported) : false;
+    return this.host.switchHead(imported);
   }
 
   async importDialog(): Promise<boolean> {
+    const { chooseImportFile } = await import('../ui/InterchangeDialogs');
     const file = await chooseImportFile([...GROOM_EXTENSIONS, ...HEAD_FILE_EXTENSIONS].join(','));
     return file ? this.importFile(file) : false;
   }
 
   async exportDialog(): Promise<void> {
+    const { chooseExport } = await import('../ui/InterchangeDialogs');
     const choice = await chooseExport(this.styledStrands());
     if (choice === 'hair') await this.exportHair();
     if (choice === 'png') await this.exportPng();
@@ -89,14 +114,14 @@ export class Interchange {
 
   /** A picture of the view at a size the user picks, supersampled. */
   async exportPng(): Promise<void> {
-    const canvas = this.studio.viewport.renderer.domElement;
-    const options = await choosePngExport({ width: canvas.width, height: canvas.height });
+    const { choosePngExport } = await import('../ui/ExportPngDialog');
+    const options = await choosePngExport(this.host.canvasSize());
     if (!options) return;
-    const end = this.studio.idle.begin();
+    const end = this.host.idle.begin();
     try {
-      const name = styleFileName(this.studio.store.current).replace(/\.json$/, '.png');
-      download(await renderViewToPng(this.studio.viewport, options), name);
-      this.studio.notice.show(`Exported ${name}, ${options.width} × ${options.height} pixels.`);
+      const name = styleFileName(this.host.store.current).replace(/\.json$/, '.png');
+      download(await this.host.renderPng(options), name);
+      this.host.notify(`Exported ${name}, ${options.width} × ${options.height} pixels.`);
     } catch (error) {
       await showProblem('The picture could not be exported', error instanceof Error ? error.message : String(error));
     } finally {
@@ -106,43 +131,37 @@ export class Interchange {
 
   /** The style's generated strands as a `.hair` download. */
   async exportHair(): Promise<void> {
-    const bytes = this.styleHairBytes();
+    const bytes = await this.styleHairBytes();
     if (!bytes) return;
-    const name = styleFileName(this.studio.store.current).replace(/\.json$/, '.hair');
+    const name = styleFileName(this.host.store.current).replace(/\.json$/, '.hair');
     download(new Blob([bytes as Uint8Array<ArrayBuffer>], { type: 'application/octet-stream' }), name);
-    this.studio.notice.show(`Exported ${name}.`);
+    this.host.notify(`Exported ${name}.`);
   }
 
   /** The `.hair` file of the style's generated strands as drawn now, or null (with a message) when there are none. */
-  styleHairBytes(): Uint8Array | null {
-    const style = this.studio.store.current;
-    const hair = this.studio.scene.hair;
+  async styleHairBytes(): Promise<Uint8Array | null> {
+    const style = this.host.store.current;
     const wisps: Float32Array[] = [];
     for (const wisp of style.wisps) {
-      const positions = hair.wispPositions(wisp.id);
+      const positions = this.host.hair.wispPositions(wisp.id);
       if (positions && positions.length > 0) wisps.push(positions);
     }
     if (wisps.length === 0) {
-      this.studio.notice.show('This style has no hair to export yet.');
+      this.host.notify('This style has no hair to export yet.');
       return null;
     }
-    const colour = new Color(style.hair.colour);
+    const { styleHairFile } = await import('./hairExport');
     try {
-      const strands = generatedHairStrands(wisps, style.hair.pointsPerStrand, {
-        strandWidth: style.hair.strandWidth,
-        tipFraction: hair.tipFraction,
-        colour: [colour.r, colour.g, colour.b],
-      });
-      return writeHair(strands, { text: `Hair Studio: ${style.name || 'Untitled'} (metres)`, defaultThickness: style.hair.strandWidth, defaultColour: [colour.r, colour.g, colour.b] });
+      return styleHairFile(style, wisps, this.host.hair.tipFraction);
     } catch (error) {
-      void showProblem('The strands could not be exported', error instanceof GroomError ? error.message : String(error));
+      void showProblem('The strands could not be exported', error instanceof Error ? error.message : String(error));
       return null;
     }
   }
 
   private styledStrands(): number {
     let strands = 0;
-    for (const wisp of this.studio.store.current.wisps) strands += this.studio.scene.hair.strandCount(wisp.id);
+    for (const wisp of this.host.store.current.wisps) strands += this.host.hair.strandCount(wisp.id);
     return strands;
   }
 }

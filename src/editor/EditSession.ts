@@ -1,10 +1,17 @@
-import type { StyleStore } from '../app/StyleStore';
 import type { HeadMesh } from '../geometry/head/HeadMesh';
 import type { HairStyle, WispId } from '../model/HairStyle';
 import { onSymmetryPlane, OpError, reflectOntoTwin } from '../model/ops';
 import { snapChangedWisps } from '../model/precision';
 import type { EditorState } from './EditorState';
 import { History, type HistorySnapshot } from './History';
+
+/** Where the current document is held (the app's style store): edits replace it whole. */
+export interface DocumentStore {
+  readonly current: HairStyle;
+  set(next: HairStyle): void;
+  /** Told after every new document. */
+  subscribe(listener: () => void): () => void;
+}
 
 /** An edit: an op (or several) applied to the current document. */
 export type Edit = (style: HairStyle) => HairStyle;
@@ -19,7 +26,7 @@ export class EditSession {
   readonly history: History<HairStyle>;
 
   constructor(
-    private readonly store: StyleStore,
+    private readonly store: DocumentStore,
     private readonly head: HeadMesh,
     private readonly state: EditorState,
     private readonly report: (message: string) => void,
@@ -29,6 +36,11 @@ export class EditSession {
 
   get current(): HairStyle {
     return this.store.current;
+  }
+
+  /** Told after every new document (an edit, undo, another style opened). */
+  subscribe(listener: () => void): () => void {
+    return this.store.subscribe(listener);
   }
 
   /** A whole edit outside a gesture: one undo step. `wisps` are the wisps it shapes (mirrored in symmetry mode). */
@@ -95,8 +107,14 @@ export class EditSession {
     return true;
   }
 
-  /** Another style opened: history starts again from it. */
-  reset(style: HairStyle): void {
+  /** Another style opened: it replaces the document, and history starts again from it. */
+  open(style: HairStyle): void {
+    this.store.set(style);
+    this.reset(style);
+  }
+
+  /** History starts again from `style`. */
+  private reset(style: HairStyle): void {
     this.base = null;
     this.history.reset(style);
     this.dropStaleSelection(style);

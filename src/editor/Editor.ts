@@ -1,25 +1,46 @@
-import { Vector3 } from 'three';
+import { Vector3, type PerspectiveCamera } from 'three';
 import type { HeadMesh } from '../geometry/head/HeadMesh';
-import type { HairStyle } from '../model/HairStyle';
-import { EditorOverlay, GIZMO_PIXELS } from '../render/EditorOverlay';
-import { TRIANGLE_MARK, type HeadModel } from '../render/HeadModel';
+import type { HairStyle, Vec3 } from '../model/HairStyle';
 import type { EditorState, ToolName } from './EditorState';
 import type { EditSession } from './EditSession';
 import { triangleOwners } from './ownership';
+import { ScalpMask } from './ScalpMask';
 import { ScalpPicker } from './ScalpPicker';
 import { ScreenSpace, type PointerInfo } from './ScreenSpace';
 import { curveTangentAt, stylingFrame } from './stylingFrame';
-import { DensityTool, ScalpTool } from './tools/ScalpTool';
-import { CombTool } from './tools/CombTool';
+import { combTool } from './tools/CombTool';
+import { densityTool } from './tools/DensityTool';
+import { scalpPaintTool } from './tools/ScalpPaintTool';
+import { scalpTool } from './tools/ScalpTool';
 import { StyleTool } from './tools/StyleTool';
 import type { GizmoPose, Tool, ToolContext } from './tools/Tool';
+
+/** What the editor draws over the head: handles that keep their size on screen. */
+export interface HandlesView {
+  showKeyStrands(strands: readonly (readonly Vec3[])[], selected: number | null): void;
+  showGizmo(at: Vec3 | null, axes: readonly [Vec3, Vec3, Vec3] | null, active: number): void;
+  /** The brush ring, lying on the skin at `at` (null hides it); radius m. */
+  showBrush(at: Vec3 | null, normal: Vec3 | null, radius: number): void;
+  /** m: how long the gizmo's arrows are drawn at a point now. */
+  gizmoLength(at: Vec3): number;
+}
+
+/** How the head shows the editor's triangles: selection and ownership marks, and a scalp being painted. */
+export interface HeadMarksView {
+  /** The codes `setMarks` takes. */
+  readonly codes: { readonly owned: number; readonly ownedBySelected: number; readonly selected: number };
+  /** One code per head triangle (0: unmarked), or null for none. */
+  setMarks(marks: Uint8Array | null): void;
+  /** A scalp being painted (1 per scalp triangle), tinted instead of the head's own, or null. */
+  setScalpPreview(mask: Uint8Array | null): void;
+}
 
 export interface EditorView {
   readonly container: HTMLElement;
   readonly canvas: HTMLElement;
-  readonly camera: ConstructorParameters<typeof ScreenSpace>[0];
-  readonly headModel: HeadModel;
-  readonly overlay: EditorOverlay;
+  readonly camera: PerspectiveCamera;
+  readonly handles: HandlesView;
+  readonly marks: HeadMarksView;
   readonly redraw: () => void;
   readonly setInteracting: (on: boolean) => void;
 }
@@ -33,12 +54,15 @@ export interface EditorView {
 export class Editor {
   readonly picker: ScalpPicker;
   readonly screen: ScreenSpace;
+  /** The scalp being painted on an imported head (the Scalp paint tool's). */
+  readonly scalpMask: ScalpMask;
   private readonly tools: Record<ToolName, Tool>;
   private active: Tool | null = null;
   private pointerId: number | null = null;
   private rotateHeld = false;
   private marksFor: { triangles: ReadonlyArray<readonly number[]>; version: number; tool: ToolName } | null = null;
   private version = 0;
+  private previewFor: { mask: Uint8Array | null } | null = null;
 
   constructor(
     readonly head: HeadMesh,
@@ -49,6 +73,7 @@ export class Editor {
   ) {
     this.picker = new ScalpPicker(head);
     this.screen = new ScreenSpace(view.camera, view.canvas);
+    this.scalpMask = new ScalpMask(head);
     const context: ToolContext = {
       head,
       state,
@@ -58,13 +83,20 @@ export class Editor {
       rotating: () => this.rotateHeld,
       gizmo: () => this.gizmo(),
       setInteracting: view.setInteracting,
+      showBrush: (at, normal, radius) => {
+        view.handles.showBrush(at, normal, radius);
+        view.redraw();
+      },
       report,
     };
-    const cursor = (at: [number, number, number] | null, normal: [number, number, number] | null): void => {
-      view.overlay.showBrush(at, normal, state.brushRadius);
-      view.redraw();
+    this.tools = {
+      style: new StyleTool(context),
+      comb: combTool(context),
+      scalp: scalpTool(context),
+      density: densityTool(context),
+      'paint-scalp': scalpPaintTool(context, this.scalpMask),
     };
-    this.tools = { style: new StyleTool(context), comb: new CombTool(context, cursor), scalp: new ScalpTool(context, cursor), density: new DensityTool(context, cursor) };
+    this.scalpMask.subscribe(() => this.refresh());
     // Capture phase on the container: the tool sees the pointer before the orbit controls on the canvas do.
     view.container.addEventListener('pointerdown', this.onDown, { capture: true });
     view.container.addEventListener('pointermove', this.onMove, { capture: true });
@@ -78,6 +110,7 @@ export class Editor {
       this.version++;
       this.refresh();
     });
+    session.subscribe(() => this.refresh());
   }
 
   /** Switches the pointer's tool (ending any gesture). */
@@ -109,8 +142,7 @@ export class Editor {
     const tangent = curveTangentAt(wisp.keyStrand, state.point);
     const scalp = this.picker.closestScalpPoint(new Vector3(...at));
     const { axes } = stylingFrame(tangent, [scalp.normal.x, scalp.normal.y, scalp.normal.z], state.rotation(wisp.id));
-    const length = EditorOverlay.metresPerPixel(this.view.camera, new Vector3(...at), this.screen.height) * GIZMO_PIXELS;
-    return { at, axes, length };
+    return { at, axes, length: this.view.handles.gizmoLength(at) };
   }
 
   /** Brings the overlay and the triangle marks up to date (after a document, selection or camera change). */
@@ -118,19 +150,25 @@ export class Editor {
     const doc = this.session.current;
     const { state, view } = this;
     const selected = state.wisps.map((id) => doc.wisps.find((w) => w.id === id)).filter((w) => w !== undefined);
-    view.overlay.showKeyStrands(
+    view.handles.showKeyStrands(
       selected.map((w) => w.keyStrand),
       state.point,
     );
     const gizmo = this.gizmo();
-    view.overlay.showGizmo(gizmo?.at ?? null, gizmo?.axes ?? null, state.axis);
+    view.handles.showGizmo(gizmo?.at ?? null, gizmo?.axes ?? null, state.axis);
     // Repainting the head's 44k triangles is the costly part: only when ownership or the selection changed, not while a key strand moves.
     const triangles = doc.wisps.map((w) => w.triangles);
     const m = this.marksFor;
     const same = m && m.version === this.version && m.tool === state.tool && m.triangles.length === triangles.length && m.triangles.every((t, i) => t === triangles[i]);
     if (!same) {
-      view.headModel.setMarks(this.marks(doc));
+      view.marks.setMarks(this.marks(doc));
       this.marksFor = { triangles, version: this.version, tool: state.tool };
+    }
+    // The painted scalp shows while its tool is on, and after, until applied or discarded.
+    const preview = state.tool === 'paint-scalp' || this.scalpMask.changed ? this.scalpMask.painted : null;
+    if (this.previewFor?.mask !== preview) {
+      view.marks.setScalpPreview(preview);
+      this.previewFor = { mask: preview };
     }
     view.redraw();
   }
@@ -141,14 +179,15 @@ export class Editor {
     if (!showOwners && state.wisps.length === 0 && state.triangles.size === 0) return null;
     const owner = triangleOwners(doc, this.head);
     const marks = new Uint8Array(owner.length);
+    const codes = this.view.marks.codes;
     const selectedIndex = new Set(state.wisps.map((id) => doc.wisps.findIndex((w) => w.id === id)));
     for (let t = 0; t < owner.length; t++) {
       const o = owner[t]!;
       if (o < 0) continue;
-      if (selectedIndex.has(o)) marks[t] = TRIANGLE_MARK.ownedBySelected;
-      else if (showOwners) marks[t] = TRIANGLE_MARK.owned;
+      if (selectedIndex.has(o)) marks[t] = codes.ownedBySelected;
+      else if (showOwners) marks[t] = codes.owned;
     }
-    for (const t of state.triangles) marks[t] = TRIANGLE_MARK.selected;
+    for (const t of state.triangles) marks[t] = codes.selected;
     return marks;
   }
 

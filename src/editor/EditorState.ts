@@ -1,8 +1,17 @@
 import type { WispId } from '../model/HairStyle';
 import { IDENTITY_ROTATION, type FrameRotation } from './stylingFrame';
 
-/** What the pointer does on the head: shape wisps, select scalp triangles, or paint density. */
-export type ToolName = 'style' | 'comb' | 'scalp' | 'density';
+/** What the pointer does on the head: shape wisps, comb them, select scalp triangles, paint density, or paint where the scalp is (an imported head). */
+export type ToolName = 'style' | 'comb' | 'scalp' | 'density' | 'paint-scalp';
+
+/** How each tool is called in the status bar. */
+export const TOOL_NAMES: Record<ToolName, string> = {
+  style: 'Style',
+  comb: 'Comb',
+  scalp: 'Scalp',
+  density: 'Density brush',
+  'paint-scalp': 'Scalp paint',
+};
 
 /** The styling directions at a control point: curve tangent, scalp normal, their perpendicular. */
 export type Axis = 0 | 1 | 2;

@@ -1,5 +1,4 @@
 import type { HeadMesh } from '../geometry/head/HeadMesh';
-import type { Step, HistorySnapshot } from '../editor/History';
 import { deepFreeze } from '../model/deepFreeze';
 import type { HairStyle } from '../model/HairStyle';
 import { isPlainObject } from '../model/isPlainObject';
@@ -18,8 +17,21 @@ import { checkRawStyle } from './readStyle';
  * document is validated like a file, and as many undo and redo steps as fit
  * a time budget are validated too (nearest first); the rest are dropped.
  */
+/** One undo or redo step as kept: the document on its other side, and what the step was called. */
+export interface SavedStep {
+  readonly document: HairStyle;
+  readonly label: string | undefined;
+}
+
+/** The committed undo history as kept: undo steps oldest first, the current document, redo steps with the next redo last. */
+export interface SavedHistory {
+  readonly undo: readonly SavedStep[];
+  readonly current: HairStyle;
+  readonly redo: readonly SavedStep[];
+}
+
 export interface SavedSession {
-  readonly history: HistorySnapshot<HairStyle>;
+  readonly history: SavedHistory;
   /** The current document has changes not saved to a file nor opened as it is. */
   readonly unsaved: boolean;
   /** ms since 1970. */
@@ -83,7 +95,7 @@ export function encodeSession(session: SavedSession): string {
     return i;
   };
   const { history } = session;
-  const step = (s: Step<HairStyle>) => ({ doc: refDoc(s.document), label: s.label });
+  const step = (s: SavedStep) => ({ doc: refDoc(s.document), label: s.label });
   const current = refDoc(history.current);
   const undo = history.undo.slice(-SAVED_STEPS).map(step);
   const redo = history.redo.slice(-SAVED_STEPS).map(step);
@@ -189,8 +201,8 @@ export function decodeSession(text: string, head: HeadMesh, budgetMs = 1500, now
 
     // Nearest steps first, alternating undo and redo, until one fails or the budget runs out.
     const started = now();
-    const keptUndo: Step<HairStyle>[] = [];
-    const keptRedo: Step<HairStyle>[] = [];
+    const keptUndo: SavedStep[] = [];
+    const keptRedo: SavedStep[] = [];
     let u = undo.length - 1;
     let r = redo.length - 1;
     let undoOpen = true;

@@ -6,6 +6,9 @@ import { crc32 } from './crc32';
 import { IO_LIMITS } from './ioLimits';
 import { checkRawStyle, type ReadResult } from './readStyle';
 import { packStyle, unpackStyle } from './stylePack';
+import { isShareFragment, LINK_KEY } from './shareFragment';
+
+export { isShareFragment };
 
 /**
  * A style in a link's fragment, `#s=1.<data>`: the envelope version, then
@@ -13,7 +16,6 @@ import { packStyle, unpackStyle } from './stylePack';
  * base64url. The
  * fragment never reaches a server, and the round trip is exact.
  */
-export const LINK_KEY = 's';
 const ENVELOPE_VERSION = '1';
 
 /** Input is fed to the inflater this many bytes at a time, so a bomb is caught within a few MB. */
@@ -88,9 +90,6 @@ export function shareFragment(style: HairStyle, head: HeadMesh): string {
 }
 
 /** Whether a fragment (with or without '#') is meant to carry a style. */
-export function isShareFragment(fragment: string): boolean {
-  return fragment.replace(/^#/, '').startsWith(`${LINK_KEY}=`);
-}
 
 /** Reads a share link's fragment (with or without '#') into a validated style, or says what is wrong with it. */
 export function readShareFragment(fragment: string, head: HeadMesh): ReadResult {

@@ -18,6 +18,8 @@ import { centripetalCatmullRom, curveEnd, evaluateCurve } from '../geometry/spli
 import type { Vec3 } from '../model/HairStyle';
 import { SCREEN_ONLY } from './Viewport';
 
+const scratch = new Vector3();
+
 /** Drawn after the hair, over everything: handles must stay visible and pickable behind hair. */
 const ORDER = 100;
 const CURVE_SAMPLES = 48;
@@ -65,7 +67,11 @@ export class EditorOverlay {
   private readonly pointGeometry = new SphereGeometry(1, 12, 8);
   private gizmoAt: Vector3 | null = null;
 
-  constructor() {
+  /** `heightPx`: the view's height in CSS pixels now (handles are sized in screen pixels). */
+  constructor(
+    private readonly camera: Camera & { fov?: number },
+    private readonly heightPx: () => number,
+  ) {
     this.group.name = 'editor overlay';
     this.group.userData[SCREEN_ONLY] = true; // handles, not part of the picture: exports leave them out
     this.gizmo.add(...this.arrows);
@@ -152,12 +158,19 @@ export class EditorOverlay {
     return (2 * distance * Math.tan(fov / 2)) / heightPx;
   }
 
-  /** Sizes handles for the camera: arrows ~70 px long, points ~5 px in radius. */
-  fitToCamera(camera: Camera, heightPx: number): void {
+  /** m: the length of the gizmo's arrows at a point, seen from the camera as it is now. */
+  gizmoLength(at: Vec3): number {
+    scratch.set(at[0], at[1], at[2]);
+    return EditorOverlay.metresPerPixel(this.camera, scratch, this.heightPx()) * GIZMO_PIXELS;
+  }
+
+  /** Sizes handles for the camera before a frame: arrows ~70 px long, points ~5 px in radius. */
+  fitToCamera(): void {
+    const height = this.heightPx();
     for (const m of this.points) {
-      if (m.visible) m.scale.setScalar(EditorOverlay.metresPerPixel(camera, m.position, heightPx) * 5);
+      if (m.visible) m.scale.setScalar(EditorOverlay.metresPerPixel(this.camera, m.position, height) * 5);
     }
-    if (this.gizmoAt) this.gizmo.scale.setScalar(EditorOverlay.metresPerPixel(camera, this.gizmoAt, heightPx) * GIZMO_PIXELS);
+    if (this.gizmoAt) this.gizmo.scale.setScalar(EditorOverlay.metresPerPixel(this.camera, this.gizmoAt, height) * GIZMO_PIXELS);
   }
 }
 

@@ -1,4 +1,8 @@
-import type { IdleTracker } from '../app/IdleTracker';
+/** Counts work in flight so that callers can wait until the studio is quiet (the app's idle tracker). */
+export interface WorkTracker {
+  /** Marks one piece of work as started; the returned function ends it. */
+  begin(): () => void;
+}
 
 /**
  * Renders on demand: a request schedules one animation frame, however many
@@ -12,7 +16,7 @@ export class FrameScheduler {
 
   constructor(
     private readonly draw: () => void,
-    private readonly idle: IdleTracker,
+    private readonly idle: WorkTracker,
   ) {}
 
   /** Asks for a frame; cheap to call from every event handler. */

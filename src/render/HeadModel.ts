@@ -16,6 +16,8 @@ const MARK_COLOURS = [null, new Color('#7d8f6a'), new Color('#4f9dde'), new Colo
  */
 export class HeadModel {
   readonly mesh: Mesh<BufferGeometry, SkinMaterial>;
+  /** The codes setMarks takes. */
+  readonly codes = TRIANGLE_MARK;
   private readonly colors: BufferAttribute;
   private scalpTinted = false;
   private marks: Uint8Array | null = null;

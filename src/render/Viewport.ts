@@ -1,8 +1,7 @@
 import { Color, PerspectiveCamera, Scene, Vector2, WebGLRenderer } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import type { IdleTracker } from '../app/IdleTracker';
 import { CAMERA_VIEWS, ORBIT_TARGET, type CameraViewName } from './cameraViews';
-import { FrameScheduler } from './FrameScheduler';
+import { FrameScheduler, type WorkTracker } from './FrameScheduler';
 import { PassTimer } from './PassTimer';
 import { FramePipeline, type PixelRect } from './post/FramePipeline';
 
@@ -33,7 +32,7 @@ export class Viewport {
 
   constructor(
     private readonly container: HTMLElement,
-    idle: IdleTracker,
+    idle: WorkTracker,
   ) {
     // The frame is rendered off screen and anti-aliased by the pipeline, so
     // the canvas itself needs no multisampling.

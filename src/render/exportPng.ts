@@ -1,15 +1,10 @@
 import { Color, HalfFloatType, LinearFilter, NearestFilter, UnsignedByteType, WebGLRenderTarget } from 'three';
 import { checkExportSize, EXPORT_SUPERSAMPLE, EXPORT_TILE_LIMIT, exportLayout } from './exportTiles';
 import { SCREEN_ONLY, type Viewport } from './Viewport';
-
-export type PngBackground = 'transparent' | 'solid';
+import type { PngExportRequest } from '../io/pngExport';
 
 /** What to export: the picture's size in pixels (16…4096 a side) and its background. */
-export interface PngExportOptions {
-  readonly width: number;
-  readonly height: number;
-  /** 'transparent': alpha is the coverage of head and hair; 'solid': the studio's background, opaque. */
-  readonly background: PngBackground;
+export interface PngExportOptions extends PngExportRequest {
   /** Largest scene tile, pixels a side (default EXPORT_TILE_LIMIT; tests draw the tiled path at small sizes with less). */
   readonly tileLimit?: number;
 }

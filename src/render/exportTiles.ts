@@ -1,6 +1,4 @@
-/** The sides a PNG export may have, pixels. */
-export const EXPORT_MIN_SIDE = 16;
-export const EXPORT_MAX_SIDE = 4096;
+import { EXPORT_MAX_SIDE, EXPORT_MIN_SIDE } from '../io/pngExport';
 
 /** Scene pixels per exported pixel, each way: exports are always supersampled. */
 export const EXPORT_SUPERSAMPLE = 2;

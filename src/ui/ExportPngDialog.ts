@@ -1,5 +1,4 @@
-import type { PngBackground, PngExportOptions } from '../render/exportPng';
-import { EXPORT_MAX_SIDE, EXPORT_MIN_SIDE } from '../render/exportTiles';
+import { EXPORT_MAX_SIDE, EXPORT_MIN_SIDE, type PngBackground, type PngExportRequest as PngExportOptions } from '../io/pngExport';
 import { button, element, modal } from './Dialogs';
 
 /** The size offered first: twice the canvas, scaled down as a whole (keeping its shape) to fit the limit. */

@@ -10,6 +10,13 @@ export interface HeadPanelInfo {
   readonly scale: number;
 }
 
+/** What the panel shows as it changes: the painted scalp, and whether its brush is on. */
+export interface HeadPanelSource {
+  scalpTriangles(): number;
+  painting(): boolean;
+  subscribe(listener: () => void): () => void;
+}
+
 export interface HeadPanelActions {
   readonly paint: (on: boolean) => void;
   readonly brush: (radiusMm: number, erase: boolean) => void;
@@ -22,28 +29,30 @@ export interface HeadPanelActions {
 export class HeadPanel {
   private readonly gui: GUI;
   private readonly model: { paint: boolean; radius: number; erase: boolean; scalp: string };
-  private readonly scalpController: { updateDisplay(): unknown };
 
-  constructor(container: HTMLElement, info: HeadPanelInfo, actions: HeadPanelActions) {
+  constructor(container: HTMLElement, info: HeadPanelInfo, source: HeadPanelSource, actions: HeadPanelActions) {
     this.gui = new GUI({ container, title: 'Head' });
     this.gui.domElement.id = 'head-panel';
     container.prepend(this.gui.domElement);
-    this.model = { paint: false, radius: 12, erase: false, scalp: `${info.scalpTriangles.toLocaleString('en')} triangles` };
+    const scalpText = (triangles: number): string => `${triangles.toLocaleString('en')} triangles`;
+    this.model = { paint: source.painting(), radius: 12, erase: false, scalp: scalpText(info.scalpTriangles) };
     this.gui.add({ file: info.file }, 'file').name('Mesh').disable();
     this.gui.add({ size: `${info.triangles.toLocaleString('en')} triangles, × ${info.scale.toPrecision(3)} m/unit` }, 'size').name('Holds').disable();
     const mirror = this.gui.add({ mirror: info.mirror }, 'mirror').name('Mirror').disable();
     mirror.domElement.title = info.mirror;
-    this.scalpController = this.gui.add(this.model, 'scalp').name('Scalp').disable();
-    this.gui.add(this.model, 'paint').name('Paint the scalp').onChange((on: boolean) => actions.paint(on));
+    const scalp = this.gui.add(this.model, 'scalp').name('Scalp').disable();
+    const paint = this.gui.add(this.model, 'paint').name('Paint the scalp').onChange((on: boolean) => actions.paint(on));
     this.gui.add(this.model, 'radius', 2, 40, 1).name('Brush (mm)').onChange(() => actions.brush(this.model.radius, this.model.erase));
     this.gui.add(this.model, 'erase').name('Erase').onChange(() => actions.brush(this.model.radius, this.model.erase));
     this.gui.add({ apply: actions.apply }, 'apply').name('Apply the painted scalp');
     this.gui.add({ discard: actions.discard }, 'discard').name('Discard the painting');
     this.gui.add({ mannequin: actions.mannequin }, 'mannequin').name('Back to the mannequin');
-  }
-
-  showScalp(triangles: number): void {
-    this.model.scalp = `${triangles.toLocaleString('en')} triangles`;
-    this.scalpController.updateDisplay();
+    // Another tool chosen by key, or a stroke painted: the panel follows.
+    source.subscribe(() => {
+      this.model.scalp = scalpText(source.scalpTriangles());
+      this.model.paint = source.painting();
+      scalp.updateDisplay();
+      paint.updateDisplay();
+    });
   }
 }

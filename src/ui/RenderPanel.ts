@@ -1,6 +1,24 @@
 import GUI from 'lil-gui';
-import type { AntiAliasing } from '../render/post/FramePipeline';
-import type { RenderSettings } from '../render/StudioScene';
+
+/** The anti-aliasing modes the panel offers (the renderer's; the app's wiring checks they agree). */
+export type AntiAliasing = 'none' | 'box' | 'gaussian' | 'fxaa' | 'ssaa2' | 'ssaa2-gaussian' | 'msaa4';
+
+/** The render settings the panel shows and changes. */
+export interface RenderPanelSettings {
+  readonly shading: 'kajiya-kay' | 'marschner';
+  readonly shadows: boolean;
+  readonly placement: 'uniform' | 'deep';
+  readonly build: 'mrt' | 'four-pass';
+  readonly antiAliasing: AntiAliasing;
+  /** Radians. */
+  readonly keyLight: { readonly azimuth: number; readonly elevation: number };
+}
+
+/** Where the statistics come from: read after every frame drawn. */
+export interface RenderStatsSource {
+  read(): RenderStats;
+  subscribe(listener: () => void): () => void;
+}
 
 /** Numbers the stats folder shows (read after every frame). */
 export interface RenderStats {
@@ -32,7 +50,7 @@ const DEGREES = 180 / Math.PI;
 export class RenderPanel {
   private readonly gui: GUI;
   private readonly model: {
-    shading: RenderSettings['shading'];
+    shading: RenderPanelSettings['shading'];
     shadows: boolean;
     placement: string;
     build: string;
@@ -43,7 +61,7 @@ export class RenderPanel {
   private readonly stats: RenderStats = { strands: '', segments: '', drawnAs: '', gpuMemory: '', timing: '' };
   private readonly statControllers: Array<{ updateDisplay(): unknown }> = [];
 
-  constructor(container: HTMLElement, settings: RenderSettings, onChange: (changes: Partial<RenderSettings>) => void) {
+  constructor(container: HTMLElement, settings: RenderPanelSettings, stats: RenderStatsSource, onChange: (changes: Partial<RenderPanelSettings>) => void) {
     this.gui = new GUI({ container, title: 'Render' });
     this.gui.domElement.id = 'render-panel';
     // On a narrow window the panel starts folded, leaving the view to the head.
@@ -62,18 +80,18 @@ export class RenderPanel {
     this.gui
       .add(this.model, 'shading', { 'Kajiya-Kay': 'kajiya-kay', 'Marschner (physically based)': 'marschner' })
       .name('Shading')
-      .onChange((v: RenderSettings['shading']) => onChange({ shading: v }));
+      .onChange((v: RenderPanelSettings['shading']) => onChange({ shading: v }));
     this.gui.add(this.model, 'antiAliasing', AA_LABELS).name('Anti-aliasing').onChange((v: AntiAliasing) => onChange({ antiAliasing: v }));
     const shadowFolder = this.gui.addFolder('Shadows');
     shadowFolder.add(this.model, 'shadows').name('Self-shadowing').onChange((v: boolean) => onChange({ shadows: v }));
     shadowFolder
       .add(this.model, 'placement', { 'Opacity maps': 'uniform', 'Deep opacity maps': 'deep' })
       .name('Layers')
-      .onChange((v: RenderSettings['placement']) => onChange({ placement: v }));
+      .onChange((v: RenderPanelSettings['placement']) => onChange({ placement: v }));
     shadowFolder
       .add(this.model, 'build', { 'One pass (MRT)': 'mrt', 'Four passes': 'four-pass' })
       .name('16 layers in')
-      .onChange((v: RenderSettings['build']) => onChange({ build: v }));
+      .onChange((v: RenderPanelSettings['build']) => onChange({ build: v }));
     const lightFolder = this.gui.addFolder('Key light');
     lightFolder.add(this.model, 'azimuth', -180, 180, 1).name('Around (°)').onChange(light);
     lightFolder.add(this.model, 'elevation', -30, 89, 1).name('Height (°)').onChange(light);
@@ -86,11 +104,10 @@ export class RenderPanel {
       statsFolder.add(this.stats, 'gpuMemory').name('Hair GPU memory').disable(),
       statsFolder.add(this.stats, 'timing').name('ms per pass').disable(),
     );
-  }
-
-  showStats(stats: RenderStats): void {
-    Object.assign(this.stats, stats);
-    for (const controller of this.statControllers) controller.updateDisplay();
+    stats.subscribe(() => {
+      Object.assign(this.stats, stats.read());
+      for (const controller of this.statControllers) controller.updateDisplay();
+    });
   }
 
   dispose(): void {

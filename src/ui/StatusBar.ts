@@ -1,8 +1,16 @@
-/** One line at the bottom of the studio saying what is loaded. */
-export class StatusBar {
-  constructor(private readonly element: HTMLElement) {}
+/** Where the status line's text comes from, and when it may have changed. */
+export interface StatusSource {
+  text(): string;
+  subscribe(listener: () => void): () => void;
+}
 
-  show(text: string): void {
-    this.element.textContent = text;
+/** One line at the bottom of the studio saying what is loaded and selected. */
+export class StatusBar {
+  constructor(element: HTMLElement, source: StatusSource) {
+    const show = (): void => {
+      element.textContent = source.text();
+    };
+    source.subscribe(show);
+    show();
   }
 }

@@ -41,10 +41,12 @@ export class Toolbar {
   private readonly buttons = new Map<string, { button: HTMLButtonElement; command: ToolbarCommand }>();
   private readonly choices = new Map<string, { select: HTMLSelectElement; choice: ToolbarChoice }>();
 
+  /** `changes`: told of every change that may press, free or grey out a command (the style, the selection); the bar refreshes itself. */
   constructor(
     private readonly root: HTMLElement,
     title: string,
     items: readonly ToolbarItem[],
+    changes?: (listener: () => void) => void,
   ) {
     const heading = document.createElement('span');
     heading.className = 'title';
@@ -79,6 +81,7 @@ export class Toolbar {
       this.buttons.set(item.id, { button, command: item });
     }
     window.addEventListener('keydown', this.onKey);
+    changes?.(() => this.refresh());
     this.refresh();
   }
 

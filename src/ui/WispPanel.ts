@@ -10,6 +10,12 @@ export interface WispPanelValues {
   readonly brush: { radius: number; density: number };
 }
 
+/** Where the panel's values come from: read again whenever they may have changed (a selection, an edit, an undo). */
+export interface WispPanelSource {
+  values(): WispPanelValues;
+  subscribe(listener: () => void): () => void;
+}
+
 /** What the panel asks of the app; `begin`/`end` bracket a slider drag so it is one undo step. */
 export interface WispPanelActions {
   begin(label: string): void;
@@ -46,7 +52,7 @@ export class WispPanel {
   private readonly controllers: Controller[] = [];
   private dragging = false;
 
-  constructor(container: HTMLElement, private readonly actions: WispPanelActions) {
+  constructor(container: HTMLElement, source: WispPanelSource, private readonly actions: WispPanelActions) {
     this.gui = new GUI({ container, title: 'Wisp' });
     this.gui.domElement.id = 'wisp-panel';
     if (window.innerWidth < 800) this.gui.close();
@@ -73,10 +79,12 @@ export class WispPanel {
       brush.add(m, 'brushRadius', 0.5, 50, 0.5).name('Radius (mm)').onChange((v: number) => actions.setBrush({ radius: v / 1000 })),
       brush.add(m, 'brushDensity', 0, 400, 1).name('Paint density (/cm²)').onChange((v: number) => actions.setBrush({ density: v })),
     );
+    source.subscribe(() => this.show(source.values()));
+    this.show(source.values());
   }
 
-  /** Shows the current values (after a selection, an edit, an undo). */
-  show(values: WispPanelValues): void {
+  /** Shows the current values. */
+  private show(values: WispPanelValues): void {
     if (this.dragging) return;
     const m = this.model;
     if (values.wisp) {

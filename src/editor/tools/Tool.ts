@@ -25,6 +25,8 @@ export interface ToolContext {
   readonly gizmo: () => GizmoPose | null;
   /** Preview quality while something moves. */
   readonly setInteracting: (on: boolean) => void;
+  /** The brush ring at a head point, lying on the skin (null hides it); radius m. */
+  readonly showBrush: (at: Vec3 | null, normal: Vec3 | null, radius: number) => void;
   readonly report: (message: string) => void;
 }
 

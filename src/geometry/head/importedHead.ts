@@ -28,8 +28,8 @@
  * - distance grid: meshDistanceGrid (3 mm cells, at most 2,000,000 points).
  */
 
-import { count, HeadFileError } from '../../io/head/HeadFileError';
-import { checkRawMesh, type RawMesh } from '../../io/head/rawMesh';
+import { count, HeadFileError } from './HeadFileError';
+import { checkRawMesh, type RawMesh } from '../mesh/rawMesh';
 import { hilbertPermutation } from '../mesh/hilbertOrder';
 import { computeTriangleTopology, triangleCentroids, triangleCross } from '../mesh/triangleTopology';
 import type { HeadMesh } from './HeadMesh';

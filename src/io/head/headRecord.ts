@@ -1,5 +1,5 @@
 import { HEAD_FILE_LIMITS } from './headFileLimits';
-import type { RawMesh } from './rawMesh';
+import type { RawMesh } from '../../geometry/mesh/rawMesh';
 import { crc32 } from '../crc32';
 
 /** An imported head as kept in the browser: the mesh as read, and the scalp painted on it. */

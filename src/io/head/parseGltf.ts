@@ -1,6 +1,6 @@
 import { composeAffine } from '../../geometry/head/importedHeadPlacement';
-import { count, HeadFileError } from './HeadFileError';
-import { checkCounts, coordinateProblem, tooFewTriangles, type RawMesh } from './rawMesh';
+import { count, HeadFileError } from '../../geometry/head/HeadFileError';
+import { checkCounts, coordinateProblem, tooFewTriangles, type RawMesh } from '../../geometry/mesh/rawMesh';
 
 /**
  * glTF 2.0, binary (.glb) or JSON (.gltf with its buffers embedded as data

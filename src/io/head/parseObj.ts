@@ -1,5 +1,5 @@
-import { count, HeadFileError } from './HeadFileError';
-import { checkCounts, coordinateProblem, tooFewTriangles, type RawMesh } from './rawMesh';
+import { count, HeadFileError } from '../../geometry/head/HeadFileError';
+import { checkCounts, coordinateProblem, tooFewTriangles, type RawMesh } from '../../geometry/mesh/rawMesh';
 
 /**
  * Wavefront OBJ: `v` lines and `f` lines, polygons split into fans as

@@ -1,6 +1,6 @@
-import { count, HeadFileError } from './HeadFileError';
+import { count, HeadFileError } from '../../geometry/head/HeadFileError';
 import { HEAD_FILE_LIMITS } from './headFileLimits';
-import { coordinateProblem, tooFewTriangles, tooManyTriangles, tooManyVertices, type RawMesh } from './rawMesh';
+import { coordinateProblem, tooFewTriangles, tooManyTriangles, tooManyVertices, type RawMesh } from '../../geometry/mesh/rawMesh';
 
 /**
  * PLY (Stanford), ASCII and binary of either byte order: the `vertex`

@@ -1,13 +1,13 @@
-import { count, HeadFileError } from './HeadFileError';
+import { count, HeadFileError } from '../../geometry/head/HeadFileError';
 import { HEAD_FILE_LIMITS } from './headFileLimits';
 import { parseGlb, parseGltfJson } from './parseGltf';
 import { looksLikeObj, parseObj } from './parseObj';
 import { parsePly } from './parsePly';
-import { checkRawMesh, type RawMesh } from './rawMesh';
+import { checkRawMesh, type RawMesh } from '../../geometry/mesh/rawMesh';
 
-export { HeadFileError } from './HeadFileError';
+export { HeadFileError } from '../../geometry/head/HeadFileError';
 export { HEAD_FILE_LIMITS } from './headFileLimits';
-export type { RawMesh } from './rawMesh';
+export type { RawMesh } from '../../geometry/mesh/rawMesh';
 
 export type HeadFileFormat = 'glb' | 'gltf' | 'obj' | 'ply';
 

@@ -1,12 +1,18 @@
 import { Box3, LineSegments, Mesh, type IUniform, type WebGLRenderer } from 'three';
 import type { WispId } from '../../model/HairStyle';
-import type { ArrivedStrands } from '../../worker/HairClient';
 import { HairMaterial, ribbonUniforms } from './HairMaterial';
 import { hash32 } from '../../geometry/random';
 import { StrandFrames } from './StrandFrames';
 import { StrandGeometry, type StrandPrimitive } from './StrandGeometry';
 import { StrandSlots } from './StrandSlots';
 import { StrandTexture } from './StrandTexture';
+
+/** One wisp's strands to draw: xyz per point, `strandCount` strands of `pointsPerStrand` points. */
+export interface WispStrandData {
+  readonly positions: Float32Array;
+  readonly strandCount: number;
+  readonly pointsPerStrand: number;
+}
 
 /** Share of the strands drawn while the camera or an edit moves. */
 export const PREVIEW_FRACTION = 0.25;
@@ -155,7 +161,7 @@ export class HairStrands {
   }
 
   /** Replaces one wisp's strands (null removes the wisp). */
-  setWisp(wispId: WispId, strands: ArrivedStrands | null): void {
+  setWisp(wispId: WispId, strands: WispStrandData | null): void {
     this.changes++;
     this.boundsCache = null;
     if (!strands || strands.strandCount === 0) {

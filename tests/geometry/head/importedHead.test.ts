@@ -10,7 +10,7 @@ import { buildImportedHead, SYMMETRY_THRESHOLD, type ImportedHead } from '../../
 import { MANNEQUIN_CRANIUM, measureCranium } from '../../../src/geometry/head/importedHeadPlacement';
 import { buildMannequinHead } from '../../../src/geometry/head/mannequin';
 import { checkManifold } from '../../../src/geometry/mesh/triangleTopology';
-import { HeadFileError } from '../../../src/io/head/HeadFileError';
+import { HeadFileError } from '../../../src/geometry/head/HeadFileError';
 import { readHeadFile } from '../../../src/io/head/readHeadFile';
 import { displaced, icosphere, splitAtSeam, turnedInsideOut, type TestMesh } from '../../io/head/meshFixtures';
 

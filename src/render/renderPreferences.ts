@@ -1,5 +1,5 @@
-import { ANTI_ALIASING, type AntiAliasing } from '../render/post/FramePipeline';
-import { DEFAULT_RENDER_SETTINGS, HAIR_SHADINGS, type HairShading, type RenderSettings } from '../render/StudioScene';
+import { ANTI_ALIASING, type AntiAliasing } from './post/FramePipeline';
+import { DEFAULT_RENDER_SETTINGS, HAIR_SHADINGS, type HairShading, type RenderSettings } from './StudioScene';
 
 const KEY = 'hair-studio.render.v1';
 

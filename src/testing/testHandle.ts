@@ -3,17 +3,15 @@ import { HairGenerator } from '../model/HairGenerator';
 import type { HairParams, HairStyle, WispId, WispParams } from '../model/HairStyle';
 import { setHairParams, setWispParams } from '../model/ops';
 import { validateStyle } from '../model/validateStyle';
-import { benchHeadBuild, benchWispRoundtrip } from './benchInPage';
-import { benchEditUpdate } from './editBench';
-import { renderBench as benchRender } from './renderBench';
+import { benchHeadBuild, benchWispRoundtrip } from './bench/benchInPage';
+import { benchDensityDab } from './bench/densityBench';
+import { benchEditUpdate } from './bench/editBench';
+import { renderBench as benchRender } from './bench/renderBench';
 import { editorTestHandle, type EditorTestHandle } from './editorTestHandle';
 import type { GroomUp } from '../io/groom/groomPlacement';
-import { GROOM_KEY } from './GroomImport';
-import type { Interchange } from './Interchange';
-import type { ScalpPainting } from './ScalpPainting';
+import { GROOM_KEY } from '../app/groomFiles';
 import { renderTestHandle, type RenderTestHandle } from './renderTestHandle';
-import type { Documents } from './Documents';
-import type { Studio, StudioState } from './Studio';
+import type { Studio, StudioState } from '../app/Studio';
 
 /**
  * `window.__hair`, present in development and test builds only: the browser
@@ -51,7 +49,7 @@ export interface StudioTestHandle {
   /** Files, links and the kept session. */
   readonly documents: {
     /** The share link of the current style. */
-    link(): string;
+    link(): Promise<string>;
     /** Whether the current style has changes not saved to a file. */
     unsaved(): boolean;
     /** Resolves once every committed change is written to the browser's storage. */
@@ -81,7 +79,8 @@ export interface StudioTestHandle {
     placeGroom(scale: number, offset: readonly [number, number, number]): Promise<void>;
     /** Turns the imported groom to another file up axis ('+y', '-z', …) and turn (degrees), fitted again. */
     orientGroom(up: string, turn: number): Promise<void>;
-    showStyled(on: boolean): void;
+    /** Shows the styled wisps beside the groom, or the groom alone. */
+    showStyled(on: boolean): Promise<void>;
   };
   /** Painting the scalp of an imported head. */
   readonly scalp: {
@@ -104,6 +103,8 @@ export interface StudioTestHandle {
     wispRoundtrip(runs: number): Promise<{ times: number[]; strands: number }>;
     /** A control point of a 1,000-strand wisp dragged by pointer events: ms from each move to its strands on the GPU. */
     editUpdate(moves: number): Promise<{ times: number[]; strands: number }>;
+    /** Density dabs by pointer events on the style shown, and whole-scalp density changes, through the worker to the GPU: times in ms. */
+    densityDab(dabs: number, regens: number): Promise<{ dab: number[]; full: number[]; strands: number }>;
     /** Frame and pass times of the hair shown now (see renderBench). */
     render(frames: number, withBaselines: boolean, fullOnly?: boolean): Record<string, number>;
   };
@@ -115,36 +116,16 @@ declare global {
   }
 }
 
-export function testHandleEnabled(): boolean {
-  return import.meta.env.DEV || import.meta.env.MODE === 'test';
-}
-
-export function installTestHandle(
-  ready: Promise<void>,
-  studio: () => Studio | null,
-  bootError: () => string | null,
-  documents: () => Documents | null,
-  interchange: () => Interchange | null,
-  scalpPainting: () => ScalpPainting | null = () => null,
-): void {
-  const painting = (): ScalpPainting => {
-    const p = scalpPainting();
-    if (!p) throw new Error('the head is not an imported one: there is no scalp to paint');
-    return p;
-  };
-  const exchange = (): Interchange => {
-    const i = interchange();
-    if (!i) throw new Error(bootError() ?? 'the studio has not started');
-    return i;
-  };
-  const docs = (): Documents => {
-    const d = documents();
-    if (!d) throw new Error(bootError() ?? 'the studio has not started');
-    return d;
-  };
+/** Puts the handle on `window.__hair` (main.ts loads this module in development and test builds only). */
+export function installTestHandle(ready: Promise<void>, studio: () => Studio | null, bootError: () => string | null): void {
   const need = (): Studio => {
     const s = studio();
     if (!s) throw new Error(bootError() ?? 'the studio has not started');
+    return s;
+  };
+  const importedHead = (): Studio => {
+    const s = need();
+    if (!s.headRecord) throw new Error('the head is not an imported one: there is no scalp to paint');
     return s;
   };
   let mainThread: HairGenerator | null = null;
@@ -161,9 +142,7 @@ export function installTestHandle(
       const s = need();
       const result = validateStyle(doc, s.head);
       if (!result.ok) return result.error.message;
-      const d = documents();
-      if (d) void d.open(result.style, 'file', false);
-      else s.openStyle(result.style);
+      void s.documents.open(result.style, 'file', false);
       return null;
     },
     setHair: (params) => {
@@ -173,7 +152,7 @@ export function installTestHandle(
       need().session.apply('Wisp', (d) => setWispParams(d, { wispId: wispId as WispId, params }));
     },
     wispPositions: (wispId) => {
-      const positions = need().scene.hair.wispPositions(wispId);
+      const positions = need().hair.wispPositions(wispId as WispId);
       return positions ? Array.from(positions) : null;
     },
     wispPositionsOnMainThread: (wispId) => {
@@ -185,12 +164,12 @@ export function installTestHandle(
       mainThread.setRootSettings({ density: style.density, densityScale: style.hair.densityScale, seed: style.hair.seed });
       return Array.from(mainThread.generateWisp(wisp, style.hair).positions);
     },
-    crashWorker: () => need().hairClient.crashWorker(),
-    workerRestarts: () => need().hairClient.restarts,
+    crashWorker: () => need().hair.crashWorker(),
+    workerRestarts: () => need().hair.restarts,
     documents: {
-      link: () => docs().link(),
-      unsaved: () => docs().unsaved,
-      whenSaved: () => docs().autosaver.whenSaved(),
+      link: () => need().documents.link(),
+      unsaved: () => need().documents.unsaved,
+      whenSaved: () => need().documents.autosaver.whenSaved(),
       steps: () => {
         const snapshot = need().session.history.snapshot();
         return { undo: snapshot.undo.length, redo: snapshot.redo.length };
@@ -198,7 +177,7 @@ export function installTestHandle(
     },
     interchange: {
       groom: () => {
-        const g = exchange().groom.state;
+        const g = need().interchange.groom;
         if (!g) return null;
         return {
           file: g.file,
@@ -210,27 +189,27 @@ export function installTestHandle(
           turn: g.placement.turn,
           scale: g.placement.scale,
           offset: [...g.placement.offset] as [number, number, number],
-          drawnStrands: need().scene.hair.strandCount(GROOM_KEY),
-          drawnBounds: (() => {
-            const box = need().scene.hair.wispBox(GROOM_KEY);
-            return box ? { min: box.min.toArray(), max: box.max.toArray() } : null;
-          })(),
+          drawnStrands: need().hair.strandCount(GROOM_KEY),
+          drawnBounds: need().hair.bounds(GROOM_KEY),
           styledShown: g.styledShown,
         };
       },
-      placeGroom: (scale, offset) => exchange().groom.place({ scale, offset }),
-      orientGroom: (up, turn) => exchange().groom.orient(up as GroomUp, turn),
-      showStyled: (on) => exchange().groom.showStyled(on),
+      placeGroom: async (scale, offset) => (await need().interchange.grooms()).place({ scale, offset }),
+      orientGroom: async (up, turn) => (await need().interchange.grooms()).orient(up as GroomUp, turn),
+      showStyled: async (on) => (await need().interchange.grooms()).showStyled(on),
     },
     scalp: {
       paint: (point, radiusMm, erase) => {
-        const p = painting();
-        p.radius = radiusMm / 1000;
-        p.erase = erase;
-        p.paint(point);
-        return p.scalpTriangles();
+        const mask = importedHead().editor.scalpMask;
+        mask.radius = radiusMm / 1000;
+        mask.erase = erase;
+        mask.paint(point);
+        return mask.scalpTriangles();
       },
-      apply: () => painting().applyHere(),
+      apply: () => {
+        const s = importedHead();
+        return s.heads.applyScalp(s.headRecord!, s.editor.scalpMask, s.store.current);
+      },
     },
     render: renderTestHandle(need),
     editor: editorTestHandle(need),
@@ -239,6 +218,7 @@ export function installTestHandle(
       firstFrameAt: () => studio()?.viewport.frames.firstFrameAt ?? null,
       wispRoundtrip: (runs) => benchWispRoundtrip(need().head, runs),
       editUpdate: (moves) => benchEditUpdate(need(), moves),
+      densityDab: (dabs, regens) => benchDensityDab(need(), dabs, regens),
       render: (frames, withBaselines, fullOnly) => benchRender(need(), frames, withBaselines, fullOnly),
     },
   };

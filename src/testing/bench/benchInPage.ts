@@ -1,8 +1,8 @@
-import type { HeadMesh } from '../geometry/head/HeadMesh';
-import { buildMannequinHead } from '../geometry/head/mannequin';
-import { emptyStyle, type HairStyle } from '../model/HairStyle';
-import { createWisp, moveControlPoint } from '../model/ops';
-import type { HairReply, HairRequest } from '../worker/protocol';
+import type { HeadMesh } from '../../geometry/head/HeadMesh';
+import { buildMannequinHead } from '../../geometry/head/mannequin';
+import { emptyStyle, type HairStyle } from '../../model/HairStyle';
+import { createWisp, moveControlPoint } from '../../model/ops';
+import type { HairReply, HairRequest } from '../../worker/protocol';
 
 /** Builds the mannequin `runs` times; each build's duration, ms. */
 export function benchHeadBuild(runs: number): number[] {
@@ -27,7 +27,7 @@ export async function benchWispRoundtrip(head: HeadMesh, runs: number): Promise<
     expected += style.density.default * 1e4 * head.topology.areas[t]!;
   }
   style = createWisp(style, { head, triangles });
-  const worker = new Worker(new URL('../worker/hair.worker.ts', import.meta.url), { type: 'module' });
+  const worker = new Worker(new URL('../../worker/hair.worker.ts', import.meta.url), { type: 'module' });
   const post = (request: HairRequest): void => worker.postMessage(request);
   const replies: Array<(reply: HairReply) => void> = [];
   worker.onmessage = (event: MessageEvent<HairReply>) => replies.shift()?.(event.data);

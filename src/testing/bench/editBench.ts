@@ -1,6 +1,6 @@
-import { emptyStyle } from '../model/HairStyle';
-import { createWisp } from '../model/ops';
-import type { Studio } from './Studio';
+import { emptyStyle } from '../../model/HairStyle';
+import { createWisp } from '../../model/ops';
+import type { Studio } from '../../app/Studio';
 
 function median(values: number[]): number {
   const sorted = [...values].sort((a, b) => a - b);
@@ -25,7 +25,7 @@ export async function benchEditUpdate(studio: Studio, moves: number): Promise<{ 
   }
   const style = createWisp({ ...base, hair: { ...base.hair, pointsPerStrand: 32 } }, { head, triangles });
   const wispId = style.wisps[0]!.id;
-  studio.openStyle(style);
+  studio.session.open(style);
   await studio.idle.whenIdle();
   const canvas = studio.viewport.renderer.domElement;
   const rect = canvas.getBoundingClientRect();
@@ -47,12 +47,11 @@ export async function benchEditUpdate(studio: Studio, moves: number): Promise<{ 
   await studio.idle.whenIdle();
   for (let i = 1; i <= moves; i++) {
     const arrived = new Promise<void>((resolve) => {
-      const listener = (id: string): void => {
+      const off = studio.hair.onStrands((id) => {
         if (id !== wispId) return;
-        studio.strandsArrived.delete(listener);
+        off();
         resolve();
-      };
-      studio.strandsArrived.add(listener);
+      });
     });
     const start = performance.now();
     fire('pointermove', at.x + 3 + i, at.y - 3 - 2 * i);

@@ -1,6 +1,7 @@
 import { distanceAt } from '../geometry/head/DistanceGrid';
 import type { Vec3 } from '../model/HairStyle';
-import type { Studio } from './Studio';
+import { selectionSummary } from '../app/statusText';
+import type { Studio } from '../app/Studio';
 
 /** The editor as tests see it: selection, gizmo, and where things are on screen (CSS pixels of the page). */
 export interface EditorTestHandle {
@@ -49,7 +50,7 @@ export function editorTestHandle(need: () => Studio): EditorTestHandle {
         canUndo: s.session.history.canUndo,
         canRedo: s.session.history.canRedo,
         notice: s.notice.text,
-        summary: s.selectionSummary(),
+        summary: selectionSummary(s.editorState),
       };
     },
     toPage: (p) => toPage(need(), p),

@@ -1,4 +1,4 @@
-/** Why a head mesh file could not be read or used; the message is for people. */
+/** Why a head mesh (from a file, or kept in the browser) could not be read or used; the message is for people. */
 export class HeadFileError extends Error {
   override readonly name = 'HeadFileError';
 }

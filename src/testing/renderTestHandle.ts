@@ -2,8 +2,9 @@ import { Vector3, type WebGLRenderer, type WebGLRenderTarget } from 'three';
 import type { WispId } from '../model/HairStyle';
 import type { StrandPrimitive } from '../render/hair/StrandGeometry';
 import type { RenderSettings } from '../render/StudioScene';
-import { encodePng, renderViewPixels, type PngBackground } from '../render/exportPng';
-import type { Studio } from './Studio';
+import { encodePng, renderViewPixels } from '../render/exportPng';
+import type { PngBackground } from '../io/pngExport';
+import type { Studio } from '../app/Studio';
 
 /** The wisp id synthetic test strands are shown under. */
 const TEST_WISP = '__test' as WispId;

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { loadRenderPreferences, saveRenderPreferences } from '../../src/io/renderPreferences';
+import { loadRenderPreferences, saveRenderPreferences } from '../../src/render/renderPreferences';
 import { DEFAULT_RENDER_SETTINGS, type RenderSettings } from '../../src/render/StudioScene';
 
 const storage = (text: string | null) => ({ getItem: () => text });

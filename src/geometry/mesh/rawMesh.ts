@@ -1,5 +1,18 @@
-import { count, HeadFileError } from './HeadFileError';
-import { HEAD_FILE_LIMITS } from './headFileLimits';
+import { count, HeadFileError } from '../head/HeadFileError';
+
+/**
+ * The largest and smallest meshes a head can be made of. The largest still
+ * builds a head in seconds (see importedHead); the file readers check them
+ * before they allocate anything.
+ */
+export const MESH_LIMITS = Object.freeze({
+  /** Vertices in the file, all meshes together, before coincident ones are joined. */
+  vertices: 500_000,
+  /** Triangles after polygons are split, all meshes together. */
+  triangles: 1_000_000,
+  /** Fewest triangles a head can have (a tetrahedron). */
+  minTriangles: 4,
+});
 
 /** Triangles as read from a file: every mesh of it merged, in the file's units and frame. */
 export interface RawMesh {
@@ -10,25 +23,25 @@ export interface RawMesh {
 }
 
 export function tooManyVertices(n: number): HeadFileError {
-  return new HeadFileError(`The mesh has ${count(n)} vertices; the studio takes at most ${count(HEAD_FILE_LIMITS.vertices)}.`);
+  return new HeadFileError(`The mesh has ${count(n)} vertices; the studio takes at most ${count(MESH_LIMITS.vertices)}.`);
 }
 
 export function tooManyTriangles(n: number, exact = true): HeadFileError {
   const has = exact ? count(n) : `more than ${count(n)}`;
-  return new HeadFileError(`The mesh has ${has} triangles; the studio takes at most ${count(HEAD_FILE_LIMITS.triangles)}.`);
+  return new HeadFileError(`The mesh has ${has} triangles; the studio takes at most ${count(MESH_LIMITS.triangles)}.`);
 }
 
 export function tooFewTriangles(n: number): HeadFileError {
   if (n === 0) return new HeadFileError('The file has no triangles: a head needs a surface, not only points or lines.');
   return new HeadFileError(
-    `The mesh has only ${count(n)} triangle${n === 1 ? '' : 's'}; a head needs at least ${HEAD_FILE_LIMITS.minTriangles}.`,
+    `The mesh has only ${count(n)} triangle${n === 1 ? '' : 's'}; a head needs at least ${MESH_LIMITS.minTriangles}.`,
   );
 }
 
 /** Throws unless `vertices` and `triangles` (counted before reading) are within the limits. */
 export function checkCounts(vertices: number, triangles: number): void {
-  if (vertices > HEAD_FILE_LIMITS.vertices) throw tooManyVertices(vertices);
-  if (triangles > HEAD_FILE_LIMITS.triangles) throw tooManyTriangles(triangles);
+  if (vertices > MESH_LIMITS.vertices) throw tooManyVertices(vertices);
+  if (triangles > MESH_LIMITS.triangles) throw tooManyTriangles(triangles);
 }
 
 /**
@@ -55,7 +68,7 @@ export function checkRawMesh(mesh: RawMesh): RawMesh {
   const vertices = positions.length / 3;
   const triangles = indices.length / 3;
   checkCounts(vertices, triangles);
-  if (triangles < HEAD_FILE_LIMITS.minTriangles) throw tooFewTriangles(triangles);
+  if (triangles < MESH_LIMITS.minTriangles) throw tooFewTriangles(triangles);
   for (let i = 0; i < positions.length; i++) {
     if (!Number.isFinite(positions[i]!)) {
       throw new HeadFileError(`Vertex ${count(Math.floor(i / 3))} has ${coordinateProblem(positions[i]!) ?? 'a bad coordinate'}.`);

@@ -1,0 +1,115 @@
+import type { HeadMesh } from '../geometry/head/HeadMesh';
+import type { HairStyle, WispId } from '../model/HairStyle';
+import type { HairStrands, WispStrandData } from '../render/hair/HairStrands';
+import { HairClient } from '../worker/HairClient';
+import type { IdleTracker } from './IdleTracker';
+import type { StyleStore } from './StyleStore';
+
+/** Strands drawn beside the styled wisps under their own key (an imported groom): what the groom import may do with the hair. */
+export interface ExtraStrands {
+  /** Draws these strands under `key` (null removes them). */
+  draw(key: WispId, strands: WispStrandData | null): void;
+  /** Shows only the strands under `key`, or (null) everything. */
+  showOnly(key: WispId | null): void;
+  strandCount(key: WispId): number;
+  /** Bounds of the strands under `key` as drawn, m, or null. */
+  bounds(key: WispId): { min: [number, number, number]; max: [number, number, number] } | null;
+}
+
+/**
+ * The hair flow, owned in one place: each new style in the store goes to
+ * the hair client, which asks the worker for exactly the wisps that
+ * changed; their strands arrive here, go into the GPU buffers, and a frame
+ * is asked for. Colour and strand width go straight to the renderer.
+ */
+export class HairFlow implements ExtraStrands {
+  private readonly client: HairClient;
+  private readonly arrivals = new Set<(wispId: WispId) => void>();
+
+  constructor(
+    head: HeadMesh,
+    store: StyleStore,
+    private readonly hair: HairStrands,
+    idle: IdleTracker,
+    private readonly requestFrame: () => void,
+    report: (message: string) => void,
+  ) {
+    this.client = new HairClient(
+      head,
+      idle,
+      (wispId, strands) => {
+        hair.setWisp(wispId, strands);
+        for (const listener of this.arrivals) listener(wispId);
+        requestFrame();
+      },
+      (message) => {
+        console.error(message);
+        report(message);
+      },
+    );
+    store.subscribe((style) => this.show(style));
+    this.show(store.current);
+  }
+
+  /** Told as each wisp's new strands reach the renderer (the status bar, benchmarks). */
+  onStrands(listener: (wispId: WispId) => void): () => void {
+    this.arrivals.add(listener);
+    return () => this.arrivals.delete(listener);
+  }
+
+  /** Whether the hair grows in a worker (false: the main-thread fallback after repeated crashes). */
+  get inWorker(): boolean {
+    return this.client.inWorker;
+  }
+
+  /** Hair workers started again after a crash. */
+  get restarts(): number {
+    return this.client.restarts;
+  }
+
+  /** Tests only: the worker dies as a crashed one does. */
+  crashWorker(): void {
+    this.client.crashWorker();
+  }
+
+  /** What is drawn now: wisps (and imported strands), strands, points. */
+  counts(): { wisps: number; strands: number; points: number } {
+    return this.hair.counts();
+  }
+
+  /** The generated points of one wisp as drawn (xyz, m), or null. */
+  wispPositions(wispId: WispId): Float32Array | null {
+    return this.hair.wispPositions(wispId);
+  }
+
+  /** Of a strand's length, the part toward the tip over which it tapers as drawn. */
+  get tipFraction(): number {
+    return this.hair.tipFraction;
+  }
+
+  draw(key: WispId, strands: WispStrandData | null): void {
+    this.hair.setWisp(key, strands);
+    this.requestFrame();
+  }
+
+  showOnly(key: WispId | null): void {
+    this.hair.setShown(key === null ? null : (k) => k === key);
+    this.requestFrame();
+  }
+
+  strandCount(key: WispId): number {
+    return this.hair.strandCount(key);
+  }
+
+  bounds(key: WispId): { min: [number, number, number]; max: [number, number, number] } | null {
+    const box = this.hair.wispBox(key);
+    return box ? { min: box.min.toArray(), max: box.max.toArray() } : null;
+  }
+
+  private show(style: HairStyle): void {
+    this.hair.setColour(style.hair.colour);
+    this.hair.setStrandWidth(style.hair.strandWidth);
+    this.client.update(style);
+    this.requestFrame();
+  }
+}

@@ -1,0 +1,27 @@
+import type { HeadMesh } from '../geometry/head/HeadMesh';
+import { buildImportedHead, type ImportReport } from '../geometry/head/importedHead';
+import { importedHeadId, type HeadRecord } from '../io/head/headRecord';
+import { readHeadFile } from '../io/head/readHeadFile';
+
+export { HeadFileError } from '../geometry/head/HeadFileError';
+
+/**
+ * Reading and building imported heads: the mesh readers and the head
+ * builder, loaded when a head is imported or a kept one is opened, not with
+ * the studio.
+ */
+
+/** Builds an imported head from its record (the same record gives the same head, triangle for triangle). */
+export function buildFromRecord(record: HeadRecord): { head: HeadMesh; report: ImportReport } {
+  return buildImportedHead({ positions: record.positions, indices: record.indices }, { id: record.id, ...(record.scalp ? { scalpMask: record.scalp } : {}) });
+}
+
+/** Reads and builds a head from a mesh file; throws a HeadFileError with a message for people. */
+export async function importHeadFile(file: File): Promise<{ record: HeadRecord; head: HeadMesh; report: ImportReport }> {
+  const bytes = new Uint8Array(await file.arrayBuffer());
+  const raw = await readHeadFile(bytes, file.name);
+  const id = importedHeadId(raw);
+  const record: HeadRecord = { format: 'hair-studio-head', version: 1, id, name: file.name.slice(0, 300), positions: raw.positions, indices: raw.indices, scalp: null };
+  const built = buildFromRecord(record);
+  return { record, ...built };
+}

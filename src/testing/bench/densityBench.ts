@@ -1,0 +1,84 @@
+import type { Studio } from '../../app/Studio';
+import { setDensity } from '../../model/ops';
+
+/**
+ * `edit.density_dab_ms` and `edit.full_regen_ms`: one density dab of the
+ * brush (8 mm, 100 strands/cm² onto the style's 150) by pointer events on
+ * the canvas, through the real tool, op, hair client, worker and upload —
+ * from the pointer-down to every regrown wisp's strands on the GPU — against
+ * a density change over the whole scalp sent down the same path (store →
+ * client → worker → upload), which regrows every wisp. Frames are held off
+ * meanwhile (a software frame of a full head takes seconds and is not what
+ * is measured); each edit is undone, untimed, before the next.
+ */
+export async function benchDensityDab(studio: Studio, dabs: number, regens: number): Promise<{ dab: number[]; full: number[]; strands: number }> {
+  const { head, editorState: state, viewport } = studio;
+  const canvas = viewport.renderer.domElement;
+  const renderer = viewport.renderer;
+  const gl = renderer.getContext();
+  studio.editor.setTool('density');
+  state.brushRadius = 0.008;
+  state.brushDensity = 100;
+  state.changed();
+  await studio.idle.whenIdle();
+  viewport.frames.suspend();
+  try {
+    const at = scalpPixel(studio);
+    const rect = canvas.getBoundingClientRect();
+    const fire = (type: string): void => {
+      canvas.dispatchEvent(new PointerEvent(type, { clientX: rect.left + at.x, clientY: rect.top + at.y, pointerId: 9, button: 0, buttons: type === 'pointerup' ? 0 : 1, bubbles: true, cancelable: true, isPrimary: true }));
+    };
+    /** Waits for the hair client's jobs (frames are held, so idle means the worker is done) and uploads what came back. */
+    const uploaded = async (): Promise<void> => {
+      await studio.idle.whenIdle();
+      studio.scene.hair.prepare(renderer);
+      gl.finish();
+    };
+    const undo = async (): Promise<void> => {
+      studio.session.undo();
+      await uploaded();
+    };
+    const everyTriangle = [...head.scalpTriangles];
+    const dab: number[] = [];
+    const full: number[] = [];
+    for (let i = 0; i < Math.max(dabs, regens); i++) {
+      if (i < dabs) {
+        const before = studio.store.current;
+        const start = performance.now();
+        fire('pointerdown');
+        fire('pointerup');
+        await uploaded();
+        dab.push(performance.now() - start);
+        if (studio.store.current === before) throw new Error('the dab changed nothing: the brush missed the scalp');
+        await undo();
+      }
+      if (i < regens) {
+        const start = performance.now();
+        studio.session.apply('Density', (doc) => setDensity(doc, { head, triangles: everyTriangle, density: 100 }));
+        await uploaded();
+        full.push(performance.now() - start);
+        await undo();
+      }
+    }
+    return { dab, full, strands: studio.hair.counts().strands };
+  } finally {
+    viewport.frames.resume();
+    studio.editor.setTool('style');
+    await studio.idle.whenIdle();
+  }
+}
+
+/** A canvas pixel (CSS) over the scalp, facing the camera: the centroid of a scalp triangle the picker finds there. */
+function scalpPixel(studio: Studio): { x: number; y: number } {
+  const { editor, head } = studio;
+  const c = head.topology.centroids;
+  for (let k = 0; k < head.scalpTriangles.length; k += 97) {
+    const t = head.scalpTriangles[k]!;
+    const p = editor.screen.project([c[t * 3]!, c[t * 3 + 1]!, c[t * 3 + 2]!]);
+    if (!p.inFront || p.x < 0 || p.y < 0 || p.x > editor.screen.width || p.y > editor.screen.height) continue;
+    const ndc = editor.screen.ndc(p.x, p.y);
+    const hit = editor.picker.pickScalp(editor.screen.camera, ndc.x, ndc.y, { width: editor.screen.width, height: editor.screen.height }, 0);
+    if (hit?.triangle === t) return { x: p.x, y: p.y };
+  }
+  throw new Error('no scalp in view to dab on');
+}

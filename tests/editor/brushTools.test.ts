@@ -1,0 +1,183 @@
+import { PerspectiveCamera } from 'three';
+import { beforeAll, beforeEach, describe, expect, it } from 'vitest';
+import { StyleStore } from '../../src/app/StyleStore';
+import { EditorState } from '../../src/editor/EditorState';
+import { EditSession } from '../../src/editor/EditSession';
+import { ScalpMask } from '../../src/editor/ScalpMask';
+import { ScalpPicker } from '../../src/editor/ScalpPicker';
+import { ScreenSpace, type PointerInfo } from '../../src/editor/ScreenSpace';
+import { combTool } from '../../src/editor/tools/CombTool';
+import { densityTool } from '../../src/editor/tools/DensityTool';
+import { scalpPaintTool } from '../../src/editor/tools/ScalpPaintTool';
+import { scalpTool } from '../../src/editor/tools/ScalpTool';
+import type { Tool, ToolContext } from '../../src/editor/tools/Tool';
+import type { HeadMesh } from '../../src/geometry/head/HeadMesh';
+import { buildMannequinHead } from '../../src/geometry/head/mannequin';
+import { densityAt } from '../../src/model/density';
+import { emptyStyle, type HairStyle, type Vec3 } from '../../src/model/HairStyle';
+import { createWisp } from '../../src/model/ops';
+
+/**
+ * The brushes (Comb, Scalp selection, Density, scalp paint) share one life
+ * cycle: driven here through their pointer events in Node, with a camera
+ * above the head looking down on the crown, 400 × 400 CSS pixels.
+ */
+let head: HeadMesh;
+let picker: ScalpPicker;
+let screen: ScreenSpace;
+beforeAll(() => {
+  head = buildMannequinHead();
+  picker = new ScalpPicker(head);
+  const camera = new PerspectiveCamera(30, 1, 0.01, 10);
+  camera.position.set(0, 0.62, 0.06);
+  camera.lookAt(0, 0, 0);
+  camera.updateMatrixWorld();
+  screen = new ScreenSpace(camera, { clientWidth: 400, clientHeight: 400 } as HTMLElement);
+});
+
+interface Harness {
+  readonly c: ToolContext;
+  readonly store: StyleStore;
+  readonly rings: Array<{ at: Vec3 | null; radius: number }>;
+  readonly interacting: boolean[];
+}
+
+function harness(style: HairStyle = emptyStyle(head, 'brush')): Harness {
+  const store = new StyleStore(style);
+  const state = new EditorState();
+  const session = new EditSession(store, head, state, (m) => {
+    throw new Error(m);
+  });
+  const rings: Harness['rings'] = [];
+  const interacting: boolean[] = [];
+  const c: ToolContext = {
+    head,
+    state,
+    session,
+    picker,
+    screen,
+    rotating: () => false,
+    gizmo: () => null,
+    setInteracting: (on) => interacting.push(on),
+    showBrush: (at, _normal, radius) => rings.push({ at, radius }),
+    report: (m) => {
+      throw new Error(m);
+    },
+  };
+  return { c, store, rings, interacting };
+}
+
+const at = (x: number, y: number, keys: Partial<PointerInfo> = {}): PointerInfo => ({ x, y, shift: false, alt: false, mod: false, ...keys });
+/** A stroke from the middle of the view (the crown) 60 px toward the forehead, in steps of 6 px. */
+const STROKE = Array.from({ length: 11 }, (_, i) => at(200, 200 + 6 * i));
+
+function drag(tool: Tool, points: readonly PointerInfo[]): boolean {
+  const taken = tool.down(points[0]!);
+  for (const p of points.slice(1)) tool.move(p);
+  if (taken) tool.up(points[points.length - 1]!);
+  return taken;
+}
+
+/** Triangles whose density differs from the map's default. */
+function painted(style: HairStyle): number[] {
+  return Array.from(head.scalpTriangles).filter((t) => densityAt(style.density, t) !== style.density.default);
+}
+
+describe('a density stroke', () => {
+  let h: Harness;
+  beforeEach(() => {
+    h = harness();
+    h.c.state.brushDensity = 60;
+  });
+
+  it('paints the brush density under the whole stroke as one undo step, the ring following the pointer', () => {
+    expect(drag(densityTool(h.c), STROKE)).toBe(true);
+    const brushed = painted(h.store.current);
+    expect(brushed.length).toBeGreaterThan(30);
+    for (const t of brushed) expect(densityAt(h.store.current.density, t)).toBe(60);
+    expect(h.c.session.history.snapshot().undo).toHaveLength(1);
+    expect(h.rings.filter((r) => r.at !== null).length).toBeGreaterThanOrEqual(STROKE.length);
+    expect(h.rings.every((r) => r.radius === h.c.state.brushRadius)).toBe(true);
+    expect(h.interacting).toEqual([true, false]);
+    h.c.session.undo();
+    expect(painted(h.store.current)).toEqual([]);
+  });
+
+  it('paints the mirror images too in symmetry mode', () => {
+    h.c.state.symmetry = true;
+    drag(densityTool(h.c), STROKE.map((p) => at(p.x + 40, p.y)));
+    const brushed = new Set(painted(h.store.current));
+    const right = [...brushed].filter((t) => head.topology.centroids[t * 3]! > 0.005);
+    expect(right.length).toBeGreaterThan(10);
+    for (const t of right) expect(brushed.has(head.mirror[t]!)).toBe(true);
+  });
+
+  it('is undone whole by Escape, leaving no step', () => {
+    const tool = densityTool(h.c);
+    tool.down(STROKE[0]!);
+    for (const p of STROKE.slice(1)) tool.move(p);
+    tool.cancel();
+    expect(painted(h.store.current)).toEqual([]);
+    expect(h.c.session.history.canUndo).toBe(false);
+  });
+
+  it('leaves a press off the head to the camera', () => {
+    expect(densityTool(h.c).down(at(5, 5))).toBe(false);
+    expect(h.c.session.history.canUndo).toBe(false);
+    expect(h.interacting).toEqual([]);
+  });
+});
+
+describe('a selection stroke', () => {
+  it('selects the scalp under it, the clicked triangle first, with no undo step; Alt takes away', () => {
+    const h = harness();
+    const tool = scalpTool(h.c);
+    drag(tool, STROKE);
+    const selected = [...h.c.state.triangles];
+    expect(selected.length).toBeGreaterThan(30);
+    const first = picker.pickScalp(screen.camera, 0, 0, { width: 400, height: 400 })!.triangle;
+    expect(selected[0]).toBe(first);
+    expect(h.c.session.history.canUndo).toBe(false);
+    drag(tool, [at(200, 230, { alt: true })]);
+    expect(h.c.state.triangles.size).toBeLessThan(selected.length);
+    expect(h.c.state.triangles.has(first)).toBe(true);
+  });
+});
+
+describe('a comb stroke', () => {
+  it('lays the wisps under it the way it goes, as one undo step; Escape puts them back', () => {
+    const crown = picker.brush(picker.pickScalp(screen.camera, 0, 0, { width: 400, height: 400 })!.triangle, picker.closestScalpPoint(screen.ray(200, 200).origin).point, 0.02);
+    const style = createWisp(emptyStyle(head, 'comb'), { head, triangles: crown });
+    const h = harness(style);
+    const before = h.store.current.wisps[0]!.keyStrand;
+    drag(combTool(h.c), STROKE);
+    const after = h.store.current.wisps[0]!.keyStrand;
+    expect(after).not.toEqual(before);
+    // Toward the forehead (+z), the way the stroke went down the screen.
+    expect(after[after.length - 1]![2]).toBeGreaterThan(before[before.length - 1]![2] + 0.01);
+    expect(h.c.session.history.snapshot().undo).toHaveLength(1);
+    const tool = combTool(h.c);
+    tool.down(STROKE[0]!);
+    for (const p of STROKE.slice(1)) tool.move(p);
+    tool.cancel();
+    expect(h.store.current.wisps[0]!.keyStrand).toEqual(after);
+  });
+});
+
+describe('a scalp paint stroke', () => {
+  it('paints the mask anywhere on the head, erases with Erase, and makes no undo step', () => {
+    const h = harness();
+    const mask = new ScalpMask(head);
+    const told: number[] = [];
+    mask.subscribe(() => told.push(mask.scalpTriangles()));
+    mask.erase = true;
+    drag(scalpPaintTool(h.c, mask), STROKE);
+    expect(mask.changed).toBe(true);
+    expect(mask.scalpTriangles()).toBeLessThan(head.scalpTriangles.length);
+    expect(told.length).toBe(STROKE.length);
+    expect(h.rings.some((r) => r.radius === mask.radius)).toBe(true);
+    expect(h.c.session.history.canUndo).toBe(false);
+    mask.discard();
+    expect(mask.changed).toBe(false);
+  });
+});
