@@ -20,6 +20,8 @@ export default defineConfig({
   test: {
     include: ['tests/**/*.test.ts'],
     environment: 'node',
+    // fast-check's seed and run count for every property (tests/fuzzSettings.ts; `npm run fuzz` varies them).
+    setupFiles: ['tests/fuzzSetup.ts'],
     // Geometry tests build the mannequin and sample 100k roots: seconds, not milliseconds.
     testTimeout: 60_000,
     hookTimeout: 60_000,

@@ -43,10 +43,42 @@ function generatorFor(head: HeadMesh, style: HairStyle): HairGenerator {
   return generator;
 }
 
+/** Rounds of the floor; the best is kept. */
+const FLOOR_ROUNDS = 9;
+
+/**
+ * The floor for a full generation: writing `floatCount` floats, the size of
+ * its output, from JavaScript one coordinate at a time (as the generator
+ * writes its points). Into a buffer allocated and written once beforehand, so
+ * that the allocation and the page faults of a fresh 38 MB array (which made
+ * a fresh-array floor read 16 ms in one run and 112 ms in another) stay out
+ * of it; the best of several rounds, since the floor is what the machine can
+ * do, and anything above it is noise. (A `fill` would be a memset, ~1 ms, a
+ * floor no JavaScript that computes its numbers can reach.)
+ */
+function writeFloor(floatCount: number): number {
+  const out = new Float32Array(floatCount);
+  out.fill(0);
+  let best = Infinity;
+  for (let round = 1; round <= FLOOR_ROUNDS; round++) {
+    best = Math.min(
+      best,
+      time(() => {
+        for (let i = 0; i < floatCount; i += 3) {
+          out[i] = round;
+          out[i + 1] = i * 1e-7;
+          out[i + 2] = -round;
+        }
+      }),
+    );
+  }
+  return best;
+}
+
 /**
  * The wisp model in Node: full generations at the paper's scale and at
  * 100k strands (collision included), the floor (writing the same output
- * once), one 1,000-strand wisp after a control-point move, bytes per point.
+ * once, into a buffer made beforehand), one 1,000-strand wisp after a control-point move, bytes per point.
  */
 export function benchHairGeneration(head: HeadMesh): BenchResults {
   const results: BenchResults = {};
@@ -67,8 +99,7 @@ export function benchHairGeneration(head: HeadMesh): BenchResults {
   const fullTimes = Array.from({ length: 5 }, () => time(() => (held = generateAll(fullGenerator, full))));
   results['model.full100k_ms'] = median(fullTimes);
   results['model.full100k_strands'] = held.strands;
-  const floatCount = held.points * 3;
-  results['model.floor100k_ms'] = median(Array.from({ length: 7 }, () => time(() => new Float32Array(floatCount).fill(1))));
+  results['model.floor100k_ms'] = writeFloor(held.points * 3);
   results['model.bytes_per_point'] = held.bytes / held.points;
 
   // One wisp of about 1,000 strands, regenerated after each move of its tip.

@@ -16,6 +16,7 @@ import {
   stylingFrame,
   type FrameRotation,
 } from '../../src/editor/stylingFrame';
+import { runs } from '../fuzzSettings';
 
 const dot = (a: Vec3, b: Vec3): number => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 const cross = (a: Vec3, b: Vec3): Vec3 => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
@@ -104,7 +105,7 @@ describe('stylingFrame', () => {
         const { axes } = stylingFrame(t, n, q);
         expectOrthonormal(axes);
       }),
-      { numRuns: 300 },
+      { numRuns: runs(300) },
     );
   });
 
@@ -122,7 +123,7 @@ describe('stylingFrame', () => {
         ];
         for (let j = 0; j < 3; j++) for (let k = 0; k < 3; k++) expect(dot(axes[k]!, base[j]!)).toBeCloseTo(r[j]![k]!, 9);
       }),
-      { numRuns: 200 },
+      { numRuns: runs(200) },
     );
   });
 
@@ -162,7 +163,7 @@ describe('rotateFrameAbout', () => {
         const after = stylingFrame(t, n, turned).axes;
         for (let j = 0; j < 3; j++) expectClose(after[j]!, turn(before[j]!, before[k]!, theta));
       }),
-      { numRuns: 200 },
+      { numRuns: runs(200) },
     );
   });
 });
@@ -213,7 +214,7 @@ describe('dragAlongAxis', () => {
           expect(Math.sign(dot(moved, axis))).toBe(Math.sign(d[0] * (b[0] - a[0]) + d[1] * (b[1] - a[1])));
         }
       }),
-      { numRuns: 200 },
+      { numRuns: runs(200) },
     );
   });
 

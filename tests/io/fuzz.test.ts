@@ -8,17 +8,19 @@ import { checkRawStyle, readStyleText, styleToText, type ReadResult } from '../.
 import { readShareFragment, shareFragment } from '../../src/io/shareLink';
 import { packStyle, unpackStyle } from '../../src/io/stylePack';
 import { validateStyle } from '../../src/model/validateStyle';
+import { runs } from '../fuzzSettings';
 import { LINK_PREFIX, linkOfDeflated, linkOfPacked, longFormStyle, patchHead } from './ioFixtures';
 
 /**
  * Hostile input for every decoder: random text and bytes, and valid
  * encodings of a small style damaged at random. Each must come back as a
- * style that validates or as an error in the shape the UI shows — never a
- * throw — and quickly. The issue asks for at least 10,000 runs each.
+ * style that validates or as an error in the shape the UI shows, never a
+ * throw. The issue asks for at least 10,000 runs each. (That hostile sizes
+ * cost nothing is counted where it can be, not timed here: bombs and long
+ * links in shareLink.test.ts, counts in bytes.test.ts, huge arrays in
+ * validateStyle.test.ts and readStyle.test.ts.)
  */
-const RUNS = 10_000;
-/** ms one decode may take on this (slow, shared) machine. */
-const MAX_MS = 250;
+const RUNS = runs(10_000);
 
 let head: HeadMesh;
 /** The binary decoders walk the whole scalp on every call: they run on a 600-triangle patch of it (see patchHead). */
@@ -83,25 +85,6 @@ function mutateText(text: string, list: readonly Mutation[]): string {
   return String.fromCharCode(...codes);
 }
 
-/** Runs `decode`, timing it; the slowest input is kept for the report. */
-class Timer {
-  max = 0;
-  slowest = '';
-  time<T>(input: string, decode: () => T): T {
-    const start = performance.now();
-    const out = decode();
-    const ms = performance.now() - start;
-    if (ms > this.max) {
-      this.max = ms;
-      this.slowest = input.slice(0, 120);
-    }
-    return out;
-  }
-  check(): void {
-    expect(this.max, `slowest input: ${this.slowest}`).toBeLessThan(MAX_MS);
-  }
-}
-
 /** The contract every reader keeps: a style that validates on `on`, or an error with a path and a message. */
 function expectWellFormed(result: ReadResult, on: HeadMesh, prefix: string): void {
   if (result.ok) {
@@ -129,11 +112,10 @@ describe('fuzzing the decoders', () => {
       { arbitrary: mutations.map((m) => linkOfDeflated(mutate(deflated, m))), weight: 3 },
       { arbitrary: mutations.map((m) => mutateText(fragment, m)), weight: 3 },
     );
-    const timer = new Timer();
     let read = 0;
     fc.assert(
       fc.property(link, (input) => {
-        const result = timer.time(input, () => readShareFragment(input, patch));
+        const result = readShareFragment(input, patch);
         expectWellFormed(result, patch, `${LINK_PREFIX} `);
         if (!result.ok) return;
         // The link's CRC-32: damage is refused, never opened as some other style.
@@ -142,7 +124,6 @@ describe('fuzzing the decoders', () => {
       }),
       { numRuns: RUNS },
     );
-    timer.check();
     expect(read).toBeGreaterThan(0);
   });
 
@@ -161,14 +142,12 @@ describe('fuzzing the decoders', () => {
         return out;
       }),
     );
-    const timer = new Timer();
     let read = 0;
     fc.assert(
       fc.property(bytes, (input) => {
-        const hex = Buffer.from(input.subarray(0, 60)).toString('hex');
         let expected: ReadResult;
         try {
-          const raw = timer.time(hex, () => unpackStyle(input, patch));
+          const raw = unpackStyle(input, patch);
           expected = checkRawStyle(raw, patch);
           expectWellFormed(expected, patch, '');
         } catch (error) {
@@ -178,7 +157,7 @@ describe('fuzzing the decoders', () => {
           expected = { ok: false, error: { path: '', message: error.message } };
         }
         const link = linkOfPacked(input);
-        const result = timer.time(hex, () => readShareFragment(link, patch));
+        const result = readShareFragment(link, patch);
         expectWellFormed(result, patch, `${LINK_PREFIX} `);
         // The link says what the unpacker found, in the same words.
         if (expected.ok) {
@@ -188,7 +167,6 @@ describe('fuzzing the decoders', () => {
       }),
       { numRuns: RUNS },
     );
-    timer.check();
     expect(read).toBeGreaterThan(0);
   });
 
@@ -210,7 +188,7 @@ describe('fuzzing the decoders', () => {
     const zeros = (n: number, item: string) => `[${new Array<string>(n).fill(item).join(',')}]`;
     const nested = (depth: number) => `${'['.repeat(depth)}${']'.repeat(depth)}`;
     // Just past the limits on wisps, control points and triangles per wisp. (Past the 500,000 density
-    // overrides is a 3 MB document whose JSON.parse alone takes longer than MAX_MS: readStyle.test.ts.)
+    // overrides is a 3 MB document, too slow to parse 10,000 times: readStyle.test.ts has that one.)
     const big = [zeros(65, '0'), zeros(2_001, '{}'), zeros(30_001, '0'), zeros(30_001, '[0,0]'), zeros(65, '[0,0,0]'), nested(1_000), nested(100_000), `"${'x'.repeat(100_000)}"`];
     const raw = fc.oneof(
       { arbitrary: fc.constantFrom('NaN', 'Infinity', '-Infinity', '1e999', '-1e999', '-0', '-1', '-0.0001', '1e308', '5e-324', '4294967296', '9007199254740993', '0.5', '2.0000001', '65', '1001'), weight: 4 },
@@ -270,17 +248,15 @@ describe('fuzzing the decoders', () => {
       { arbitrary: fc.array(edit, { minLength: 1, maxLength: 3 }).map(editedText), weight: 6 },
       { arbitrary: mutations.map((m) => String.fromCharCode(...mutate(Uint8Array.from(text, (c) => c.charCodeAt(0) & 0xff), m))), weight: 2 },
     );
-    const timer = new Timer();
     let read = 0;
     fc.assert(
       fc.property(input, (t) => {
-        const result = timer.time(t, () => readStyleText(t, head));
+        const result = readStyleText(t, head);
         expectWellFormed(result, head, 'The text ');
         if (result.ok) read++;
       }),
       { numRuns: RUNS },
     );
-    timer.check();
     expect(read).toBeGreaterThan(0);
     expect(Object.prototype).not.toHaveProperty('polluted');
   });

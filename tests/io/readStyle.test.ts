@@ -7,6 +7,7 @@ import { checkRawStyle, readStyleFile, readStyleText, styleFileName, styleToText
 import { emptyStyle, type HairStyle } from '../../src/model/HairStyle';
 import { PRESETS } from '../../src/model/presets/presetStyles';
 import { styleWithWisps } from '../model/styleFixtures';
+import { countingArray } from '../workCount';
 import { longFormStyle } from './ioFixtures';
 
 let head: HeadMesh;
@@ -67,10 +68,11 @@ describe('readStyleText', () => {
   });
 
   it('refuses text beyond the size limit before parsing it, and takes text right at it', () => {
-    const start = performance.now();
     const huge = `{${' '.repeat(IO_LIMITS.styleFileBytes)}`;
+    const parse = vi.spyOn(JSON, 'parse');
     expect(refusal(huge).message).toBe(`The text is larger than ${IO_LIMITS.styleFileBytes / 1048576} MB, more than any style holds.`);
-    expect(performance.now() - start).toBeLessThan(1000);
+    expect(parse).not.toHaveBeenCalled();
+    parse.mockRestore();
     const text = styleToText(style);
     const padded = text + ' '.repeat(IO_LIMITS.styleFileBytes - text.length);
     expect(padded.length).toBe(IO_LIMITS.styleFileBytes);
@@ -79,13 +81,21 @@ describe('readStyleText', () => {
 
   it('refuses more density overrides than a style may hold by their count, not item by item', () => {
     const text = edited((d) => (d['density'].overrides = new Array(500_001).fill([0, 0])));
-    const start = performance.now();
+    // The parsed overrides count the reads of their items.
+    const parse = JSON.parse;
+    let overrides: ReturnType<typeof countingArray> | undefined;
+    const spy = vi.spyOn(JSON, 'parse').mockImplementationOnce((json: string) => {
+      const doc = parse(json) as Doc;
+      overrides = countingArray(doc['density'].overrides as unknown[]);
+      doc['density'].overrides = overrides.array;
+      return doc;
+    });
     expect(refusal(text)).toEqual({
       path: 'density.overrides',
       message: 'The text is not a style the studio can open: density.overrides must hold 0 to 500000 overrides (got an array of 500001 items)',
     });
-    // Mostly JSON.parse of the 3 MB text.
-    expect(performance.now() - start).toBeLessThan(5000);
+    spy.mockRestore();
+    expect(overrides?.reads()).toBe(0);
   });
 
   it('refuses a missing, malformed or newer schemaVersion', () => {

@@ -7,6 +7,7 @@ import { decodeSession, encodeSession, SAVED_STEPS, type SavedSession } from '..
 import { IO_LIMITS } from '../../src/io/ioLimits';
 import type { HairStyle } from '../../src/model/HairStyle';
 import { moveControlPoint, setHairParams } from '../../src/model/ops';
+import { runs, scaledTimeout } from '../fuzzSettings';
 import { styleWithWisps } from '../model/styleFixtures';
 
 let head: HeadMesh;
@@ -116,14 +117,11 @@ describe('saved session', () => {
     expect(back.ok).toBe(false);
   });
 
-  it('fuzz: mutated and generated records give a session or a message, never a throw, quickly', () => {
+  it('fuzz: mutated and generated records give a session or a message, never a throw', () => {
     const good = encodeSession(sessionOf(3, 1).session);
     const raw = JSON.parse(good);
-    let slowest = 0;
     const check = (text: string): void => {
-      const start = performance.now();
       const back = decodeSession(text, head);
-      slowest = Math.max(slowest, performance.now() - start);
       if (back.ok) expect(back.session.history.current.schemaVersion).toBe(1);
       else expect(back.error.message.length).toBeGreaterThan(0);
     };
@@ -152,8 +150,7 @@ describe('saved session', () => {
         ),
         check,
       ),
-      { numRuns: 10_000 },
+      { numRuns: runs(10_000) },
     );
-    expect(slowest).toBeLessThan(250);
-  }, 120_000);
+  }, scaledTimeout(120_000));
 });

@@ -181,29 +181,48 @@ describe('share links', () => {
     expect(() => boundedInflate(deflateSync(new Uint8Array(1001)), 1000)).toThrow(/more than 1000 bytes/);
   });
 
-  it('stop a 130 MB bomb quickly, without holding what it would unpack to', () => {
+  it('stop a 130 MB bomb at the limit, without holding what it would unpack to', () => {
     expect(boundedInflate(zeroBomb(1000), 1e6)).toEqual(new Uint8Array(1 + 258 * 1000));
     const repeats = 500_000; // 129 MB of zeros from 813 kB of deflate
-    const fragment = linkOfDeflated(zeroBomb(repeats));
+    const bomb = zeroBomb(repeats);
+    const fragment = linkOfDeflated(bomb);
     expect(fragment.length).toBeLessThan(IO_LIMITS.linkChars);
+    // Counted at the inflater: deflate bytes fed in, bytes it unpacked.
     let peak = 0;
+    let fed = 0;
+    let inflated = 0;
+    const counted = new WeakSet<Inflate>();
     const push = Inflate.prototype.push;
     vi.spyOn(Inflate.prototype, 'push').mockImplementation(function (this: Inflate, chunk, final) {
+      if (!counted.has(this)) {
+        counted.add(this);
+        const ondata = this.ondata;
+        this.ondata = (data, last) => {
+          inflated += data.length;
+          ondata(data, last);
+        };
+      }
+      fed += chunk.length;
       push.call(this, chunk, final);
       peak = Math.max(peak, process.memoryUsage().arrayBuffers);
     });
     const before = process.memoryUsage().arrayBuffers;
-    const start = performance.now();
     expect(refusal(fragment)).toBe(`it unpacks to more than ${IO_LIMITS.linkInflatedBytes} bytes.`);
-    expect(performance.now() - start).toBeLessThan(2000);
+    // Stopped within a chunk of the limit (one 1 kB chunk of this bomb unpacks to about 160 kB) ...
+    expect(inflated).toBeGreaterThan(IO_LIMITS.linkInflatedBytes);
+    expect(inflated).toBeLessThan(IO_LIMITS.linkInflatedBytes + 1024 * 1024);
+    // ... having read about an eighth of the bomb, not all of it.
+    expect(fed).toBeLessThan(bomb.length / 4);
     // Unpacked in full it would hold 129 MB; stopped at the limit it holds the 16 MB and a chunk or so (measured: 18 MB).
     expect(peak - before).toBeLessThan(3 * IO_LIMITS.linkInflatedBytes);
   });
 
   it('refuse a fragment longer than the limit before decoding it', () => {
-    const start = performance.now();
+    const push = vi.spyOn(Inflate.prototype, 'push');
+    const atob = vi.spyOn(globalThis, 'atob');
     expect(refusal(`#s=1.${'A'.repeat(IO_LIMITS.linkChars + 10)}`)).toBe(`it is longer than ${IO_LIMITS.linkChars} characters.`);
-    expect(performance.now() - start).toBeLessThan(500);
+    expect(atob).not.toHaveBeenCalled();
+    expect(push).not.toHaveBeenCalled();
   });
 
   it('refuse bytes left over after the style', () => {

@@ -9,6 +9,7 @@ import { emptyStyle, type HairStyle, type Vec3, type Wisp } from '../../src/mode
 import { LIMITS } from '../../src/model/limits';
 import { PRESETS } from '../../src/model/presets/presetStyles';
 import { validateStyle } from '../../src/model/validateStyle';
+import { runs } from '../fuzzSettings';
 import { centroid, freezeAll, scalpRun, styleWithWisps } from '../model/styleFixtures';
 import { longFormStyle } from './ioFixtures';
 
@@ -183,7 +184,7 @@ describe('packStyle and unpackStyle', () => {
         tried++;
         expectExactRoundTrip(style);
       }),
-      { numRuns: 150 },
+      { numRuns: runs(150) },
     );
     expect(tried).toBeGreaterThan(100);
   });

@@ -7,6 +7,7 @@ import { LIMITS } from '../../src/model/limits';
 import { moveControlPoint } from '../../src/model/ops/moveControlPoint';
 import { onGrid, snapChangedWisps, snapCoordinate, snapWisp, STEPS_PER_METRE } from '../../src/model/precision';
 import { validateStyle } from '../../src/model/validateStyle';
+import { runs } from '../fuzzSettings';
 import { freezeAll, isFrozenAll, styleWithWisps } from './styleFixtures';
 
 let head: HeadMesh;
@@ -35,7 +36,7 @@ describe('the 10 µm grid', () => {
         expect(onGrid(s)).toBe(true);
         expect(Math.abs(s - v)).toBeLessThanOrEqual(0.5 / STEPS_PER_METRE + Math.abs(v) * 1e-15);
       }),
-      { numRuns: 2000 },
+      { numRuns: runs(2000) },
     );
     expect(snapCoordinate(0.123456)).toBe(0.12346);
     expect(snapCoordinate(-0.0000049)).toBe(0);
@@ -106,7 +107,7 @@ describe('snapWisp', () => {
         const snapped = freezeAll({ ...edited, wisps: edited.wisps.map(snapWisp) });
         expect(validateStyle(snapped, head).ok).toBe(true);
       }),
-      { numRuns: 300 },
+      { numRuns: runs(300) },
     );
   });
 });

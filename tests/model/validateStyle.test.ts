@@ -6,6 +6,7 @@ import type { HairStyle } from '../../src/model/HairStyle';
 import { LIMITS } from '../../src/model/limits';
 import { setDensity } from '../../src/model/ops/setDensity';
 import { validateStyle } from '../../src/model/validateStyle';
+import { countingArray } from '../workCount';
 import { centroid, isFrozenAll, scalpRun, styleWithWisps } from './styleFixtures';
 
 let head: HeadMesh;
@@ -235,23 +236,19 @@ describe('huge inputs are rejected before they are read', () => {
     ['keyStrand', (d, big) => (d.wisps[0].keyStrand = big), 'wisps[0].keyStrand', '(got an array of 10000000 items)'],
     ['overrides', (d, big) => (d.density.overrides = big), 'density.overrides', '(got an array of 10000000 items)'],
   ];
-  it.each(huge)('a 10-million-element %s array, in well under 100 ms', (_, change, path, says) => {
-    const big = new Array(TEN_MILLION).fill(0);
+  it.each(huge)('a 10-million-element %s array, by its length, reading none of its items', (_, change, path, says) => {
+    const big = countingArray(new Array(TEN_MILLION).fill(0));
     const doc = copy();
-    change(doc, big);
-    const start = performance.now();
+    change(doc, big.array);
     const error = rejected(doc);
-    const elapsed = performance.now() - start;
     expect(error.path).toBe(path);
     expect(error.message).toContain(says);
-    expect(elapsed).toBeLessThan(20);
+    expect(big.reads()).toBe(0);
   });
 
   it('a 10-million-character name', () => {
     const doc = copy();
     doc.name = 'x'.repeat(TEN_MILLION);
-    const start = performance.now();
     expect(rejected(doc).message).toBe('name must be 0 to 200 characters long (got a string of 10000000 characters)');
-    expect(performance.now() - start).toBeLessThan(20);
   });
 });

@@ -2,6 +2,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { paintScalp, scalpTrianglesOf } from '../../../src/geometry/head/scalpPaint';
 import { computeTriangleTopology } from '../../../src/geometry/mesh/triangleTopology';
+import { runs } from '../../fuzzSettings';
 import { displaced, icosphere, type TestMesh } from '../../io/head/meshFixtures';
 
 type Vec3 = [number, number, number];
@@ -84,7 +85,7 @@ describe('paintScalp', () => {
           expect(wrong).toEqual([]);
         },
       ),
-      { numRuns: 200 },
+      { numRuns: runs(200) },
     );
   });
 });

@@ -6,27 +6,30 @@ import { readGroom } from '../../../src/io/groom/readGroomFile';
 import { readHair } from '../../../src/io/groom/readHair';
 import { readTfx } from '../../../src/io/groom/readTfx';
 import { writeHair } from '../../../src/io/groom/writeHair';
+import { runs, scaledTimeout } from '../../fuzzSettings';
+import { countWork, type Work } from '../../workCount';
 import { expectWholeGroom, f32, makeData, makeTfx, smallGroom } from './groomFixtures';
 
 /**
  * Hostile input for every strand reader: random bytes, and small valid files
  * damaged at random (bits flipped, bytes set, cut, lengthened, header counts
  * overwritten with huge numbers). Each run must give a whole groom or a
- * GroomError, never any other throw, and quickly: the readers check sizes
- * before they allocate, so a header that lies costs nothing.
+ * GroomError, never any other throw, and do work in proportion to the file:
+ * the readers check sizes before they allocate, so a header that lies costs
+ * nothing.
  */
-const RUNS = 10_000;
+const RUNS = runs(10_000);
 /**
- * ms one read may take. The files are at most a few hundred bytes, so
- * anything near this is a reader that trusted a count. This machine is
- * shared, and a GC pause or a busy core now and then stretches one read past
- * it: a read over the bound is timed again, twice, and its fastest time is
- * the one held to it, so that only an input that is slow every time fails.
+ * The work one read may do, counted (tests/workCount.ts), per byte of the
+ * file and over all: what it allocates (a groom holds at most about two
+ * bytes per byte read, TressFX's overlapping arrays included) and the values
+ * it reads (at most one per four bytes, per pass and array). A reader that
+ * trusted a count it had not checked against the file's length would go far
+ * past these on a lying header of a few hundred bytes.
  */
-const MAX_MS = 50;
-const RETIMES = 2;
+const WORK_BOUND = { allocatedPerByte: 4, readsPerByte: 2, slack: 1024 };
 /** The whole property; 10,000 small runs take a second or two. */
-const TIMEOUT_MS = 120_000;
+const TIMEOUT_MS = scaledTimeout(120_000);
 
 type Mutation =
   | { kind: 'flip'; at: number; bit: number }
@@ -133,52 +136,39 @@ const HAIR_WORDS = [4, 8, 12, 16, 20, 128];
 const TFX_WORDS = [0, 4, 8, 12, 16, 20, 24, 28];
 const DATA_WORDS = [0, 4, 16, 28, 40];
 
-/** Reads every input, timing each; keeps the slowest and checks the contract on what comes back. */
-function fuzz(read: (bytes: Uint8Array) => Groom, files: fc.Arbitrary<Uint8Array>): { read: number; refused: number; maxMs: number } {
-  let maxMs = 0;
-  let slowest = '';
+type FuzzResult = { read: number; refused: number; most: Work };
+
+/** Reads every input, counting its work against WORK_BOUND; keeps the most and checks the contract on what comes back. */
+function fuzz(read: (bytes: Uint8Array) => Groom, files: fc.Arbitrary<Uint8Array>): FuzzResult {
+  const most: Work = { allocations: 0, allocatedBytes: 0, largestAllocation: 0, dataViewReads: 0 };
   let ok = 0;
   let refused = 0;
   fc.assert(
     fc.property(files, (bytes) => {
-      const start = performance.now();
-      let groom: Groom | undefined;
-      try {
-        groom = read(bytes);
-      } catch (error) {
+      const { work, outcome } = countWork(() => read(bytes));
+      const input = `${bytes.length} bytes starting ${Buffer.from(bytes.subarray(0, 64)).toString('hex')}`;
+      expect(work.allocatedBytes, `bytes allocated reading ${input}`).toBeLessThanOrEqual(WORK_BOUND.allocatedPerByte * bytes.length + WORK_BOUND.slack);
+      expect(work.dataViewReads, `values read from ${input}`).toBeLessThanOrEqual(WORK_BOUND.readsPerByte * bytes.length + WORK_BOUND.slack);
+      for (const k of Object.keys(most) as (keyof Work)[]) most[k] = Math.max(most[k], work[k]);
+      if (outcome.threw) {
+        const error = outcome.error;
         if (!(error instanceof GroomError)) throw error;
         expect(error.field.length).toBeGreaterThan(0);
         expect(error.message.length).toBeGreaterThan(10);
         expect(error.message.length).toBeLessThan(1000);
         refused++;
-      }
-      let ms = performance.now() - start;
-      for (let i = 0; i < RETIMES && ms > MAX_MS; i++) {
-        const again = performance.now();
-        try {
-          read(bytes);
-        } catch {
-          // Its outcome was checked above; only the time counts here.
-        }
-        ms = Math.min(ms, performance.now() - again);
-      }
-      if (ms > maxMs) {
-        maxMs = ms;
-        slowest = Buffer.from(bytes.subarray(0, 64)).toString('hex');
-      }
-      if (groom) {
-        expectWholeGroom(groom);
+      } else {
+        expectWholeGroom(outcome.value);
         ok++;
       }
     }),
     { numRuns: RUNS },
   );
-  expect(maxMs, `slowest input starts ${slowest}`).toBeLessThan(MAX_MS);
-  return { read: ok, refused, maxMs };
+  return { read: ok, refused, most };
 }
 
-function report(name: string, r: { read: number; refused: number; maxMs: number }): void {
-  console.log(`${name}: ${RUNS} runs, ${r.read} read, ${r.refused} refused, slowest ${r.maxMs.toFixed(2)} ms`);
+function report(name: string, r: FuzzResult): void {
+  console.log(`${name}: ${RUNS} runs, ${r.read} read, ${r.refused} refused; most in one read: ${r.most.allocatedBytes} bytes allocated, ${r.most.dataViewReads} values read`);
   // Both outcomes must be exercised, or the inputs are not testing the reader.
   expect(r.read).toBeGreaterThan(RUNS / 20);
   expect(r.refused).toBeGreaterThan(RUNS / 5);

@@ -3,6 +3,8 @@ import { describe, expect, it } from 'vitest';
 import { GROOM_LIMITS, GroomError } from '../../../src/io/groom/Groom';
 import { readHair } from '../../../src/io/groom/readHair';
 import { writeHair } from '../../../src/io/groom/writeHair';
+import { runs } from '../../fuzzSettings';
+import { thrownWithWork } from '../../workCount';
 import { bits, expectWholeGroom, flatten, smallGroom, groomError } from './groomFixtures';
 
 /** Two strands: a line of 3 points and a single point. */
@@ -31,7 +33,7 @@ describe('readHair and writeHair', () => {
         if (/^[\x20-\x7e]{0,87}$/.test(text)) expect(back.defaults?.text).toBe(text);
         expect(back.defaults?.text.length).toBeLessThanOrEqual(87);
       }),
-      { numRuns: 500 },
+      { numRuns: runs(500) },
     );
   });
 
@@ -163,10 +165,13 @@ describe('readHair and writeHair', () => {
     for (const [strands, points, field, message] of cases) {
       view.setUint32(4, strands, true);
       view.setUint32(8, points, true);
-      const start = performance.now();
-      const e = groomError(() => readHair(file));
-      expect(performance.now() - start).toBeLessThan(5);
+      const { work, error } = thrownWithWork(() => readHair(file));
+      expect(error).toBeInstanceOf(GroomError);
+      const e = error as GroomError;
       expect([e.field, e.message]).toEqual([field, message]);
+      // Refused from the header alone: no array made, no value read past the header's counts.
+      expect(work.allocations).toBe(0);
+      expect(work.dataViewReads).toBeLessThanOrEqual(3);
     }
   });
 

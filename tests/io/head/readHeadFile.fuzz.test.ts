@@ -1,6 +1,8 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { HEAD_FILE_LIMITS, HeadFileError, readHeadFile, type RawMesh } from '../../../src/io/head/readHeadFile';
+import { runs } from '../../fuzzSettings';
+import { countWorkAsync } from '../../workCount';
 import { encode, icosphere, toAsciiPly, toBinaryPly, toGlb, toGltfJson, toObj } from './meshFixtures';
 
 /** Small valid files of every format: the fuzz mutates these. */
@@ -103,21 +105,29 @@ function expectValidRawMesh(raw: RawMesh): void {
   expect(raw.indices.every((i) => i < vertices)).toBe(true);
 }
 
-/** Reads `bytes`: a valid mesh or a HeadFileError with a message, and soon either way. */
+/**
+ * The most a read may allocate, whatever the file claims: the positions and
+ * indices of the largest mesh the limits allow, twice over (a PLY's indices
+ * grow by doubling), and a few bytes per byte of the file (embedded buffers,
+ * node matrices). A reader that trusted a count it had not checked would
+ * ask for far more (a lying header claims billions).
+ */
+const LIMIT_MESH_BYTES = 12 * HEAD_FILE_LIMITS.vertices + 12 * HEAD_FILE_LIMITS.triangles;
+const allocationBound = (fileBytes: number): number => 2 * LIMIT_MESH_BYTES + 16 * fileBytes + 64 * 1024;
+
+/** Reads `bytes`: a valid mesh or a HeadFileError with a message, allocating within the bound either way. */
 async function readsOrRefuses(bytes: Uint8Array, name: string): Promise<'read' | 'refused'> {
-  const started = performance.now();
-  let outcome: 'read' | 'refused';
-  try {
-    expectValidRawMesh(await readHeadFile(bytes, name));
-    outcome = 'read';
-  } catch (error) {
-    if (!(error instanceof HeadFileError)) throw error;
-    expect(error.message.length).toBeGreaterThan(10);
-    expect(error.message.endsWith('.')).toBe(true);
-    outcome = 'refused';
+  const { work, outcome } = await countWorkAsync(() => readHeadFile(bytes, name));
+  expect(work.allocatedBytes).toBeLessThanOrEqual(allocationBound(bytes.length));
+  if (!outcome.threw) {
+    expectValidRawMesh(outcome.value);
+    return 'read';
   }
-  expect(performance.now() - started).toBeLessThan(250);
-  return outcome;
+  const error = outcome.error;
+  if (!(error instanceof HeadFileError)) throw error;
+  expect(error.message.length).toBeGreaterThan(10);
+  expect(error.message.endsWith('.')).toBe(true);
+  return 'refused';
 }
 
 describe('readHeadFile fuzz', () => {
@@ -125,7 +135,7 @@ describe('readHeadFile fuzz', () => {
     for (const seed of SEEDS) expect(await readsOrRefuses(seed.bytes, seed.name)).toBe('read');
   });
 
-  it('gives a valid mesh or a HeadFileError, in time, for 10,000 mutated OBJ, PLY, GLB and glTF files', async () => {
+  it('gives a valid mesh or a HeadFileError, allocating within the limits, for 10,000 mutated OBJ, PLY, GLB and glTF files', async () => {
     const outcomes = { read: 0, refused: 0 };
     await fc.assert(
       fc.asyncProperty(
@@ -138,7 +148,7 @@ describe('readHeadFile fuzz', () => {
           outcomes[await readsOrRefuses(bytes, rename ?? seed.name)]++;
         },
       ),
-      { numRuns: 10_000 },
+      { numRuns: runs(10_000) },
     );
     // Both happen: the fuzz reaches past the first check.
     expect(outcomes.read).toBeGreaterThan(500);
@@ -167,6 +177,9 @@ describe('readHeadFile fuzz', () => {
         fc.boolean(),
         async (edits, asGlb) => {
           const edited = structuredClone(json) as Record<string, unknown>;
+          // Each edit puts in a copy of its value: fast-check hands out the same [] and {} every time it picks
+          // them, and a later edit writing into one put in earlier (in this run or an earlier one) would change
+          // that constant for every run after it, up to an array that holds itself (seed 1437171957 did that).
           for (const [leaf, value, remove] of edits) {
             const path = leaves[leaf]!;
             let owner: unknown = edited;
@@ -174,7 +187,7 @@ describe('readHeadFile fuzz', () => {
             if (typeof owner !== 'object' || owner === null) continue;
             const key = path[path.length - 1]!;
             if (remove && !Array.isArray(owner)) delete (owner as Record<string | number, unknown>)[key];
-            else (owner as Record<string | number, unknown>)[key] = value;
+            else (owner as Record<string | number, unknown>)[key] = structuredClone(value);
           }
           let bytes: Uint8Array;
           if (asGlb) {
@@ -188,7 +201,7 @@ describe('readHeadFile fuzz', () => {
           outcomes[await readsOrRefuses(bytes, asGlb ? 'head.glb' : 'head.gltf')]++;
         },
       ),
-      { numRuns: 10_000 },
+      { numRuns: runs(10_000) },
     );
     expect(outcomes.read).toBeGreaterThan(500);
     expect(outcomes.refused).toBeGreaterThan(500);

@@ -6,6 +6,7 @@ import { OBJLoader } from 'three/examples/jsm/loaders/OBJLoader.js';
 import { PLYLoader } from 'three/examples/jsm/loaders/PLYLoader.js';
 import { describe, expect, it } from 'vitest';
 import { HEAD_FILE_LIMITS, HeadFileError, headFileFormat, readHeadFile, type RawMesh } from '../../../src/io/head/readHeadFile';
+import { countWorkAsync } from '../../workCount';
 import {
   canonicalSoup,
   encode,
@@ -201,18 +202,25 @@ describe('readHeadFile: refusals, with messages that say what is wrong', () => {
   });
 
   it('refuses too many triangles or vertices from the counts, before building anything', async () => {
+    /** The refusal, and the buffers made on the way to it: none for the mesh it promised. */
+    const refusedEarly = async (bytes: Uint8Array, name: string): Promise<string> => {
+      const { work, outcome } = await countWorkAsync(() => readHeadFile(bytes, name));
+      if (!outcome.threw) throw new Error(`${name} was read`);
+      expect(outcome.error).toBeInstanceOf(HeadFileError);
+      // Nothing for the mesh (the largest promised here is 36 MB); a node's matrix or so at most.
+      expect(work.allocatedBytes).toBeLessThan(4096);
+      return (outcome.error as HeadFileError).message;
+    };
     // One face of 2,000,002 corners is 2,000,000 triangles; it refers to vertices that do not exist, but the count comes first.
     const corners = Array.from({ length: 2_000_002 }, (_, i) => i + 1).join(' ');
-    const started = performance.now();
-    expect(await refusal(encode(`v 0 0 0\nf ${corners}\n`), 'fan.obj')).toBe(
+    expect(await refusedEarly(encode(`v 0 0 0\nf ${corners}\n`), 'fan.obj')).toBe(
       'The mesh has 2,000,000 triangles; the studio takes at most 1,000,000.',
     );
-    expect(performance.now() - started).toBeLessThan(5000);
     const plyHeader = (vertices: number, faces: number): Uint8Array =>
       encode(['ply', 'format binary_little_endian 1.0', `element vertex ${vertices}`, 'property float x', 'property float y', 'property float z',
         `element face ${faces}`, 'property list uchar int vertex_indices', 'end_header', ''].join('\n'));
-    expect(await refusal(plyHeader(600_000, 10), 'a.ply')).toBe('The mesh has 600,000 vertices; the studio takes at most 500,000.');
-    expect(await refusal(plyHeader(100, 1_500_000), 'a.ply')).toBe(
+    expect(await refusedEarly(plyHeader(600_000, 10), 'a.ply')).toBe('The mesh has 600,000 vertices; the studio takes at most 500,000.');
+    expect(await refusedEarly(plyHeader(100, 1_500_000), 'a.ply')).toBe(
       'The mesh has 1,500,000 faces; the studio takes at most 1,000,000 triangles.',
     );
     // A GLB whose accessors claim 3,000,000 triangles it does not hold.
@@ -220,7 +228,7 @@ describe('readHeadFile: refusals, with messages that say what is wrong', () => {
       accessors: Array<{ count: number }>;
     };
     glb.accessors[1]!.count = 9_000_000;
-    expect(await refusal(encode(JSON.stringify(glb)), 'a.gltf')).toBe('The mesh has 3,000,000 triangles; the studio takes at most 1,000,000.');
+    expect(await refusedEarly(encode(JSON.stringify(glb)), 'a.gltf')).toBe('The mesh has 3,000,000 triangles; the studio takes at most 1,000,000.');
   });
 
   it('refuses fewer than 4 triangles, and files with only points or lines', async () => {
