@@ -1,7 +1,10 @@
 import type { HeadMesh } from '../geometry/head/HeadMesh';
-import { sampleRootField, type RootField } from '../geometry/roots/rootField';
+import { OrderedRootField, rootId } from '../geometry/roots/orderedRootField';
+import { rootCount, rootCounts, rootDither } from '../geometry/roots/rootCount';
+import { rootFieldView, type RootField } from '../geometry/roots/rootField';
 import { generateMembers } from '../geometry/strands/generateMembers';
 import { sampleKeyStrand, type KeyStrandSampling } from '../geometry/strands/sampleKeyStrand';
+import type { DensityChanges } from './density';
 import type { DensityMap, HairParams, Wisp, WispId } from './HairStyle';
 import { anchorNormal } from './scalpAnchor';
 
@@ -15,68 +18,133 @@ export interface WispStrands {
 
 const SQUARE_CM = 1e-4; // m²
 
+/** One density value of the map (strands per cm²) times the density scale, per m²: the one formula every caller uses, so all agree to the bit. */
+function perSquareMetre(density: number, densityScale: number): number {
+  return (density * densityScale) / SQUARE_CM;
+}
+
 /** Strands per m² for every head triangle: the style's density map times its density scale; 0 off the scalp. */
 export function densityPerSquareMetre(head: HeadMesh, density: DensityMap, densityScale: number): Float64Array {
   const perTriangle = new Float64Array(head.indices.length / 3);
-  const base = (density.default * densityScale) / SQUARE_CM;
+  const base = perSquareMetre(density.default, densityScale);
   for (const t of head.scalpTriangles) perTriangle[t] = base;
-  for (const [t, value] of density.overrides) perTriangle[t] = (value * densityScale) / SQUARE_CM;
+  for (const [t, value] of density.overrides) perTriangle[t] = perSquareMetre(value, densityScale);
   return perTriangle;
 }
 
 /**
- * Generates a style's hair, wisp by wisp, keeping what it can between calls:
- * the root field (per root settings) and each key strand's sampling
- * (per key strand object), so that a control-point drag regenerates one wisp
- * from one new sampling and nothing else. The same code runs in the worker
- * and, for tests and as a fallback, on the main thread.
+ * Of the triangles whose density changed, those whose root count changes
+ * too (ascending): the wisps that own one of them must grow again; every
+ * other wisp keeps its roots to the bit. Counts do not depend on the seed.
  */
-/** What the root field depends on: change any of it and every wisp's roots are resampled. */
+export function recountedTriangles(head: HeadMesh, densityScale: number, changes: DensityChanges): Uint32Array {
+  const areas = head.topology.areas;
+  const out: number[] = [];
+  for (let i = 0; i < changes.triangles.length; i++) {
+    const t = changes.triangles[i]!;
+    const u = rootDither(t);
+    const before = rootCount(perSquareMetre(changes.before[i]!, densityScale), areas[t]!, u);
+    const after = rootCount(perSquareMetre(changes.after[i]!, densityScale), areas[t]!, u);
+    if (before !== after) out.push(t);
+  }
+  return Uint32Array.from(out);
+}
+
+/**
+ * What the roots depend on. A new seed moves every root; a new density
+ * scale recounts every triangle; a new density map recounts the triangles
+ * whose density it changes (see applyDensity for doing just that).
+ */
 export interface RootSettings {
   readonly density: DensityMap;
   readonly densityScale: number;
   readonly seed: number;
 }
 
+/** New densities for some triangles (strands per cm², before the density scale, as in the map). */
+export interface DensityEdit {
+  readonly triangles: Uint32Array;
+  readonly densities: Float64Array;
+}
+
+/**
+ * Generates a style's hair, wisp by wisp, keeping what it can between calls:
+ * the ordered root field (per head and seed: density edits only change how
+ * many of a triangle's points it uses), each triangle's root count (per
+ * density), and each key strand's sampling (per key strand object), so that
+ * a control-point drag regenerates one wisp from one new sampling and a
+ * density dab only the wisps under it. The same code runs in the worker
+ * and, for tests and as a fallback, on the main thread.
+ */
 export class HairGenerator {
-  private roots: RootField | null = null;
-  private settings: RootSettings | null = null;
+  private field: OrderedRootField | null = null;
+  private densityScale = 1;
+  /** Per triangle: strands per m², and the roots that makes (rootCount). */
+  private density: Float64Array | null = null;
+  private counts: Uint32Array | null = null;
   private readonly samplings = new WeakMap<readonly unknown[], { key: string; sampling: KeyStrandSampling }>();
 
   constructor(readonly head: HeadMesh) {}
 
-  /** Sets the density map and seed the roots are sampled from (resampled lazily). */
+  /**
+   * Sets the density map, scale and seed: counts every triangle's roots
+   * again (cheap); only a new seed throws the sampled field away (it is
+   * sampled again, as far as needed, on first use).
+   */
   setRootSettings(settings: RootSettings): void {
-    this.settings = settings;
-    this.roots = null;
+    if (this.field?.seed !== settings.seed) this.field = new OrderedRootField(this.head, settings.seed);
+    this.densityScale = settings.densityScale;
+    this.density = densityPerSquareMetre(this.head, settings.density, settings.densityScale);
+    this.counts = rootCounts(this.head, this.density);
   }
 
-  /** The root field for the current settings (sampled on first use, then cached). */
+  /**
+   * Gives some triangles new densities (the density scale and seed stay);
+   * returns those whose root count changed, ascending. Nothing is sampled
+   * here: a wisp that needs more points than the field holds extends it
+   * when it is generated.
+   */
+  applyDensity(edit: DensityEdit): Uint32Array {
+    const { density, counts } = this.need();
+    const { areas } = this.head.topology;
+    const changed: number[] = [];
+    for (let i = 0; i < edit.triangles.length; i++) {
+      const t = edit.triangles[i]!;
+      if (this.head.scalpMask[t] !== 1) continue; // nothing grows off the scalp
+      density[t] = perSquareMetre(edit.densities[i]!, this.densityScale);
+      const count = rootCount(density[t]!, areas[t]!, rootDither(t));
+      if (count !== counts[t]) changed.push(t);
+      counts[t] = count;
+    }
+    return Uint32Array.from(changed).sort();
+  }
+
+  /** The roots of every scalp triangle for the current settings (the field sampled as far as they need). */
   rootField(): RootField {
-    if (!this.settings) throw new Error('HairGenerator: setRootSettings() first');
-    this.roots ??= sampleRootField(
-      this.head,
-      densityPerSquareMetre(this.head, this.settings.density, this.settings.densityScale),
-      this.settings.seed,
-    );
-    return this.roots;
+    const { field, density, counts } = this.need();
+    field.cover(this.head.scalpTriangles, counts, density);
+    return rootFieldView(field, counts.slice());
   }
 
   /** The strands of one wisp, with the style's points per strand and seed. */
   generateWisp(wisp: Wisp, hair: Pick<HairParams, 'pointsPerStrand' | 'seed'>): WispStrands {
-    const roots = this.rootField();
+    const { field, density, counts } = this.need();
+    field.cover(wisp.triangles, counts, density);
+    const { start, positions: points } = field;
     const pointsPerStrand = hair.pointsPerStrand;
     let count = 0;
-    for (const t of wisp.triangles) count += roots.start[t + 1]! - roots.start[t]!;
+    for (const t of wisp.triangles) count += counts[t]!;
     const rootPositions = new Float32Array(count * 3);
     const rootIds = new Uint32Array(count);
     let m = 0;
     for (const t of wisp.triangles) {
-      for (let r = roots.start[t]!; r < roots.start[t + 1]!; r++) {
-        rootPositions[m * 3] = roots.positions[r * 3]!;
-        rootPositions[m * 3 + 1] = roots.positions[r * 3 + 1]!;
-        rootPositions[m * 3 + 2] = roots.positions[r * 3 + 2]!;
-        rootIds[m] = r;
+      const first = start[t]!;
+      for (let j = 0; j < counts[t]!; j++) {
+        const r = first + j;
+        rootPositions[m * 3] = points[r * 3]!;
+        rootPositions[m * 3 + 1] = points[r * 3 + 1]!;
+        rootPositions[m * 3 + 2] = points[r * 3 + 2]!;
+        rootIds[m] = rootId(t, j);
         m++;
       }
     }
@@ -84,6 +152,11 @@ export class HairGenerator {
     const sampling = this.keySampling(wisp, pointsPerStrand);
     generateMembers(sampling, rootPositions, rootIds, wisp.params, pointsPerStrand, hair.seed, this.head.distance, positions);
     return { wispId: wisp.id, positions, strandCount: count, pointsPerStrand };
+  }
+
+  private need(): { field: OrderedRootField; density: Float64Array; counts: Uint32Array } {
+    if (!this.field || !this.density || !this.counts) throw new Error('HairGenerator: setRootSettings() first');
+    return { field: this.field, density: this.density, counts: this.counts };
   }
 
   private keySampling(wisp: Wisp, pointsPerStrand: number): KeyStrandSampling {

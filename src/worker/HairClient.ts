@@ -1,10 +1,11 @@
-import type { IdleTracker } from '../app/IdleTracker';
 import type { HeadMesh } from '../geometry/head/HeadMesh';
-import type { RootSettings } from '../model/HairGenerator';
-import type { HairParams, HairStyle, Wisp, WispId } from '../model/HairStyle';
+import { densityChanges } from '../model/density';
+import { recountedTriangles, type RootSettings } from '../model/HairGenerator';
+import type { DensityMap, HairParams, HairStyle, Wisp, WispId } from '../model/HairStyle';
 import { connectHairService, type ConnectHairService, type HairPlace, type HairTransport } from './HairTransport';
 import type { HairReply, HairRequest } from './protocol';
 import { RestartLimit } from './RestartLimit';
+import type { WorkTracker } from './WorkTracker';
 
 /** A wisp's hair as it arrives: positions plus layout, or null when the wisp is gone. */
 export interface ArrivedStrands {
@@ -20,9 +21,11 @@ type SentHair = Pick<HairParams, 'pointsPerStrand' | 'seed'>;
 
 /**
  * The main thread's side of hair generation. Given each new style it asks
- * for exactly the wisps whose objects changed (all of them when the roots
- * or points per strand change), tags every request, and hands on only the
- * newest result per wisp: a late reply to an old request is dropped.
+ * for exactly the wisps whose objects changed, plus, after a density-map
+ * edit, those owning a triangle whose root count it changes (all of them
+ * when the seed, density scale or points per strand change); it tags every
+ * request and hands on only the newest result per wisp: a late reply to an
+ * old request is dropped.
  *
  * It remembers what it last sent (head, roots, every wisp) so that when the
  * worker crashes it can start a new one and ask it for the whole latest
@@ -42,7 +45,7 @@ export class HairClient {
 
   constructor(
     private readonly head: HeadMesh,
-    private readonly idle: IdleTracker,
+    private readonly idle: WorkTracker,
     private readonly listener: StrandsListener,
     private readonly onError: (message: string) => void = (message) => console.error(message),
     private readonly connect: ConnectHairService = connectHairService,
@@ -69,19 +72,21 @@ export class HairClient {
   /** Sends what changed between the last style and this one. */
   update(style: HairStyle): void {
     const roots: RootSettings = { density: style.density, densityScale: style.hair.densityScale, seed: style.hair.seed };
-    const rootsChanged =
-      !this.sentRoots ||
-      this.sentRoots.density !== roots.density ||
-      this.sentRoots.densityScale !== roots.densityScale ||
-      this.sentRoots.seed !== roots.seed;
-    const everything = rootsChanged || style.hair.pointsPerStrand !== this.sentHair?.pointsPerStrand;
-    if (rootsChanged) this.post({ type: 'roots', settings: roots });
+    const sent = this.sentRoots;
+    // A new seed moves every root, a new scale recounts every triangle: the worker gets everything.
+    const allRoots = !sent || sent.densityScale !== roots.densityScale || sent.seed !== roots.seed;
+    let recounted: Uint8Array | null = null;
+    if (allRoots) this.post({ type: 'roots', settings: roots });
+    else if (sent.density !== roots.density) recounted = this.sendDensity(sent.density, roots.density, roots.densityScale);
+    const everything = allRoots || style.hair.pointsPerStrand !== this.sentHair?.pointsPerStrand;
 
     const current = new Map<WispId, Wisp>();
     const changed: Wisp[] = [];
     for (const wisp of style.wisps) {
       current.set(wisp.id, wisp);
-      if (everything || this.sentWisps.get(wisp.id) !== wisp) changed.push(wisp);
+      if (everything || this.sentWisps.get(wisp.id) !== wisp || (recounted && wisp.triangles.some((t) => recounted[t] === 1))) {
+        changed.push(wisp);
+      }
     }
     for (const id of this.sentWisps.keys()) {
       if (current.has(id)) continue;
@@ -92,6 +97,22 @@ export class HairClient {
     this.sentRoots = roots;
     this.sentHair = { pointsPerStrand: style.hair.pointsPerStrand, seed: style.hair.seed };
     this.generate(changed);
+  }
+
+  /**
+   * Tells the worker the new densities of the triangles a density edit
+   * changed; returns a mark per head triangle whose root count changed (the
+   * wisps owning one must grow again), or null when none did.
+   */
+  private sendDensity(before: DensityMap, after: DensityMap, densityScale: number): Uint8Array | null {
+    const changes = densityChanges(this.head, before, after);
+    if (changes.triangles.length === 0) return null;
+    this.post({ type: 'density', edit: { triangles: changes.triangles, densities: changes.after } });
+    const recounted = recountedTriangles(this.head, densityScale, changes);
+    if (recounted.length === 0) return null;
+    const marks = new Uint8Array(this.head.indices.length / 3);
+    for (const t of recounted) marks[t] = 1;
+    return marks;
   }
 
   dispose(): void {

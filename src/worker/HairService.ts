@@ -5,9 +5,12 @@ import type { HairReply, HairRequest } from './protocol';
 type Generate = Extract<HairRequest, { type: 'generate' }>;
 
 /**
- * Answers hair requests: holds the head and generator, queues generate
- * requests and, when it gets to them, skips every wisp that a later queued
- * request asks for again (a drag sends many; only the newest shape matters).
+ * Answers hair requests: holds the head and generator, applies root
+ * settings and density edits as they come (an edit recounts only its
+ * triangles, so a queued request for a wisp it does not touch grows the
+ * same hair before or after it), queues generate requests and, when it gets
+ * to them, skips every wisp that a later queued request asks for again (a
+ * drag sends many; only the newest shape matters).
  */
 export class HairService {
   private generator: HairGenerator | null = null;
@@ -26,6 +29,10 @@ export class HairService {
         return;
       case 'roots':
         this.need().setRootSettings(request.settings);
+        return;
+      case 'density':
+        // Recounts the edited triangles only; queued requests for other wisps keep their roots.
+        this.need().applyDensity(request.edit);
         return;
       case 'generate':
         this.queue.push(request);

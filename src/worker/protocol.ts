@@ -1,11 +1,14 @@
 import type { HeadMesh } from '../geometry/head/HeadMesh';
 import type { HairParams, Wisp, WispId } from '../model/HairStyle';
-import type { RootSettings } from '../model/HairGenerator';
+import type { DensityEdit, RootSettings } from '../model/HairGenerator';
 
 /** Messages to the hair service (the worker, or its main-thread stand-in). */
 export type HairRequest =
   | { readonly type: 'head'; readonly head: HeadMesh }
+  /** Everything the roots depend on: sent first, after a crash, and when the seed or density scale changes. */
   | { readonly type: 'roots'; readonly settings: RootSettings }
+  /** A density-map edit: the triangles whose density changed, with their new values (only their roots change). */
+  | { readonly type: 'density'; readonly edit: DensityEdit }
   | {
       readonly type: 'generate';
       readonly requestId: number;

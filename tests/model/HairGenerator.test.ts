@@ -3,10 +3,11 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import type { HeadMesh } from '../../src/geometry/head/HeadMesh';
 import { buildMannequinHead } from '../../src/geometry/head/mannequin';
 import { mannequinSdf } from '../../src/geometry/head/mannequinSdf';
-import { expectedStrandCount } from '../../src/model/density';
-import { HairGenerator } from '../../src/model/HairGenerator';
-import type { HairStyle } from '../../src/model/HairStyle';
-import { createWisp, moveControlPoint, setWispParams } from '../../src/model/ops';
+import { rootCount, rootDither } from '../../src/geometry/roots/rootCount';
+import { densityAt, densityChanges, expectedStrandCount } from '../../src/model/density';
+import { densityPerSquareMetre, HairGenerator, recountedTriangles, type WispStrands } from '../../src/model/HairGenerator';
+import type { HairStyle, Wisp } from '../../src/model/HairStyle';
+import { createWisp, moveControlPoint, setDensity, setHairParams, setWispParams } from '../../src/model/ops';
 import { emptyStyle } from '../../src/model/HairStyle';
 import { validateStyle } from '../../src/model/validateStyle';
 
@@ -24,6 +25,24 @@ function generator(s: HairStyle): HairGenerator {
   const g = new HairGenerator(head);
   g.setRootSettings({ density: s.density, densityScale: s.hair.densityScale, seed: s.hair.seed });
   return g;
+}
+
+function same(a: Float32Array, b: Float32Array): boolean {
+  return Buffer.from(a.buffer, a.byteOffset, a.byteLength).equals(Buffer.from(b.buffer, b.byteOffset, b.byteLength));
+}
+
+/** Each strand's bytes, keyed by the triangle it grows on and its index there. */
+function strandsByRoot(s: HairStyle, wisp: Wisp, strands: WispStrands): Map<string, Float32Array> {
+  const density = densityPerSquareMetre(head, s.density, s.hair.densityScale);
+  const out = new Map<string, Float32Array>();
+  const size = strands.pointsPerStrand * 3;
+  let m = 0;
+  for (const t of wisp.triangles) {
+    const n = rootCount(density[t]!, head.topology.areas[t]!, rootDither(t));
+    for (let j = 0; j < n; j++, m++) out.set(`${t}:${j}`, strands.positions.subarray(m * size, (m + 1) * size));
+  }
+  expect(m).toBe(strands.strandCount);
+  return out;
 }
 
 function preset(file: string): HairStyle {
@@ -92,5 +111,89 @@ describe('hair generation', () => {
     // Presets cover the whole scalp, each triangle in one wisp.
     const covered = new Set(s.wisps.flatMap((w) => w.triangles));
     expect(covered.size).toBe(head.scalpTriangles.length);
+  });
+
+  it.each([
+    ['lowers the density', 60],
+    ['raises the density, within the field’s headroom', 165],
+    ['raises the density above anything sampled so far', 260],
+  ])('a density dab that %s (to %d/cm²) regrows only the wisp under it, and there only the painted triangles’ strands', (_, painted) => {
+    const g = generator(style);
+    const before = style.wisps.map((w) => g.generateWisp(w, style.hair));
+    const held = g.rootField().positions; // sampled for 150/cm², with headroom to 170
+    const dabbed = style.wisps[0]!;
+    const triangles = dabbed.triangles.slice(10, 30); // an 8 mm dab: about 20 triangles
+    const edited = setDensity(style, { head, triangles, density: painted });
+    expect(edited.wisps).toEqual(style.wisps);
+
+    // The generator that grew the old hair, told the new map in full …
+    g.setRootSettings({ density: edited.density, densityScale: edited.hair.densityScale, seed: edited.hair.seed });
+    // … one told only what changed (as the worker is) …
+    const changes = densityChanges(head, style.density, edited.density);
+    expect(Array.from(changes.triangles)).toEqual([...triangles].sort((a, b) => a - b));
+    const incremental = generator(style);
+    incremental.generateWisp(style.wisps[1]!, style.hair); // sampled before the edit
+    const recounted = incremental.applyDensity({ triangles: changes.triangles, densities: changes.after });
+    expect(recounted).toEqual(recountedTriangles(head, edited.hair.densityScale, changes));
+    const count = (t: number, d: number) => rootCount(d * 1e4, head.topology.areas[t]!, rootDither(t));
+    const differ = triangles.filter((t) => count(t, painted) !== count(t, densityAt(style.density, t)));
+    expect(Array.from(recounted)).toEqual(differ.sort((a, b) => a - b));
+    expect(differ.length).toBeGreaterThan(0);
+    // … and a new one: all three grow the same bytes.
+    const fresh = generator(edited);
+    const after = edited.wisps.map((w) => g.generateWisp(w, edited.hair));
+    edited.wisps.forEach((w, i) => {
+      expect(same(incremental.generateWisp(w, edited.hair).positions, after[i]!.positions)).toBe(true);
+      expect(same(fresh.generateWisp(w, edited.hair).positions, after[i]!.positions)).toBe(true);
+    });
+
+    // Within the headroom nothing was sampled; beyond it the field grew.
+    expect(g.rootField().positions === held).toBe(painted <= 170);
+    // The other wisps own no painted triangle: their hair is bit-identical.
+    for (let w = 1; w < style.wisps.length; w++) expect(same(after[w]!.positions, before[w]!.positions)).toBe(true);
+    // In the dabbed wisp, every strand on an unpainted triangle is too; the painted ones grow their new count.
+    const old = strandsByRoot(style, dabbed, before[0]!);
+    const now = strandsByRoot(edited, dabbed, after[0]!);
+    let kept = 0;
+    for (const [root, strand] of now) {
+      const t = Number(root.split(':')[0]);
+      if (triangles.includes(t) && !old.has(root)) continue; // a new root on a painted triangle
+      expect(same(strand, old.get(root)!)).toBe(true);
+      kept++;
+    }
+    expect(kept).toBeGreaterThan(0);
+    const grown = triangles.reduce((n, t) => n + count(t, painted) - count(t, densityAt(style.density, t)), 0);
+    expect(after[0]!.strandCount - before[0]!.strandCount).toBe(grown);
+  });
+
+  it('recounts every triangle when the density scale changes, without sampling the roots again', () => {
+    const g = generator(style);
+    const points = g.rootField().positions;
+    const halved = setHairParams(style, { params: { densityScale: 0.5 } });
+    g.setRootSettings({ density: halved.density, densityScale: 0.5, seed: halved.hair.seed });
+    expect(g.rootField().positions).toBe(points);
+    const fresh = generator(halved);
+    for (const wisp of halved.wisps) {
+      const strands = g.generateWisp(wisp, halved.hair);
+      expect(strands.strandCount).toBeLessThan(0.6 * generator(style).generateWisp(wisp, style.hair).strandCount);
+      expect(same(strands.positions, fresh.generateWisp(wisp, halved.hair).positions)).toBe(true);
+    }
+  });
+
+  it('names every triangle whose density a new map changes, whether it changes the overrides or the default', () => {
+    const scalp = head.scalpTriangles;
+    const painted = setDensity(style, { head, triangles: [scalp[5]!, scalp[9]!], density: 80 });
+    const repainted = setDensity(painted, { head, triangles: [scalp[9]!, scalp[12]!], density: 80 });
+    const c = densityChanges(head, painted.density, repainted.density);
+    expect(Array.from(c.triangles)).toEqual([scalp[12]]);
+    expect([Array.from(c.before), Array.from(c.after)]).toEqual([[150], [80]]);
+    // Back to the default removes the override: a change from 80 to 150.
+    const cleared = setDensity(repainted, { head, triangles: [scalp[5]!], density: 150 });
+    expect(Array.from(densityChanges(head, repainted.density, cleared.density).after)).toEqual([150]);
+    // A new default changes every triangle that has no override of the same value.
+    const newDefault = { default: 80, overrides: repainted.density.overrides };
+    const all = densityChanges(head, repainted.density, newDefault);
+    expect(all.triangles.length).toBe(scalp.length - 3);
+    expect(densityChanges(head, style.density, style.density).triangles.length).toBe(0);
   });
 });

@@ -2,8 +2,10 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { IdleTracker } from '../../src/app/IdleTracker';
 import type { HeadMesh } from '../../src/geometry/head/HeadMesh';
 import { buildMannequinHead } from '../../src/geometry/head/mannequin';
+import { rootCount, rootDither } from '../../src/geometry/roots/rootCount';
+import { HairGenerator } from '../../src/model/HairGenerator';
 import { emptyStyle, type HairStyle, type WispId } from '../../src/model/HairStyle';
-import { createWisp, deleteWisp, moveControlPoint, setHairParams } from '../../src/model/ops';
+import { createWisp, deleteWisp, moveControlPoint, setDensity, setHairParams } from '../../src/model/ops';
 import { HairClient, type ArrivedStrands } from '../../src/worker/HairClient';
 import type { HairReply, HairRequest } from '../../src/worker/protocol';
 
@@ -22,6 +24,17 @@ function client() {
   const arrived: Array<[WispId, ArrivedStrands | null]> = [];
   const c = new HairClient(head, idle, (id, strands) => arrived.push([id, strands]));
   return { c, idle, arrived };
+}
+
+/** A client whose transport keeps every request and answers none. */
+function recording() {
+  const sent: HairRequest[] = [];
+  const c = new HairClient(head, new IdleTracker(), () => undefined, undefined, () => ({
+    post: (request) => sent.push(request),
+    terminate: () => undefined,
+    inWorker: true,
+  }));
+  return { c, sent };
 }
 
 describe('the hair client', () => {
@@ -51,7 +64,20 @@ describe('the hair client', () => {
     expect(arrived).toEqual([]);
   });
 
-  it('regrows everything when the roots or points per strand change, and removes deleted wisps at once', async () => {
+  it('sends all the root settings and regrows everything when the seed or density scale changes', () => {
+    const { c, sent } = recording();
+    c.update(style);
+    for (const params of [{ densityScale: 0.7 }, { seed: 42 }]) {
+      sent.length = 0;
+      const next = setHairParams(style, { params });
+      c.update(next);
+      expect(sent.map((r) => r.type)).toEqual(['roots', 'generate']);
+      expect(sent[0]).toEqual({ type: 'roots', settings: { density: next.density, densityScale: next.hair.densityScale, seed: next.hair.seed } });
+      expect((sent[1] as Extract<HairRequest, { type: 'generate' }>).wisps).toEqual(next.wisps);
+    }
+  });
+
+  it('regrows everything when the points per strand change, and removes deleted wisps at once', async () => {
     const { c, idle, arrived } = client();
     c.update(style);
     await idle.whenIdle();
@@ -92,5 +118,51 @@ describe('the hair client', () => {
       [w.id, 2],
       [style.wisps[0]!.id, 1],
     ]);
+  });
+
+  it('after a density dab on one wisp’s triangles tells the worker those densities and asks for exactly that wisp', async () => {
+    const w = style.wisps[1]!;
+    const triangles = w.triangles.slice(5, 25);
+    const painted = setDensity(style, { head, triangles, density: 240 });
+    const { c, sent } = recording();
+    c.update(style);
+    sent.length = 0;
+    c.update(painted);
+    expect(sent.map((r) => r.type)).toEqual(['density', 'generate']);
+    const density = sent[0] as Extract<HairRequest, { type: 'density' }>;
+    expect(Array.from(density.edit.triangles)).toEqual([...triangles].sort((a, b) => a - b));
+    expect(Array.from(density.edit.densities)).toEqual(triangles.map(() => 240));
+    expect((sent[1] as Extract<HairRequest, { type: 'generate' }>).wisps).toEqual([w]);
+
+    // Through the real service: only that wisp arrives, grown as a generator told the whole new map grows it.
+    const real = client();
+    real.c.update(style);
+    await real.idle.whenIdle();
+    real.arrived.length = 0;
+    real.c.update(painted);
+    await real.idle.whenIdle();
+    expect(real.arrived.map(([id]) => id)).toEqual([w.id]);
+    const fresh = new HairGenerator(head);
+    fresh.setRootSettings({ density: painted.density, densityScale: painted.hair.densityScale, seed: painted.hair.seed });
+    expect(real.arrived[0]![1]!.positions).toEqual(fresh.generateWisp(w, painted.hair).positions);
+  });
+
+  it('asks for no wisp when a density edit changes no wisp’s root count', () => {
+    const { c, sent } = recording();
+    c.update(style);
+    sent.length = 0;
+    // Off every wisp: the worker learns the density, nothing grows again.
+    const owned = new Set(style.wisps.flatMap((w) => w.triangles));
+    const bare = Array.from(head.scalpTriangles).filter((t) => !owned.has(t)).slice(0, 20);
+    const offWisps = setDensity(style, { head, triangles: bare, density: 300 });
+    c.update(offWisps);
+    expect(sent.map((r) => r.type)).toEqual(['density']);
+    // On a wisp, by too little to change its triangle's count.
+    sent.length = 0;
+    const t = style.wisps[0]!.triangles[3]!;
+    const same = (d: number) => rootCount(d * 1e4, head.topology.areas[t]!, rootDither(t));
+    const nudge = [150.5, 149.5, 151, 149].find((d) => same(d) === same(150))!;
+    c.update(setDensity(offWisps, { head, triangles: [t], density: nudge }));
+    expect(sent.map((r) => r.type)).toEqual(['density']);
   });
 });

@@ -4,7 +4,7 @@ import type { HeadMesh } from '../../src/geometry/head/HeadMesh';
 import { buildMannequinHead } from '../../src/geometry/head/mannequin';
 import { HairGenerator } from '../../src/model/HairGenerator';
 import { emptyStyle, type HairStyle, type WispId } from '../../src/model/HairStyle';
-import { createWisp, deleteWisp, moveControlPoint, setHairParams } from '../../src/model/ops';
+import { createWisp, deleteWisp, moveControlPoint, setDensity, setHairParams } from '../../src/model/ops';
 import { HairClient, type ArrivedStrands } from '../../src/worker/HairClient';
 import { connectHairService, type ConnectHairService, type HairPlace } from '../../src/worker/HairTransport';
 import type { HairReply, HairRequest } from '../../src/worker/protocol';
@@ -110,6 +110,30 @@ describe('the hair client when its worker crashes', () => {
     client.update(edited);
     expect(generates(second).at(-1)!.wisps.map((w) => w.id)).toEqual([latest.wisps[0]!.id]);
     expect(generates(workers[0]!)).toHaveLength(3);
+  });
+
+  it('after density edits sent as changes, gives a restarted worker the latest density map in full', async () => {
+    const { client, idle, arrived, workers } = studio();
+    client.update(style);
+    answer(workers[0]!, generates(workers[0]!)[0]!, 1);
+    const w = style.wisps[2]!;
+    const once = setDensity(style, { head, triangles: w.triangles.slice(0, 10), density: 220 });
+    const twice = setDensity(once, { head, triangles: w.triangles.slice(5, 15), density: 90 });
+    client.update(once);
+    client.update(twice);
+    const first = workers[0]!;
+    expect(first.sent.map((r) => r.type)).toEqual(['head', 'roots', 'generate', 'density', 'generate', 'density', 'generate']);
+    expect(generates(first).slice(1).map((r) => r.wisps.map((x) => x.id))).toEqual([[w.id], [w.id]]);
+
+    first.fail('hair worker failed: boom');
+    const second = workers[1]!;
+    expect(second.sent.map((r) => r.type)).toEqual(['head', 'roots', 'generate']);
+    expect(second.sent[1]).toEqual({ type: 'roots', settings: { density: twice.density, densityScale: twice.hair.densityScale, seed: twice.hair.seed } });
+    expect(generates(second)[0]!.wisps).toEqual(twice.wisps);
+    arrived.length = 0;
+    answer(second, generates(second)[0]!, 2);
+    await idle.whenIdle();
+    expect(arrived.map(([id, s]) => [id, s!.positions[0]])).toEqual(twice.wisps.map((x) => [x.id, 2]));
   });
 
   it('ignores whatever the dead worker still says', async () => {

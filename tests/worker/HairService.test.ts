@@ -2,8 +2,9 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import type { HeadMesh } from '../../src/geometry/head/HeadMesh';
 import { buildMannequinHead } from '../../src/geometry/head/mannequin';
 import { HairGenerator } from '../../src/model/HairGenerator';
+import { densityChanges } from '../../src/model/density';
 import { emptyStyle, type HairStyle } from '../../src/model/HairStyle';
-import { createWisp, moveControlPoint } from '../../src/model/ops';
+import { createWisp, moveControlPoint, setDensity } from '../../src/model/ops';
 import { HairService } from '../../src/worker/HairService';
 import type { HairReply } from '../../src/worker/protocol';
 
@@ -58,6 +59,28 @@ describe('the hair service', () => {
       const wisp = style.wisps.find((w) => w.id === reply.wispId)!;
       expect(reply.positions).toEqual(local.generateWisp(wisp, style.hair).positions);
     }
+  });
+
+  it('takes a density edit for some triangles and grows what a generator told the whole new map grows', () => {
+    const { s, replies, run } = service();
+    s.handle({ type: 'generate', requestId: 1, hair: style.hair, wisps: style.wisps });
+    run();
+    const first = new Map(replies.map(({ reply }) => [reply.type === 'wisp' ? reply.wispId : '', reply.type === 'wisp' ? reply.positions : null]));
+    replies.length = 0;
+    const painted = setDensity(style, { head, triangles: style.wisps[0]!.triangles.slice(0, 20), density: 320 });
+    const changes = densityChanges(head, style.density, painted.density);
+    // A request for the other wisp, queued before the edit, is answered after it: its roots are the same either way.
+    s.handle({ type: 'generate', requestId: 2, hair: style.hair, wisps: [style.wisps[1]!] });
+    s.handle({ type: 'density', edit: { triangles: changes.triangles, densities: changes.after } });
+    s.handle({ type: 'generate', requestId: 3, hair: style.hair, wisps: [style.wisps[0]!] });
+    run();
+    const local = new HairGenerator(head);
+    local.setRootSettings({ density: painted.density, densityScale: painted.hair.densityScale, seed: painted.hair.seed });
+    const wisps = replies.flatMap(({ reply }) => (reply.type === 'wisp' ? [reply] : []));
+    expect(wisps.map((r) => r.wispId)).toEqual([style.wisps[1]!.id, style.wisps[0]!.id]);
+    expect(wisps[0]!.positions).toEqual(first.get(style.wisps[1]!.id));
+    for (const reply of wisps) expect(reply.positions).toEqual(local.generateWisp(style.wisps.find((w) => w.id === reply.wispId)!, style.hair).positions);
+    expect(wisps[1]!.strandCount).toBeGreaterThan(first.get(style.wisps[0]!.id)!.length / (3 * style.hair.pointsPerStrand));
   });
 
   it('skips a wisp that a later queued request asks for again (a drag sends many)', () => {

@@ -41,28 +41,44 @@ export class PointHashGrid {
     this.slotHead[slot] = id;
   }
 
-  /** Distance to the nearest point, or `cap` if none is nearer (cap ≤ one cell is exact). */
-  nearestDistance(x: number, y: number, z: number, cap: number): number {
-    const ix = Math.floor(x / this.cell);
-    const iy = Math.floor(y / this.cell);
-    const iz = Math.floor(z / this.cell);
-    let best = cap * cap;
-    for (let dz = -1; dz <= 1; dz++) {
-      for (let dy = -1; dy <= 1; dy++) {
-        for (let dx = -1; dx <= 1; dx++) {
-          const slot = this.findSlot(ix + dx, iy + dy, iz + dz, false);
+  /**
+   * Squared distance to the nearest point, or `cap2` if none is nearer; or,
+   * as soon as a point at most √`beaten2` away turns up, that point's
+   * squared distance (the caller only asks whether the query can beat a
+   * best-so-far, and it cannot). Exact for any cap and cell size: it visits
+   * every cell the cap's ball reaches (with a cell of at least twice the
+   * cap, at most 2 × 2 × 2), and the minimum over the same points does not
+   * depend on how they are bucketed.
+   */
+  nearestSquared(x: number, y: number, z: number, cap2: number, beaten2 = -1): number {
+    const cell = this.cell;
+    const cap = Math.sqrt(cap2);
+    const x0 = Math.floor((x - cap) / cell);
+    const x1 = Math.floor((x + cap) / cell);
+    const y0 = Math.floor((y - cap) / cell);
+    const y1 = Math.floor((y + cap) / cell);
+    const z0 = Math.floor((z - cap) / cell);
+    const z1 = Math.floor((z + cap) / cell);
+    let best = cap2;
+    for (let iz = z0; iz <= z1; iz++) {
+      for (let iy = y0; iy <= y1; iy++) {
+        for (let ix = x0; ix <= x1; ix++) {
+          const slot = this.findSlot(ix, iy, iz, false);
           if (slot < 0) continue;
           for (let p = this.slotHead[slot]!; p >= 0; p = this.next[p]!) {
             const ex = this.points[p * 3]! - x;
             const ey = this.points[p * 3 + 1]! - y;
             const ez = this.points[p * 3 + 2]! - z;
             const d2 = ex * ex + ey * ey + ez * ez;
-            if (d2 < best) best = d2;
+            if (d2 < best) {
+              if (d2 <= beaten2) return d2;
+              best = d2;
+            }
           }
         }
       }
     }
-    return Math.sqrt(best);
+    return best;
   }
 
   private findSlot(ix: number, iy: number, iz: number, create: boolean): number {

@@ -140,7 +140,7 @@ export function memberControlOffsets(
  * Points that would fall inside the head are pushed out to SKIN_MARGIN.
  *
  * @param roots xyz of the members' roots, metres, on the scalp
- * @param rootIds a stable identity per root (its index in the root field): seeds its draws
+ * @param rootIds a stable identity per root (rootId: its triangle and its index in the triangle's list, whatever the density): seeds its draws
  */
 export function generateMembers(
   key: KeyStrandSampling,

@@ -17,7 +17,53 @@ beforeAll(() => {
 });
 
 function rootsOf(f: RootField, t: number): number[] {
-  return Array.from({ length: f.start[t + 1]! - f.start[t]! }, (_, i) => f.start[t]! + i);
+  return Array.from({ length: f.counts[t]! }, (_, i) => f.start[t]! + i);
+}
+
+/** Every root's xyz, triangle after triangle. */
+function rootPositions(f: RootField): Float32Array {
+  const out = new Float32Array(f.count * 3);
+  let n = 0;
+  for (let t = 0; t < f.counts.length; t++) for (const r of rootsOf(f, t)) out.set(f.positions.subarray(r * 3, r * 3 + 3), 3 * n++);
+  return out;
+}
+
+/**
+ * The nearest other root of every root: the closest pair's distance, and the
+ * median of nearest distances over the local mean spacing (`spacing` of the
+ * root's triangle), over the roots on triangles `among` picks (all of them
+ * unless given).
+ */
+function neighbours(f: RootField, spacing: (t: number) => number, among: (t: number) => boolean = () => true): { closest: number; medianRatio: number } {
+  const positions = rootPositions(f);
+  const triangleOf = new Uint32Array(f.count);
+  for (let t = 0, n = 0; t < f.counts.length; t++) for (let j = 0; j < f.counts[t]!; j++) triangleOf[n++] = t;
+  let cell = 0;
+  for (const t of head.scalpTriangles) cell = Math.max(cell, spacing(t));
+  const grid = new Map<string, number[]>();
+  const key = (x: number, y: number, z: number) => `${Math.floor(x / cell)},${Math.floor(y / cell)},${Math.floor(z / cell)}`;
+  for (let r = 0; r < f.count; r++) {
+    const k = key(positions[r * 3]!, positions[r * 3 + 1]!, positions[r * 3 + 2]!);
+    (grid.get(k) ?? grid.set(k, []).get(k)!).push(r);
+  }
+  let closest = Infinity;
+  const ratios: number[] = [];
+  for (let r = 0; r < f.count; r++) {
+    const [x, y, z] = [positions[r * 3]!, positions[r * 3 + 1]!, positions[r * 3 + 2]!];
+    const [ix, iy, iz] = [Math.floor(x / cell), Math.floor(y / cell), Math.floor(z / cell)];
+    let best = Infinity;
+    for (let dx = -1; dx <= 1; dx++)
+      for (let dy = -1; dy <= 1; dy++)
+        for (let dz = -1; dz <= 1; dz++)
+          for (const q of grid.get(`${ix + dx},${iy + dy},${iz + dz}`) ?? []) {
+            if (q === r) continue;
+            best = Math.min(best, Math.hypot(positions[q * 3]! - x, positions[q * 3 + 1]! - y, positions[q * 3 + 2]! - z));
+          }
+    closest = Math.min(closest, best);
+    if (among(triangleOf[r]!)) ratios.push(best / spacing(triangleOf[r]!));
+  }
+  ratios.sort((a, b) => a - b);
+  return { closest, medianRatio: ratios[Math.floor(ratios.length / 2)]! };
 }
 
 describe('the root field', () => {
@@ -46,57 +92,62 @@ describe('the root field', () => {
     expect(worstPlane).toBeLessThan(1e-7); // 0.1 µm
     expect(worstInside).toBeLessThan(1e-4);
     // Off the scalp, nothing grows.
-    for (let t = 0; t < head.indices.length / 3; t++) if (!head.scalpMask[t]) expect(field.start[t + 1]).toBe(field.start[t]);
+    for (let t = 0; t < head.indices.length / 3; t++) if (!head.scalpMask[t]) expect(field.counts[t]).toBe(0);
   });
 
-  it('grows density × area roots: exactly per triangle after rounding, within 5 % overall', () => {
+  it('grows density × area roots: within one per triangle, without bias over runs and the scalp', () => {
     const counts = rootCounts(head, density);
     let expected = 0;
     for (const t of head.scalpTriangles) {
-      expect(field.start[t + 1]! - field.start[t]!).toBe(counts[t]);
-      expected += density[t]! * head.topology.areas[t]!;
+      const exact = density[t]! * head.topology.areas[t]!;
+      expect(field.counts[t]).toBe(counts[t]);
+      expect(Math.abs(counts[t]! - exact)).toBeLessThan(1);
+      expected += exact;
     }
-    expect(Math.abs(field.count - expected) / expected).toBeLessThan(0.05);
-    // Rounding errors never pile up: any run of consecutive triangles is within one root.
+    expect(Math.abs(field.count - expected) / expected).toBeLessThan(0.001);
+    // Each triangle rounds by itself (so a density edit recounts only its own
+    // triangles): a run's rounding errors add up like a random walk of
+    // σ ≈ √(n/12) roots, not within one root as error diffusion would keep
+    // them. 5,000 triangles: σ ≈ 20 of about 19,000 roots; allow 4σ.
     let run = 0;
     let runExpected = 0;
     for (const t of head.scalpTriangles.subarray(1000, 6000)) {
       run += counts[t]!;
       runExpected += density[t]! * head.topology.areas[t]!;
     }
-    expect(Math.abs(run - runExpected)).toBeLessThanOrEqual(1);
+    expect(Math.abs(run - runExpected)).toBeLessThanOrEqual(4 * Math.sqrt(5000 / 12));
   });
 
-  it('keeps every pair of roots at least the minimum distance apart', () => {
+  it('keeps every pair of roots at least the minimum distance apart, as blue noise', () => {
     const spacing = 1 / Math.sqrt(120 * PER_CM2);
-    const minimum = MIN_ROOT_DISTANCE_FACTOR * spacing;
-    const cell = spacing;
-    const grid = new Map<string, number[]>();
-    const key = (x: number, y: number, z: number) => `${Math.floor(x / cell)},${Math.floor(y / cell)},${Math.floor(z / cell)}`;
-    for (let r = 0; r < field.count; r++) {
-      const k = key(field.positions[r * 3]!, field.positions[r * 3 + 1]!, field.positions[r * 3 + 2]!);
-      (grid.get(k) ?? grid.set(k, []).get(k)!).push(r);
-    }
-    let closest = Infinity;
-    const nearest: number[] = [];
-    for (let r = 0; r < field.count; r++) {
-      const [x, y, z] = [field.positions[r * 3]!, field.positions[r * 3 + 1]!, field.positions[r * 3 + 2]!];
-      const [ix, iy, iz] = [Math.floor(x / cell), Math.floor(y / cell), Math.floor(z / cell)];
-      let best = Infinity;
-      for (let dx = -1; dx <= 1; dx++)
-        for (let dy = -1; dy <= 1; dy++)
-          for (let dz = -1; dz <= 1; dz++)
-            for (const q of grid.get(`${ix + dx},${iy + dy},${iz + dz}`) ?? []) {
-              if (q === r) continue;
-              best = Math.min(best, Math.hypot(field.positions[q * 3]! - x, field.positions[q * 3 + 1]! - y, field.positions[q * 3 + 2]! - z));
-            }
-      closest = Math.min(closest, best);
-      nearest.push(best);
-    }
-    expect(closest).toBeGreaterThanOrEqual(minimum);
+    const { closest, medianRatio } = neighbours(field, () => spacing);
+    expect(closest).toBeGreaterThanOrEqual(MIN_ROOT_DISTANCE_FACTOR * spacing);
     // Blue noise: typical neighbours near the mean spacing, not clumped.
-    nearest.sort((a, b) => a - b);
-    expect(nearest[Math.floor(nearest.length / 2)]! / spacing).toBeGreaterThan(0.65);
+    expect(medianRatio).toBeGreaterThan(0.65);
+  });
+
+  it('keeps them so across the border of a painted region (80 and 200/cm² either side of x = 0)', () => {
+    const painted = new Float64Array(density.length);
+    const rightSide = (t: number) => head.positions[head.indices[t * 3]! * 3]! > 0;
+    for (const t of head.scalpTriangles) painted[t] = (rightSide(t) ? 200 : 80) * PER_CM2;
+    const split = sampleRootField(head, painted, 7);
+    // No pair closer than the denser side allows (the tightest anywhere) …
+    const spacing = (t: number) => 1 / Math.sqrt(painted[t]!);
+    const { closest, medianRatio } = neighbours(split, spacing);
+    expect(closest).toBeGreaterThanOrEqual(MIN_ROOT_DISTANCE_FACTOR / Math.sqrt(200 * PER_CM2));
+    expect(medianRatio).toBeGreaterThan(0.65);
+    // … and blue noise right at the border, on either side: the denser side's
+    // extra points were placed around points of the sparser side's that it
+    // does not use, which packs them a little (median ≈ 0.74 there, 0.76 away).
+    const atBorder = (t: number) => Math.abs(head.positions[head.indices[t * 3]! * 3]!) < 0.003;
+    for (const side of [true, false]) expect(neighbours(split, spacing, (t) => atBorder(t) && rightSide(t) === side).medianRatio).toBeGreaterThan(0.65);
+    // … and in count: each side grows its own density × area.
+    for (const side of [true, false]) {
+      const triangles = Array.from(head.scalpTriangles).filter((t) => rightSide(t) === side);
+      const expected = triangles.reduce((s, t) => s + painted[t]! * head.topology.areas[t]!, 0);
+      const grown = triangles.reduce((s, t) => s + split.counts[t]!, 0);
+      expect(Math.abs(grown / expected - 1)).toBeLessThan(0.002);
+    }
   });
 
   it('covers the whole scalp evenly: strands per equal-area patch within ±20 % of the mean', () => {
@@ -107,7 +158,7 @@ describe('the root field', () => {
     let roots = 0;
     for (const t of head.scalpTriangles) {
       area += head.topology.areas[t]!;
-      roots += field.start[t + 1]! - field.start[t]!;
+      roots += field.counts[t]!;
       if (area >= patchArea) {
         patches.push({ area, roots });
         area = 0;
@@ -120,7 +171,7 @@ describe('the root field', () => {
     const wisps = partitionScalp(head, 60);
     for (const triangles of wisps) {
       const a = triangles.reduce((s, t) => s + head.topology.areas[t]!, 0);
-      const n = triangles.reduce((s, t) => s + field.start[t + 1]! - field.start[t]!, 0);
+      const n = triangles.reduce((s, t) => s + field.counts[t]!, 0);
       expect(Math.abs(n / a / mean - 1)).toBeLessThan(0.2);
     }
   });
@@ -130,20 +181,20 @@ describe('the root field', () => {
     const crown = head.scalpTriangles.subarray(0, 2000);
     for (const t of crown) painted[t] = 240 * PER_CM2;
     const denser = sampleRootField(head, painted, 7);
-    const count = (f: RootField) => Array.from(crown).reduce((s, t) => s + f.start[t + 1]! - f.start[t]!, 0);
+    const count = (f: RootField) => Array.from(crown).reduce((s, t) => s + f.counts[t]!, 0);
     expect(count(denser) / count(field)).toBeCloseTo(2, 1);
   });
 
-  it('is the same for the same seed and different for another', () => {
+  it('is the same for the same seed and different for another, with the same counts', () => {
     const again = sampleRootField(head, density, 7);
     expect(again.positions).toEqual(field.positions);
     const other = sampleRootField(head, density, 8);
-    expect(other.count).toBe(field.count);
+    expect(other.counts).toEqual(field.counts);
     expect(other.positions).not.toEqual(field.positions);
   });
 
   it('gives each root a unit normal pointing out of the head', () => {
-    for (let r = 0; r < field.count; r += 13) {
+    for (let r = 0; r < field.positions.length / 3; r += 13) {
       const n = [field.normals[r * 3]!, field.normals[r * 3 + 1]!, field.normals[r * 3 + 2]!];
       expect(Math.hypot(...n)).toBeCloseTo(1, 5);
       const p = [field.positions[r * 3]!, field.positions[r * 3 + 1]!, field.positions[r * 3 + 2]!];
