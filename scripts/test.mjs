@@ -1,10 +1,13 @@
-// npm test: install what is missing, then typecheck, unit tests (Vitest) and
-// browser tests (Playwright); ends with one line `tests: N passed, M failed`
-// over all of them, and a non-zero exit code if anything failed.
+// npm test: install what is missing, then typecheck, unit tests (Vitest),
+// browser tests (Playwright, Chromium) and the Firefox smoke tests; ends with
+// one line `tests: N passed, M failed` over all of them, and a non-zero exit
+// code if anything failed. Where Firefox cannot be had, its tests are
+// skipped (said so, counted neither way).
 import { spawnSync } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, rmSync } from 'node:fs';
 import { join } from 'node:path';
 import { ensureChromium, ensureDependencies } from './install.mjs';
+import { firefoxStep } from '../e2e-firefox/step.mjs';
 
 const root = new URL('..', import.meta.url).pathname;
 const bin = (name) => join(root, 'node_modules', '.bin', name);
@@ -78,6 +81,20 @@ if (e2e?.stats) {
   problems.push('playwright wrote no report');
 }
 
+// 4. Firefox smoke tests (e2e-firefox/): Firefox ESR under xvfb-run, its pictures against Chromium's.
+let firefoxSkipped = null;
+try {
+  const firefox = await firefoxStep();
+  passed += firefox.passed;
+  failed += firefox.failed;
+  problems.push(...firefox.problems);
+  firefoxSkipped = firefox.skipped;
+} catch (error) {
+  failed++;
+  problems.push(`the Firefox step failed outside any test: ${error instanceof Error ? error.message : error}`);
+}
+
 for (const problem of problems) console.log(`! ${problem}`);
+if (firefoxSkipped) console.log(`Firefox smoke tests skipped: ${firefoxSkipped}`);
 console.log(`tests: ${passed} passed, ${failed} failed`);
 process.exit(failed > 0 ? 1 : 0);
