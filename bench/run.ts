@@ -13,6 +13,7 @@ import { benchInBrowser } from './browser/studioBench';
 import { buildMannequinHead } from '../src/geometry/head/mannequin';
 import { benchHairGeneration } from './model/hairGeneration';
 import { benchHeadBuild } from './model/headBuild';
+import { benchHeadImport } from './model/headImport';
 import { benchShareLinks } from './share/shareLinks';
 import { benchBundle } from './build/bundleSize';
 import { printTable, type BenchResults } from './table';
@@ -20,6 +21,7 @@ import { printTable, type BenchResults } from './table';
 const notes: Record<string, string> = {
   'head.build_cold_ms': 'mannequin build, first in a fresh Node process',
   'head.build_ms': 'mannequin build, median of 8 warm builds (Node); goal < 300',
+  'head.import_scan_ms': 'the scanned LeePerrySmith.glb read and built into a head to style on (Node), median of 3',
   'head.build_browser_ms': 'mannequin build in Chromium, median of 7',
   'boot.first_frame_ms': 'page load to first frame at 1024x768, median of 3 loads',
   'model.paper_roots_ms': 'root field for the paper-scale head (sampled once per density map and seed)',
@@ -66,7 +68,7 @@ const head = buildMannequinHead();
 const bundle = await benchBundle();
 const share = benchShareLinks(head);
 Object.assign(notes, share.notes);
-const results: BenchResults = { ...benchHeadBuild(), ...benchHairGeneration(head), ...share.results, ...bundle };
+const results: BenchResults = { ...benchHeadBuild(), ...(await benchHeadImport()), ...benchHairGeneration(head), ...share.results, ...bundle };
 if (!process.argv.includes('--node-only')) Object.assign(results, await benchInBrowser());
 printTable(results, notes);
 const ratio = (a: string, b: string): string => (results[a] && results[b] ? (results[a]! / results[b]!).toFixed(2) : 'n/a');

@@ -34,7 +34,11 @@ export class Autosaver {
     history.subscribe(() => {
       if (!history.inGesture) this.schedule();
     });
-    const flushNow = (): void => void this.flush();
+    // Only what is waiting for its write: encoding the whole session again when nothing changed
+    // takes long enough on a large style that a closing tab may cut it short.
+    const flushNow = (): void => {
+      if (this.timer) void this.flush();
+    };
     window.addEventListener('pagehide', flushNow);
     document.addEventListener('visibilitychange', () => {
       if (document.visibilityState === 'hidden') flushNow();
@@ -73,7 +77,6 @@ export class Autosaver {
     return this.saved;
   }
 
-  /** Writes now what is committed (a drag under way is not). */
   /**
    * Writes `session` as the kept work instead of the history and stops
    * keeping anything after it: the studio is about to reload onto another
@@ -89,6 +92,7 @@ export class Autosaver {
 
   private stopped = false;
 
+  /** Writes now what is committed (a drag under way is not). */
   async flush(): Promise<void> {
     if (this.timer) clearTimeout(this.timer);
     this.timer = null;

@@ -190,7 +190,7 @@ export class HairStrands {
     this.ribbonUniforms.uFrames!.value = this.frames.texture;
     // The light of new points comes from the maps as they are; the maps
     // themselves are rebuilt when the studio is next idle.
-    if (sent) this.frames.update(renderer, sent.from, sent.to);
+    for (const rows of sent) this.frames.update(renderer, rows.from, rows.to);
     if (this.slotListDirty) this.rebuildSlotList();
   }
 

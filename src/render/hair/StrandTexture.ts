@@ -1,4 +1,5 @@
 import { Box2, DataTexture, FloatType, NearestFilter, RGBFormat, Vector2, type WebGLRenderer } from 'three';
+import { RowRanges, type RowRange } from './RowRanges';
 
 /** Texels per row: within every WebGL2's MAX_TEXTURE_SIZE (8192 on SwiftShader). */
 export const STRAND_TEXTURE_WIDTH = 4096;
@@ -13,8 +14,7 @@ export class StrandTexture {
   texture: DataTexture;
   private data: Float32Array;
   private rows: number;
-  private dirtyFrom = Infinity;
-  private dirtyTo = -Infinity;
+  private readonly dirty = new RowRanges();
   private fullUpload = true;
   /** Uploaded bytes since the last call to takeUploadedBytes(): tests check edits stay local. */
   private uploaded = 0;
@@ -58,8 +58,7 @@ export class StrandTexture {
     this.data.set(positions, first * 3);
     const points = positions.length / 3;
     if (points === 0) return;
-    this.dirtyFrom = Math.min(this.dirtyFrom, Math.floor(first / STRAND_TEXTURE_WIDTH));
-    this.dirtyTo = Math.max(this.dirtyTo, Math.floor((first + points - 1) / STRAND_TEXTURE_WIDTH) + 1);
+    this.dirty.add(Math.floor(first / STRAND_TEXTURE_WIDTH), Math.floor((first + points - 1) / STRAND_TEXTURE_WIDTH) + 1);
   }
 
   /** A copy of `count` points from point index `first` (from the CPU mirror). */
@@ -74,28 +73,29 @@ export class StrandTexture {
 
   /**
    * Sends what changed to the GPU: the whole texture after a resize, else
-   * only the dirty rows. Returns the rows [from, to) sent, or null.
+   * only the rows written, range by range. Returns the rows sent.
    */
-  upload(renderer: WebGLRenderer): { from: number; to: number } | null {
-    let sent: { from: number; to: number } | null = null;
+  upload(renderer: WebGLRenderer): RowRange[] {
+    const dirty = this.dirty.take();
     if (this.fullUpload) {
-      sent = { from: 0, to: this.rows };
       this.texture.needsUpdate = true;
       renderer.initTexture(this.texture);
       this.uploaded += this.data.byteLength;
       this.fullUpload = false;
-    } else if (this.dirtyTo > this.dirtyFrom) {
-      sent = { from: this.dirtyFrom, to: this.dirtyTo };
-      // A CPU-side view of the same data; copyTextureToTexture uploads the
-      // region from it with texSubImage2D (it is never itself uploaded).
-      const source = new DataTexture(this.data, STRAND_TEXTURE_WIDTH, this.rows, RGBFormat, FloatType);
-      const region = new Box2(new Vector2(0, this.dirtyFrom), new Vector2(STRAND_TEXTURE_WIDTH, this.dirtyTo));
-      renderer.copyTextureToTexture(source, this.texture, region, new Vector2(0, this.dirtyFrom));
-      this.uploaded += (this.dirtyTo - this.dirtyFrom) * STRAND_TEXTURE_WIDTH * 12;
+      return [{ from: 0, to: this.rows }];
     }
-    this.dirtyFrom = Infinity;
-    this.dirtyTo = -Infinity;
-    return sent;
+    if (dirty.length === 0) return dirty;
+    for (const { from, to } of dirty) {
+      // A CPU-side view of just these rows, uploaded with texSubImage2D by
+      // copyTextureToTexture (the view itself is never a texture): the call
+      // is handed these rows' bytes, not the whole mirror and an offset.
+      const rows = this.data.subarray(from * STRAND_TEXTURE_WIDTH * 3, to * STRAND_TEXTURE_WIDTH * 3);
+      const source = new DataTexture(rows, STRAND_TEXTURE_WIDTH, to - from, RGBFormat, FloatType);
+      const region = new Box2(new Vector2(0, 0), new Vector2(STRAND_TEXTURE_WIDTH, to - from));
+      renderer.copyTextureToTexture(source, this.texture, region, new Vector2(0, from));
+      this.uploaded += (to - from) * STRAND_TEXTURE_WIDTH * 12;
+    }
+    return dirty;
   }
 
   /** Bytes uploaded since the last call. */

@@ -1,3 +1,4 @@
+import { WebGLRenderTarget } from 'three';
 import type { Studio } from '../../app/Studio';
 import { setDensity } from '../../model/ops';
 
@@ -7,21 +8,33 @@ import { setDensity } from '../../model/ops';
  * the canvas, through the real tool, op, hair client, worker and upload —
  * from the pointer-down to every regrown wisp's strands on the GPU — against
  * a density change over the whole scalp sent down the same path (store →
- * client → worker → upload), which regrows every wisp. Frames are held off
- * meanwhile (a software frame of a full head takes seconds and is not what
- * is measured); each edit is undone, untimed, before the next.
+ * client → worker → upload), which regrows every wisp; both until the GPU
+ * has the strands and their per-point frames. Drawing is left out: frames
+ * are held off (a software frame of a full head takes seconds), and so are
+ * the panels and bars (in software WebGL the page's own repaint after each
+ * change shares the GPU thread, about 40 ms, which is drawing too). Each
+ * edit is undone, untimed, before the next.
  */
 export async function benchDensityDab(studio: Studio, dabs: number, regens: number): Promise<{ dab: number[]; full: number[]; strands: number }> {
   const { head, editorState: state, viewport } = studio;
   const canvas = viewport.renderer.domElement;
   const renderer = viewport.renderer;
   const gl = renderer.getContext();
+  // A one-pixel read waits for the GPU to finish what it was given before (Chrome's finish() does not wait).
+  const probe = new WebGLRenderTarget(1, 1);
+  const finish = (): void => {
+    renderer.setRenderTarget(probe);
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+    renderer.setRenderTarget(null);
+  };
+  const panels = [...document.querySelectorAll<HTMLElement>('#toolbar, #tools, #panels, #status')];
   studio.editor.setTool('density');
   state.brushRadius = 0.008;
   state.brushDensity = 100;
   state.changed();
   await studio.idle.whenIdle();
   viewport.frames.suspend();
+  for (const panel of panels) panel.style.visibility = 'hidden';
   try {
     const at = scalpPixel(studio);
     const rect = canvas.getBoundingClientRect();
@@ -32,7 +45,7 @@ export async function benchDensityDab(studio: Studio, dabs: number, regens: numb
     const uploaded = async (): Promise<void> => {
       await studio.idle.whenIdle();
       studio.scene.hair.prepare(renderer);
-      gl.finish();
+      finish();
     };
     const undo = async (): Promise<void> => {
       studio.session.undo();
@@ -41,17 +54,22 @@ export async function benchDensityDab(studio: Studio, dabs: number, regens: numb
     const everyTriangle = [...head.scalpTriangles];
     const dab: number[] = [];
     const full: number[] = [];
+    const dabOnce = async (): Promise<number> => {
+      const before = studio.store.current;
+      const start = performance.now();
+      fire('pointerdown');
+      fire('pointerup');
+      await uploaded();
+      const ms = performance.now() - start;
+      if (studio.store.current === before) throw new Error('the dab changed nothing: the brush missed the scalp');
+      await undo();
+      return ms;
+    };
+    // Software WebGL runs behind the page: the frames drawn before this are still being rasterised. Let them finish, and warm up.
+    finish();
+    await dabOnce();
     for (let i = 0; i < Math.max(dabs, regens); i++) {
-      if (i < dabs) {
-        const before = studio.store.current;
-        const start = performance.now();
-        fire('pointerdown');
-        fire('pointerup');
-        await uploaded();
-        dab.push(performance.now() - start);
-        if (studio.store.current === before) throw new Error('the dab changed nothing: the brush missed the scalp');
-        await undo();
-      }
+      if (i < dabs) dab.push(await dabOnce());
       if (i < regens) {
         const start = performance.now();
         studio.session.apply('Density', (doc) => setDensity(doc, { head, triangles: everyTriangle, density: 100 }));
@@ -62,6 +80,8 @@ export async function benchDensityDab(studio: Studio, dabs: number, regens: numb
     }
     return { dab, full, strands: studio.hair.counts().strands };
   } finally {
+    for (const panel of panels) panel.style.visibility = '';
+    probe.dispose();
     viewport.frames.resume();
     studio.editor.setTool('style');
     await studio.idle.whenIdle();
