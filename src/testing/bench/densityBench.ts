@@ -1,6 +1,6 @@
-import { WebGLRenderTarget } from 'three';
 import type { Studio } from '../../app/Studio';
 import { setDensity } from '../../model/ops';
+import { gpuFinish, hidePanels } from './gpu';
 
 /**
  * `edit.density_dab_ms` and `edit.full_regen_ms`: one density dab of the
@@ -11,30 +11,21 @@ import { setDensity } from '../../model/ops';
  * client → worker → upload), which regrows every wisp; both until the GPU
  * has the strands and their per-point frames. Drawing is left out: frames
  * are held off (a software frame of a full head takes seconds), and so are
- * the panels and bars (in software WebGL the page's own repaint after each
- * change shares the GPU thread, about 40 ms, which is drawing too). Each
- * edit is undone, untimed, before the next.
+ * the panels and bars (see hidePanels). Each edit is undone, untimed,
+ * before the next.
  */
 export async function benchDensityDab(studio: Studio, dabs: number, regens: number): Promise<{ dab: number[]; full: number[]; strands: number }> {
   const { head, editorState: state, viewport } = studio;
   const canvas = viewport.renderer.domElement;
   const renderer = viewport.renderer;
-  const gl = renderer.getContext();
-  // A one-pixel read waits for the GPU to finish what it was given before (Chrome's finish() does not wait).
-  const probe = new WebGLRenderTarget(1, 1);
-  const finish = (): void => {
-    renderer.setRenderTarget(probe);
-    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
-    renderer.setRenderTarget(null);
-  };
-  const panels = [...document.querySelectorAll<HTMLElement>('#toolbar, #tools, #panels, #status')];
+  const finish = (): void => gpuFinish(renderer);
   studio.editor.setTool('density');
   state.brushRadius = 0.008;
   state.brushDensity = 100;
   state.changed();
   await studio.idle.whenIdle();
   viewport.frames.suspend();
-  for (const panel of panels) panel.style.visibility = 'hidden';
+  const showPanels = hidePanels();
   try {
     const at = scalpPixel(studio);
     const rect = canvas.getBoundingClientRect();
@@ -80,8 +71,7 @@ export async function benchDensityDab(studio: Studio, dabs: number, regens: numb
     }
     return { dab, full, strands: studio.hair.counts().strands };
   } finally {
-    for (const panel of panels) panel.style.visibility = '';
-    probe.dispose();
+    showPanels();
     viewport.frames.resume();
     studio.editor.setTool('style');
     await studio.idle.whenIdle();

@@ -1,18 +1,16 @@
 import { emptyStyle } from '../../model/HairStyle';
 import { createWisp } from '../../model/ops';
 import type { Studio } from '../../app/Studio';
-
-function median(values: number[]): number {
-  const sorted = [...values].sort((a, b) => a - b);
-  const mid = sorted.length >> 1;
-  return sorted.length % 2 ? sorted[mid]! : (sorted[mid - 1]! + sorted[mid]!) / 2;
-}
+import { gpuFinish, hidePanels } from './gpu';
 
 /**
  * `edit.update_ms`: a control point of a 1,000-strand wisp dragged with
  * pointer events on the canvas, through the real tool, op, worker and
- * upload: from each pointer-move to that wisp's new strands sent to the GPU
- * (and their per-point frames worked out), drawing excluded.
+ * upload: from each pointer-move to that wisp's new strands on the GPU
+ * (and their per-point frames worked out), drawing excluded: frames are
+ * held off while it runs (in software WebGL the page composites each new
+ * frame on the GPU thread after it is drawn, which a later wait for the GPU
+ * would count), and so are the panels (see hidePanels).
  */
 export async function benchEditUpdate(studio: Studio, moves: number): Promise<{ times: number[]; strands: number }> {
   const head = studio.head;
@@ -39,12 +37,15 @@ export async function benchEditUpdate(studio: Studio, moves: number): Promise<{ 
     canvas.dispatchEvent(new PointerEvent(type, { clientX: rect.left + x, clientY: rect.top + y, pointerId: 7, button: 0, buttons: type === 'pointerup' ? 0 : 1, bubbles: true, cancelable: true, isPrimary: true }));
   };
   const renderer = studio.viewport.renderer;
-  const gl = renderer.getContext();
   const times: number[] = [];
+  const showPanels = hidePanels();
+  studio.viewport.frames.suspend();
   fire('pointerdown', at.x, at.y);
   // Past the tool's 2-pixel dead zone, so every timed move is a real edit.
   fire('pointermove', at.x + 3, at.y - 3);
   await studio.idle.whenIdle();
+  // Software WebGL runs behind the page: let the frames drawn so far finish first.
+  gpuFinish(renderer);
   for (let i = 1; i <= moves; i++) {
     const arrived = new Promise<void>((resolve) => {
       const off = studio.hair.onStrands((id) => {
@@ -57,12 +58,13 @@ export async function benchEditUpdate(studio: Studio, moves: number): Promise<{ 
     fire('pointermove', at.x + 3 + i, at.y - 3 - 2 * i);
     await arrived;
     studio.scene.hair.prepare(renderer);
-    gl.finish();
+    gpuFinish(renderer);
     times.push(performance.now() - start);
-    // The next move waits for the frame the studio draws meanwhile, as a hand would.
     await studio.idle.whenIdle();
   }
   fire('pointerup', at.x + 3 + moves, at.y - 3 - 2 * moves);
+  studio.viewport.frames.resume();
   await studio.idle.whenIdle();
+  showPanels();
   return { times, strands: studio.scene.hair.counts().strands };
 }
