@@ -210,22 +210,22 @@ export function brokenVariants(good: PNG, bald: PNG, reference: PNG, referenceBa
   const ref = blocks(reference);
   const mask = hairMask(ref, blocks(referenceBald));
   const mean = meanOver(blocks(good), mask);
+  /** Calls `paint` with the offset of every pixel in a hair block. */
+  const eachHairPixel = (paint: (o: number) => void): void =>
+    mask.forEach((on, i) => {
+      if (!on) return;
+      const bx = i % ref.width;
+      const by = Math.floor(i / ref.width);
+      for (let y = by * BLOCK; y < (by + 1) * BLOCK; y++) for (let x = bx * BLOCK; x < (bx + 1) * BLOCK; x++) paint((y * good.width + x) * 4);
+    });
   const flat = copy();
-  mask.forEach((on, i) => {
-    if (!on) return;
-    const bx = i % ref.width;
-    const by = Math.floor(i / ref.width);
-    for (let y = by * BLOCK; y < (by + 1) * BLOCK; y++)
-      for (let x = bx * BLOCK; x < (bx + 1) * BLOCK; x++) for (let k = 0; k < 3; k++) flat.data[(y * good.width + x) * 4 + k] = Math.round(mean[k]!);
+  eachHairPixel((o) => {
+    for (let k = 0; k < 3; k++) flat.data[o + k] = Math.round(mean[k]!);
   });
   // Dim hair: the hair's pixels at half their brightness (the key light lost, say).
   const dim = copy();
-  mask.forEach((on, i) => {
-    if (!on) return;
-    const bx = i % ref.width;
-    const by = Math.floor(i / ref.width);
-    for (let y = by * BLOCK; y < (by + 1) * BLOCK; y++)
-      for (let x = bx * BLOCK; x < (bx + 1) * BLOCK; x++) for (let k = 0; k < 3; k++) dim.data[(y * good.width + x) * 4 + k] = Math.round(good.data[(y * good.width + x) * 4 + k]! / 2);
+  eachHairPixel((o) => {
+    for (let k = 0; k < 3; k++) dim.data[o + k] = Math.round(good.data[o + k]! / 2);
   });
   return { black, blank, 'no hair (bald head)': bald, 'flat hair (no shading)': flat, 'dim hair (half as bright)': dim };
 }

@@ -52,6 +52,14 @@ test('the hair toggle hides and shows the hair', async ({ page }) => {
   await page.keyboard.press('h');
   await idle(page);
   expect(differingFraction(withHair, await canvasPixels(page), 1)).toBe(0);
+  // Hidden hair casts no shadow either: hidden, the head looks as it does with no hair at all.
+  await page.keyboard.press('h');
+  await idle(page);
+  const hidden = await canvasPixels(page);
+  expect(await page.evaluate(() => window.__hair!.openStyle({ ...window.__hair!.style(), wisps: [] }))).toBeNull();
+  await idle(page);
+  // (The light is still fitted around the hidden hair, which moves the head's own shadow edges a little: 0.1 % here, against 6 % when hidden hair shadowed the skin.)
+  expect(differingFraction(hidden, await canvasPixels(page), 8)).toBeLessThan(0.005);
 });
 
 test('curly short, seen from the side', async ({ page }) => {

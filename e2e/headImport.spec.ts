@@ -1,8 +1,8 @@
 import { existsSync, readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { expect, test, type Page } from '@playwright/test';
-import { growWispAt, press } from './editing';
-import { dropFile, idle, openStudio, studioState } from './studio';
+import { drag, growWispAt, press } from './editing';
+import { canvasPixels, dropFile, idle, meanColour, openStudio, studioState } from './studio';
 
 const DATA = resolve(process.cwd(), '../shared/data');
 const HEAD = resolve(DATA, 'heads/LeePerrySmith.glb');
@@ -76,6 +76,46 @@ test.describe('your own head', () => {
       return window.__hair!.openStyle(doc);
     });
     expect(problem).toMatch(/made on head "mannequin" version 1, but the loaded head is "imported-/);
+  });
+});
+
+test.describe('painting the scalp', () => {
+  test.skip(!existsSync(HEAD), 'needs ../shared/data/heads/LeePerrySmith.glb');
+  test.use({ viewport: { width: 800, height: 600 } });
+
+  test('the Head panel\'s brush shows the scalp, erases it under a drag, and ends with another tool', async ({ page }) => {
+    test.setTimeout(240_000);
+    await openStudio(page, '/?style=empty');
+    await restarted(page, Promise.all([page.waitForEvent('load'), dropFile(page, readFileSync(HEAD), 'LeePerrySmith.glb')]));
+    const panel = page.locator('#head-panel');
+    const scalpCount = async (): Promise<number> => Number((await panel.getByRole('textbox', { name: 'Scalp', exact: true }).inputValue()).replace(/[^\d]/g, ''));
+    const paintBox = panel.getByRole('checkbox', { name: 'Paint the scalp' });
+    const before = await scalpCount();
+    expect(before).toBe((await studioState(page)).head.scalpTriangles);
+    // The top of the head, front view: skin-coloured while no tool shows the scalp.
+    const crown = (png: Awaited<ReturnType<typeof canvasPixels>>) => meanColour(png, 0.42, 0.1, 0.58, 0.2);
+    const skin = crown(await canvasPixels(page));
+
+    await paintBox.click();
+    await idle(page);
+    expect((await page.evaluate(() => window.__hair!.editor.state())).tool).toBe('paint-scalp');
+    const shown = crown(await canvasPixels(page));
+    // The scalp tint is a warm brown: redder against blue than the skin.
+    expect(shown[0] - shown[2], 'the scalp is tinted as soon as the brush is on').toBeGreaterThan(skin[0] - skin[2] + 20);
+
+    await panel.getByRole('checkbox', { name: 'Erase' }).click();
+    const box = (await page.locator('#viewport canvas').boundingBox())!;
+    await drag(page, { x: box.x + box.width * 0.44, y: box.y + box.height * 0.16 }, { x: box.x + box.width * 0.56, y: box.y + box.height * 0.16 });
+    const erased = await scalpCount();
+    expect(erased).toBeLessThan(before);
+    // Nothing is kept until Apply: the head's own scalp and the style are as they were, and there is no undo step.
+    expect((await studioState(page)).head.scalpTriangles).toBe(before);
+    expect((await page.evaluate(() => window.__hair!.editor.state())).canUndo).toBe(false);
+
+    // A tool's key ends the painting, straight after a click in the panel; the box follows.
+    await press(page, 'v');
+    expect((await page.evaluate(() => window.__hair!.editor.state())).tool).toBe('style');
+    await expect(paintBox).not.toBeChecked();
   });
 });
 

@@ -103,8 +103,9 @@ export class Editor {
     view.container.addEventListener('pointerup', this.onUp, { capture: true });
     view.container.addEventListener('pointercancel', this.onCancel, { capture: true });
     view.container.addEventListener('pointerleave', () => this.tools[this.state.tool].hover(null));
-    window.addEventListener('keydown', this.onKeyDown);
-    window.addEventListener('keyup', this.onKeyUp);
+    // Capture, as the toolbars do: the panels keep keys from bubbling out of them.
+    window.addEventListener('keydown', this.onKeyDown, { capture: true });
+    window.addEventListener('keyup', this.onKeyUp, { capture: true });
     window.addEventListener('blur', () => (this.rotateHeld = false));
     state.subscribe(() => {
       this.version++;
@@ -242,7 +243,8 @@ export class Editor {
   }
 
   private readonly onKeyDown = (e: KeyboardEvent): void => {
-    if (e.key === 'r' || e.key === 'R') this.rotateHeld = true;
+    const typing = e.target instanceof HTMLTextAreaElement || (e.target instanceof HTMLInputElement && (e.target.type === 'text' || e.target.type === 'number'));
+    if ((e.key === 'r' || e.key === 'R') && !typing) this.rotateHeld = true;
     if (e.key === 'Escape') this.escape();
   };
 

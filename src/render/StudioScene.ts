@@ -193,7 +193,9 @@ export class StudioScene {
     // While something moves the maps wait; they depend on the hair, the light
     // and how they are made, not on the camera.
     if (!this.current.shadows || this.hair.previewing) return;
-    const key = `${this.hair.version}|${this.lighting.version}|${this.current.build}|${this.current.placement}`;
+    // Hidden hair casts no shadow on the skin.
+    this.shadows.hairCasts = this.hair.visible;
+    const key = `${this.hair.version}|${this.lighting.version}|${this.current.build}|${this.current.placement}|${this.hair.visible}`;
     if (key === this.builtFor) {
       if (this.relightPending) this.hair.relight(renderer);
       this.relightPending = false;

@@ -80,7 +80,8 @@ export class Toolbar {
       root.appendChild(button);
       this.buttons.set(item.id, { button, command: item });
     }
-    window.addEventListener('keydown', this.onKey);
+    // Capture: the panels (lil-gui) stop keys from bubbling out of them, and a shortcut must work wherever the focus was left.
+    window.addEventListener('keydown', this.onKey, { capture: true });
     changes?.(() => this.refresh());
     this.refresh();
   }
@@ -129,7 +130,7 @@ export class Toolbar {
   }
 
   dispose(): void {
-    window.removeEventListener('keydown', this.onKey);
+    window.removeEventListener('keydown', this.onKey, { capture: true });
     this.root.replaceChildren();
   }
 
@@ -142,8 +143,7 @@ export class Toolbar {
 
   private readonly onKey = (event: KeyboardEvent): void => {
     if (event.altKey) return;
-    const target = event.target as HTMLElement | null;
-    if (target && (target.isContentEditable || target.tagName === 'INPUT' || target.tagName === 'TEXTAREA' || target.tagName === 'SELECT')) return;
+    if (takesTyping(event.target)) return;
     // A modal dialog (gallery, confirmation) has the keyboard: no command runs behind it.
     if (document.querySelector('dialog[open]')) return;
     for (const { command } of this.buttons.values()) {
@@ -159,6 +159,21 @@ export class Toolbar {
       return;
     }
   };
+}
+
+/**
+ * Inputs that take no typing: a key pressed while one has the focus (it
+ * keeps it after a click) is still a shortcut. A menu's letters would only
+ * jump between its options (M picking "MSAA 4×"), so they are shortcuts too;
+ * its arrow keys stay its own.
+ */
+const TYPELESS_INPUTS = new Set(['checkbox', 'radio', 'button', 'submit', 'reset', 'range', 'color', 'file']);
+
+/** Whether keys pressed in `target` are its own: text fields and editable text. */
+function takesTyping(target: EventTarget | null): boolean {
+  if (!(target instanceof HTMLElement)) return false;
+  if (target.isContentEditable || target instanceof HTMLTextAreaElement) return true;
+  return target instanceof HTMLInputElement && !TYPELESS_INPUTS.has(target.type);
 }
 
 const isMac = typeof navigator !== 'undefined' && /Mac|iPhone|iPad/.test(navigator.platform);

@@ -168,6 +168,9 @@ export class OpacityShadowMaps {
    * the light's box fitted around `scene` (hair and head), the layers fitted
    * to the hair's depth range as the light sees it.
    */
+  /** Whether the hair casts shadows: not while it is hidden (its layers are then left empty, the head's depth still drawn). */
+  hairCasts = true;
+
   update(renderer: WebGLRenderer, lightDirection: Vector3, scene: Box3, hair: Box3): void {
     this.fitLight(lightDirection, scene, hair);
     const previousTarget = renderer.getRenderTarget();
@@ -185,7 +188,7 @@ export class OpacityShadowMaps {
     renderer.render(this.scene, this.camera);
 
     this.headProxy.visible = false;
-    this.hairProxy.visible = true;
+    this.hairProxy.visible = this.hairCasts;
     if (this.placementMode === 'deep') {
       // Nearest hair per texel: depth-tested ribbons write their depth.
       this.hairProxy.material = this.nearestMaterial;
@@ -216,7 +219,7 @@ export class OpacityShadowMaps {
     const previousAutoClear = renderer.autoClear;
     renderer.autoClear = false;
     this.headProxy.visible = false;
-    this.hairProxy.visible = true;
+    this.hairProxy.visible = this.hairCasts;
     this.renderLayers(renderer);
     this.headProxy.visible = true;
     renderer.setRenderTarget(previousTarget);
