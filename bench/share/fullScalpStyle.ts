@@ -25,6 +25,7 @@ export function fullScalpStyle(head: HeadMesh, count = 100, points = 6): HairSty
       triangles,
       keyStrand,
       params: { maxOffset: 0.003, offsetGrowth: 1.5, lengthVariation: 0.15, distribution: 'linear-offset' as const },
+      modifiers: [],
     });
   });
   return { ...emptyStyle(head, 'Full scalp, 100 wisps'), wisps };

@@ -89,7 +89,7 @@ export function encodeSession(session: SavedSession): string {
     const i = docs.ref(style);
     if (i === before) {
       let m = metaOf.get(style);
-      if (!m) metaOf.set(style, (m = { schemaVersion: style.schemaVersion, name: style.name, head: style.head }));
+      if (!m) metaOf.set(style, (m = { schemaVersion: style.schemaVersion, name: style.name, head: style.head, defaultModifiers: style.defaultModifiers }));
       docRefs.push({ meta: meta.ref(m), hair: hair.ref(style.hair), density: density.ref(style.density), wisps: style.wisps.map((w) => wisps.ref(w)) });
     }
     return i;

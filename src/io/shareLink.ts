@@ -5,18 +5,20 @@ import { DecodeError } from './bytes';
 import { crc32 } from './crc32';
 import { IO_LIMITS } from './ioLimits';
 import { checkRawStyle, type ReadResult } from './readStyle';
-import { packStyle, unpackStyle } from './stylePack';
+import { packStyle, unpackStyle, type PackLayout } from './stylePack';
 import { isShareFragment, LINK_KEY } from './shareFragment';
 
 export { isShareFragment };
 
 /**
- * A style in a link's fragment, `#s=1.<data>`: the envelope version, then
+ * A style in a link's fragment, `#s=2.<data>`: the envelope version, then
  * the packed style (stylePack) and its CRC-32, deflated (fflate) and in
  * base64url. The
  * fragment never reaches a server, and the round trip is exact.
  */
-const ENVELOPE_VERSION = '1';
+const ENVELOPE_VERSION = '2';
+/** Each envelope version ever made, with the packing layout inside it: links already shared keep opening. */
+const LAYOUTS: Readonly<Record<string, PackLayout>> = { '1': 1, '2': 2 };
 
 /** Input is fed to the inflater this many bytes at a time, so a bomb is caught within a few MB. */
 const INFLATE_CHUNK = 1024;
@@ -103,13 +105,14 @@ export function readShareFragment(fragment: string, head: HeadMesh): ReadResult 
     const dot = value.indexOf('.');
     if (dot < 0) return fail('its version is missing');
     const version = value.slice(0, dot);
-    if (version !== ENVELOPE_VERSION) {
+    const layout = Object.prototype.hasOwnProperty.call(LAYOUTS, version) ? LAYOUTS[version] : undefined;
+    if (layout === undefined) {
       return /^\d{1,6}$/.test(version) && Number(version) > Number(ENVELOPE_VERSION)
         ? fail(`it was made by a newer version of the studio (link version ${version}); update the studio to open it`)
         : fail(`its version "${version.slice(0, 12)}" is not one the studio knows`);
     }
     const packed = verified(boundedInflate(fromBase64Url(value.slice(dot + 1)), IO_LIMITS.linkInflatedBytes));
-    const raw = unpackStyle(packed, head);
+    const raw = unpackStyle(packed, head, layout);
     const checked = checkRawStyle(raw, head);
     if (!checked.ok) return fail(checked.error.message);
     return checked;

@@ -18,10 +18,21 @@ import { ByteReader, ByteWriter, DecodeError } from './bytes';
  * order of anchor then ascending) takes a long form,
  * so every valid document comes back exactly. Unpacking gives a raw document
  * for the validator; it checks only what it needs to read safely.
+ *
+ * Layout 1 (links made before modifiers) has no stacks; layout 2 adds the
+ * distinct stacks to the header and a stack number after each wisp's
+ * parameters. A layout-1 packing unpacks to the version-1 document it held.
  */
+
+/** The layouts unpackStyle reads; packStyle writes the newest. */
+export type PackLayout = 1 | 2;
+export const PACK_LAYOUT: PackLayout = 2;
 
 interface Header {
   schemaVersion: number;
+  /** Layout 2: the distinct modifier stacks (each wisp names one) and the stack new wisps start with. */
+  stacks?: unknown[];
+  defaultModifiers?: unknown;
   name: string;
   head: { id: string; version: number };
   hair: unknown;
@@ -371,8 +382,11 @@ export function packStyle(style: HairStyle, head: HeadMesh): Uint8Array {
   const params = distinct(style.wisps.map((w) => w.params), (p) => JSON.stringify([p.maxOffset, p.offsetGrowth, p.lengthVariation, p.distribution]));
   // Densities keyed by their bits, so 0 and −0 (or any two doubles that print alike) stay apart.
   const densities = distinct(style.density.overrides.map((o) => o[1]), (d) => String(new Float64Array([d])[0]) + (Object.is(d, -0) ? '-' : ''));
+  const stacks = distinct(style.wisps.map((w) => w.modifiers), (m) => JSON.stringify(m, markNegativeZero));
   const header: Header = {
     schemaVersion: style.schemaVersion,
+    stacks: stacks.table as unknown[],
+    defaultModifiers: style.defaultModifiers,
     name: style.name,
     head: { id: style.head.id, version: style.head.version },
     hair: style.hair,
@@ -396,6 +410,7 @@ export function packStyle(style: HairStyle, head: HeadMesh): Uint8Array {
     if (!fromMap) writeIndexList(out, wisp.triangles, 1);
     writeKeyStrand(out, wisp, head);
     out.varint(params.index[w]!);
+    out.varint(stacks.index[w]!);
   });
   writeOwnerMap(out, head, owner, mappedAnchors(style.wisps.map((w) => w.triangles[0]!), owner));
 
@@ -431,14 +446,16 @@ function readHeader(input: ByteReader): Header {
  * migrateToCurrent and validateStyle before use). Throws DecodeError for
  * anything that cannot be read; never allocates more than the bytes justify.
  */
-export function unpackStyle(bytes: Uint8Array, head: HeadMesh): Record<string, unknown> {
+export function unpackStyle(bytes: Uint8Array, head: HeadMesh, layout: PackLayout = PACK_LAYOUT): Record<string, unknown> {
   const input = new ByteReader(bytes);
   const header = readHeader(input);
+  const stacks = layout >= 2 ? header.stacks : [];
+  if (layout >= 2 && (!Array.isArray(stacks) || stacks.length > LIMITS.wisps)) throw new DecodeError("the header's stacks are not a list within limits");
   const triangles = triangleCount(head);
   const wispCount = input.count('the number of wisps', LIMITS.wisps, 4);
   if (wispCount !== header.ids.length) throw new DecodeError(`the header names ${header.ids.length} wisps but the data holds ${wispCount}`);
   let totalTriangles = 0;
-  const wisps: Array<{ id: unknown; triangles: number[]; keyStrand: Vec3[]; params: unknown }> = [];
+  const wisps: Array<{ id: unknown; triangles: number[]; keyStrand: Vec3[]; params: unknown; modifiers?: unknown }> = [];
   const mapped = new Uint8Array(wispCount);
   for (let w = 0; w < wispCount; w++) {
     const what = `wisp ${w + 1}`;
@@ -458,7 +475,13 @@ export function unpackStyle(bytes: Uint8Array, head: HeadMesh): Record<string, u
     const keyStrand = readKeyStrand(input, anchor, head, `${what}'s key strand`);
     const paramIndex = input.varint(`${what}'s parameters`);
     if (paramIndex >= header.params.length) throw new DecodeError(`${what} refers to parameters ${paramIndex}, which the header does not hold`);
-    wisps.push({ id: header.ids[w], triangles: list, keyStrand, params: header.params[paramIndex] });
+    const wisp: (typeof wisps)[number] = { id: header.ids[w], triangles: list, keyStrand, params: header.params[paramIndex] };
+    if (layout >= 2) {
+      const stackIndex = input.varint(`${what}'s modifiers`);
+      if (stackIndex >= stacks!.length) throw new DecodeError(`${what} refers to modifiers ${stackIndex}, which the header does not hold`);
+      wisp.modifiers = stacks![stackIndex];
+    }
+    wisps.push(wisp);
   }
   const owner = readOwnerMap(input, head, wispCount, mappedAnchors(wisps.map((w, i) => (mapped[i] ? w.triangles[0]! : -1)), null));
   for (let w = 0; w < wispCount; w++) {
@@ -479,7 +502,7 @@ export function unpackStyle(bytes: Uint8Array, head: HeadMesh): Record<string, u
     return [t, header.densities[i]];
   });
   if (input.remaining !== 0) throw new DecodeError(`${input.remaining} bytes are left over after the style`);
-  return {
+  const doc: Record<string, unknown> = {
     schemaVersion: header.schemaVersion,
     name: header.name,
     head: header.head,
@@ -487,4 +510,6 @@ export function unpackStyle(bytes: Uint8Array, head: HeadMesh): Record<string, u
     density: { default: header.densityDefault, overrides },
     wisps,
   };
+  if (layout >= 2) doc['defaultModifiers'] = header.defaultModifiers;
+  return doc;
 }

@@ -3,6 +3,8 @@ import { OrderedRootField, rootId } from '../geometry/roots/orderedRootField';
 import { rootCount, rootCounts, rootDither } from '../geometry/roots/rootCount';
 import { rootFieldView, type RootField } from '../geometry/roots/rootField';
 import { generateMembers } from '../geometry/strands/generateMembers';
+import { prepareStack } from '../geometry/strands/modifiers/stack';
+import { hash32, hashString } from '../geometry/random';
 import { sampleKeyStrand, type KeyStrandSampling } from '../geometry/strands/sampleKeyStrand';
 import type { DensityChanges } from './density';
 import type { DensityMap, HairParams, Wisp, WispId } from './HairStyle';
@@ -150,7 +152,9 @@ export class HairGenerator {
     }
     const positions = new Float32Array(count * pointsPerStrand * 3);
     const sampling = this.keySampling(wisp, pointsPerStrand);
-    generateMembers(sampling, rootPositions, rootIds, wisp.params, pointsPerStrand, hair.seed, this.head.distance, positions);
+    // The wisp's own draws come from its id, so reordering or editing other wisps never changes them.
+    const stack = wisp.modifiers.length > 0 ? prepareStack(wisp.modifiers, pointsPerStrand, hash32(hair.seed, hashString(wisp.id))) : null;
+    generateMembers(sampling, rootPositions, rootIds, wisp.params, pointsPerStrand, hair.seed, this.head.distance, positions, stack);
     return { wispId: wisp.id, positions, strandCount: count, pointsPerStrand };
   }
 

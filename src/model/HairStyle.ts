@@ -1,4 +1,5 @@
 import { LIMITS } from './limits';
+import type { Modifier } from './modifiers';
 
 /**
  * The style document: everything a person makes, as plain immutable data
@@ -37,6 +38,8 @@ export interface Wisp {
   /** Control points of the key strand (a Catmull-Rom spline), head space; the first is the root. */
   readonly keyStrand: readonly Vec3[];
   readonly params: WispParams;
+  /** Applied in order to the member strands after the paper's offsets (see modifiers.ts); at most MAX_MODIFIERS. */
+  readonly modifiers: readonly Modifier[];
 }
 
 export interface HairParams {
@@ -60,16 +63,18 @@ export interface DensityMap {
 }
 
 export interface HairStyle {
-  readonly schemaVersion: 1;
+  readonly schemaVersion: 2;
   readonly name: string;
   /** The head whose triangle numbering the wisps use (HeadMesh id and version). */
   readonly head: { readonly id: string; readonly version: number };
   readonly hair: HairParams;
   readonly density: DensityMap;
   readonly wisps: readonly Wisp[];
+  /** The stack a new wisp starts with (Fill, New wisp). */
+  readonly defaultModifiers: readonly Modifier[];
 }
 
-export const CURRENT_SCHEMA_VERSION = 1;
+export const CURRENT_SCHEMA_VERSION = 2;
 
 export const DEFAULT_HAIR: HairParams = Object.freeze({
   colour: '#4b3221', // a mid brown
@@ -98,5 +103,6 @@ export function emptyStyle(head: { readonly id: string; readonly version: number
     hair: DEFAULT_HAIR,
     density: Object.freeze({ default: DEFAULT_DENSITY, overrides: Object.freeze([]) }),
     wisps: Object.freeze([]),
+    defaultModifiers: Object.freeze([]),
   });
 }

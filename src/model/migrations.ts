@@ -1,5 +1,6 @@
 import { CURRENT_SCHEMA_VERSION } from './HairStyle';
 import { isPlainObject } from './isPlainObject';
+import { LIMITS } from './limits';
 import type { StyleError } from './StyleError';
 
 /**
@@ -18,8 +19,20 @@ export interface Migration {
   readonly up: (doc: Record<string, unknown>) => Record<string, unknown>;
 }
 
-/** Every migration ever released, oldest first. Version 1 is the first schema, so there are none yet. */
-export const MIGRATIONS: readonly Migration[] = [];
+/** Every migration ever released, oldest first. */
+export const MIGRATIONS: readonly Migration[] = [
+  {
+    // Version 2 gives every wisp a modifier stack and the style the stack new wisps start with: both empty, so the hair grows to the bit as before.
+    from: 1,
+    name: 'AddModifierStacks',
+    up: (doc) => ({
+      ...doc,
+      // Past the wisp limit the validator refuses the list anyway: it is not copied first.
+      wisps: Array.isArray(doc['wisps']) && doc['wisps'].length <= LIMITS.wisps ? doc['wisps'].map((w: unknown) => (isPlainObject(w) ? { ...w, modifiers: [] } : w)) : doc['wisps'],
+      defaultModifiers: [],
+    }),
+  },
+];
 
 export type MigrationResult = { ok: true; doc: unknown } | { ok: false; error: StyleError };
 

@@ -2,9 +2,10 @@ import * as v from 'valibot';
 import type { WispId } from './HairStyle';
 import { isPlainObject } from './isPlainObject';
 import { LIMITS } from './limits';
+import { MAX_MODIFIERS, MAX_PROFILE_KNOTS, MIN_PROFILE_KNOTS, MODIFIER_FIELDS, MODIFIER_TYPES, type ModifierField } from './modifiers';
 
 /**
- * The structure of a version-1 style, as valibot schemas: types, finite
+ * The structure of a version-2 style, as valibot schemas: types, finite
  * numbers, integers, ranges and sizes, but nothing that needs the head (see
  * checkStyleOnHead.ts). Every message completes a sentence that starts with
  * the field's path; describeIssue.ts adds the path and "(got …)".
@@ -81,6 +82,59 @@ const wispParams = record({
   distribution: v.picklist(['linear-offset', 'choe-ko'], 'must be "linear-offset" or "choe-ko"'),
 });
 
+function ranged(f: ModifierField) {
+  return finite(f.min, f.max, f.unit === 'mm' || f.unit === 'cm' ? ' m' : f.unit === '°' ? ' degrees' : '');
+}
+
+/** 2–5 knots [at, value], at and value 0..1, at rising. */
+const profile = v.pipe(
+  list(tuple([finite(0, 1), finite(0, 1)], 'a knot [at, value]'), MIN_PROFILE_KNOTS, MAX_PROFILE_KNOTS, 'knots'),
+  v.check((knots) => knots.every((k, i) => i === 0 || k[0] > knots[i - 1]![0]), 'must have its knots in rising order of "at" (0 root … 1 tip), each at a different place'),
+);
+
+const F = MODIFIER_FIELDS;
+const unitVector = v.pipe(
+  point,
+  v.check((n) => Math.hypot(n[0], n[1], n[2]) > 1e-6, 'must be a direction (not all zero)'),
+);
+
+/** A modifier's fields once its type is known (the object check is made before, in `modifier`). */
+function shape<const TEntries extends v.ObjectEntries>(entries: TEntries) {
+  return v.strictObject(entries, (issue) => (issue.expected === 'never' ? 'is not a known field' : 'is missing'));
+}
+
+const modifierShapes = {
+  clump: shape({ type: v.literal('clump'), amount: ranged(F.clump.amount), variation: ranged(F.clump.variation), profile }),
+  curl: shape({
+    type: v.literal('curl'),
+    radius: ranged(F.curl.radius),
+    turnsPer10cm: ranged(F.curl.turnsPer10cm),
+    phaseSpread: ranged(F.curl.phaseSpread),
+    fadeIn: ranged(F.curl.fadeIn),
+    profile,
+  }),
+  wave: shape({ type: v.literal('wave'), amplitude: ranged(F.wave.amplitude), wavelength: ranged(F.wave.wavelength), direction: ranged(F.wave.direction), profile }),
+  frizz: shape({ type: v.literal('frizz'), amplitude: ranged(F.frizz.amplitude), frequency: ranged(F.frizz.frequency), fraction: ranged(F.frizz.fraction), profile }),
+  cut: shape({
+    type: v.literal('cut'),
+    mode: v.picklist(['length', 'plane'], 'must be "length" or "plane"'),
+    length: ranged(F.cut.length),
+    plane: record({ origin: point, normal: unitVector }),
+  }),
+  taper: shape({ type: v.literal('taper'), profile }),
+};
+
+const modifierTypeList = MODIFIER_TYPES.map((t) => `"${t}"`).join(', ');
+
+/** One modifier: its type is read first, so the message names the field of that type that is wrong. */
+const modifier = v.pipe(
+  v.custom<Record<string, unknown>>(isPlainObject, 'must be an object'),
+  v.check((m) => typeof m['type'] === 'string' && (MODIFIER_TYPES as readonly string[]).includes(m['type']), `must have a type: one of ${modifierTypeList}`),
+  v.variant('type', [modifierShapes.clump, modifierShapes.curl, modifierShapes.wave, modifierShapes.frizz, modifierShapes.cut, modifierShapes.taper]),
+);
+
+const modifierStack = list(modifier, 0, MAX_MODIFIERS, 'modifiers');
+
 const wisp = record({
   id: v.pipe(
     text(1, LIMITS.wispIdLength),
@@ -90,6 +144,7 @@ const wisp = record({
   triangles: list(triangleIndex, 1, LIMITS.trianglesPerWisp, 'triangles'),
   keyStrand: list(point, LIMITS.minControlPoints, LIMITS.maxControlPoints, 'control points'),
   params: wispParams,
+  modifiers: modifierStack,
 });
 
 /** Triangles over all wisps, counted from the raw arrays' lengths before any wisp is read. */
@@ -104,7 +159,7 @@ function totalTriangles(wisps: readonly unknown[]): number {
 }
 
 export const styleSchema = record({
-  schemaVersion: v.literal(1, 'must be 1'),
+  schemaVersion: v.literal(2, 'must be 2'),
   name: text(0, LIMITS.nameLength),
   head: record({ id: text(1, LIMITS.headIdLength), version: integer(0, Number.MAX_SAFE_INTEGER) }),
   hair: record({
@@ -132,4 +187,5 @@ export const styleSchema = record({
     ),
     v.array(wisp),
   ),
+  defaultModifiers: modifierStack,
 });

@@ -107,7 +107,7 @@ describe('fuzzing the decoders', () => {
     const link = fc.oneof(
       fc.string(),
       fc.string({ unit: 'binary' }).map((s) => `#s=${s}`),
-      fc.string({ unit: fc.constantFrom(...B64), maxLength: 400 }).map((s) => `s=1.${s}`),
+      fc.string({ unit: fc.constantFrom(...B64), maxLength: 400 }).map((s) => `s=${s.length % 2 ? 1 : 2}.${s}`),
       fc.uint8Array({ maxLength: 1500 }).map((b) => linkOfDeflated(deflateSync(b))),
       { arbitrary: mutations.map((m) => linkOfDeflated(mutate(deflated, m))), weight: 3 },
       { arbitrary: mutations.map((m) => mutateText(fragment, m)), weight: 3 },

@@ -10,7 +10,7 @@ import { centroid, freezeAll } from '../model/styleFixtures';
 export const LINK_PREFIX = 'This link does not hold a style that can be opened:';
 
 /** A fragment around deflate data of our own making. */
-export const linkOfDeflated = (deflated: Uint8Array): string => `s=1.${Buffer.from(deflated).toString('base64url')}`;
+export const linkOfDeflated = (deflated: Uint8Array): string => `s=2.${Buffer.from(deflated).toString('base64url')}`;
 
 /** A fragment around packed bytes of our own making, sealed as shareFragment seals a packed style: its CRC-32 (little-endian) after it, then deflate. */
 export function linkOfPacked(packed: Uint8Array): string {

@@ -103,7 +103,7 @@ describe('readStyleText', () => {
       path: 'schemaVersion',
       message: 'The text is not a style the studio can open: schemaVersion is missing: this does not look like a hair style',
     });
-    expect(refusal(edited((d) => (d['schemaVersion'] = 2))).message).toMatch(/schemaVersion is 2: this style was made by a newer version of the studio .*update the studio/);
+    expect(refusal(edited((d) => (d['schemaVersion'] = 3))).message).toMatch(/schemaVersion is 3: this style was made by a newer version of the studio .*update the studio/);
     expect(refusal(edited((d) => (d['schemaVersion'] = '1'))).message).toMatch(/schemaVersion must be a whole number from 0 up \(got string\)/);
     expect(refusal(edited((d) => (d['schemaVersion'] = 1.5))).message).toMatch(/got 1\.5/);
   });

@@ -5,7 +5,7 @@ import { buildMannequinHead } from '../../src/geometry/head/mannequin';
 import { History } from '../../src/editor/History';
 import { decodeSession, encodeSession, SAVED_STEPS, type SavedSession } from '../../src/io/savedSession';
 import { IO_LIMITS } from '../../src/io/ioLimits';
-import type { HairStyle } from '../../src/model/HairStyle';
+import { CURRENT_SCHEMA_VERSION, type HairStyle } from '../../src/model/HairStyle';
 import { moveControlPoint, setHairParams } from '../../src/model/ops';
 import { runs, scaledTimeout } from '../fuzzSettings';
 import { styleWithWisps } from '../model/styleFixtures';
@@ -122,7 +122,7 @@ describe('saved session', () => {
     const raw = JSON.parse(good);
     const check = (text: string): void => {
       const back = decodeSession(text, head);
-      if (back.ok) expect(back.session.history.current.schemaVersion).toBe(1);
+      if (back.ok) expect(back.session.history.current.schemaVersion).toBe(CURRENT_SCHEMA_VERSION);
       else expect(back.error.message.length).toBeGreaterThan(0);
     };
     // Paths to every leaf of the good record, to replace one at a time.

@@ -1,4 +1,6 @@
 import { deflateSync, Inflate, inflateSync } from 'fflate';
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
 import { afterEach, beforeAll, describe, expect, it, vi } from 'vitest';
 import { fullScalpStyle } from '../../bench/share/fullScalpStyle';
 import type { HeadMesh } from '../../src/geometry/head/HeadMesh';
@@ -77,6 +79,30 @@ describe('share links', () => {
     expect(result.ok && result.style).toEqual(style);
   });
 
+  it('carry every wisp\'s modifier stack and the default stack exactly', () => {
+    const raw = JSON.parse(readFileSync(join(__dirname, '../model/fixtures/style-v2.json'), 'utf8'));
+    const checked = validateStyle(raw, head);
+    if (!checked.ok) throw new Error(checked.error.message);
+    const style = checked.style;
+    const fragment = shareFragment(style, head);
+    expect(fragment.startsWith('s=2.')).toBe(true);
+    const result = readShareFragment(fragment, head);
+    expect(result.ok && JSON.stringify(result.style)).toBe(JSON.stringify(style));
+  });
+
+  it('open a link made before modifiers (link version 1) as the style it held, with empty stacks', () => {
+    const link = readFileSync(join(__dirname, 'fixtures/link-v1.txt'), 'utf8').trim();
+    expect(link.startsWith('s=1.')).toBe(true);
+    const result = readShareFragment(link, head);
+    if (!result.ok) throw new Error(result.error.message);
+    const v1 = JSON.parse(readFileSync(join(__dirname, '../model/fixtures/style-v1.json'), 'utf8'));
+    expect(result.style.name).toBe(v1.name);
+    expect(result.style.wisps.map((w) => [w.id, w.triangles, w.keyStrand, w.params, w.modifiers])).toEqual(
+      v1.wisps.map((w: { id: string; triangles: number[]; keyStrand: number[][]; params: unknown }) => [w.id, w.triangles, w.keyStrand, w.params, []]),
+    );
+    expect(result.style.defaultModifiers).toEqual([]);
+  });
+
   it('carry a 100-wisp whole-scalp style in a URL of at most 8 kB', () => {
     const style = fullScalpStyle(head);
     const fragment = shareFragment(style, head);
@@ -112,7 +138,7 @@ describe('share links', () => {
   });
 
   it('refuse links of a newer or unknown envelope version', () => {
-    expect(refusal('#s=2.abc')).toMatch(/^it was made by a newer version of the studio \(link version 2\); update the studio/);
+    expect(refusal('#s=3.abc')).toMatch(/^it was made by a newer version of the studio \(link version 3\); update the studio/);
     expect(refusal('#s=999999.abc')).toMatch(/newer version/);
     for (const v of ['0', 'v1', '', '01', '-1', '1234567', 'x'.repeat(100)]) {
       const message = refusal(`#s=${v}.abc`);

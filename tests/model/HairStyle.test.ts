@@ -7,14 +7,15 @@ describe('the style document', () => {
   it('starts empty on a named head, with the defaults, frozen', () => {
     const style = emptyStyle({ id: 'mannequin', version: 1 }, 'New style');
     expect(style).toEqual({
-      schemaVersion: 1,
+      schemaVersion: 2,
       name: 'New style',
       head: { id: 'mannequin', version: 1 },
       hair: { colour: DEFAULT_HAIR.colour, strandWidth: 8e-5, pointsPerStrand: 24, seed: 1, densityScale: 1 },
       density: { default: 150, overrides: [] },
       wisps: [],
+      defaultModifiers: [],
     });
-    expect(CURRENT_SCHEMA_VERSION).toBe(1);
+    expect(CURRENT_SCHEMA_VERSION).toBe(2);
     expect(DEFAULT_HAIR.colour).toMatch(/^#[0-9a-f]{6}$/);
     expect(DEFAULT_DENSITY).toBe(150);
     expect(DEFAULT_WISP_PARAMS).toEqual({ maxOffset: 0.004, offsetGrowth: 1.5, lengthVariation: 0.15, distribution: 'linear-offset' });

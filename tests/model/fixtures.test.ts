@@ -38,6 +38,16 @@ describe('style fixtures from every released version', () => {
     expect(load(file).schemaVersion).toBe(CURRENT_SCHEMA_VERSION);
   });
 
+  it('style-v2.json reads back its modifier stacks and the default stack', () => {
+    const style = load('style-v2.json');
+    expect(style.wisps.map((w) => w.modifiers.map((m) => m.type))).toEqual([
+      ['clump', 'curl', 'frizz', 'taper'],
+      ['wave', 'cut'],
+    ]);
+    expect(style.wisps[1]!.modifiers[1]).toEqual({ type: 'cut', mode: 'plane', length: 0.08, plane: { origin: [0, 0.05, 0.1], normal: [0, -1, 0] } });
+    expect(style.defaultModifiers).toEqual([{ type: 'clump', amount: 0.5, variation: 0.1, profile: [[0, 0], [1, 1]] }]);
+  });
+
   it('style-v1.json reads back what was saved', () => {
     const style = load('style-v1.json');
     expect(style.name).toBe('Fixture v1: two wisps');

@@ -26,10 +26,20 @@ describe('migrateToCurrent', () => {
 
   it('applies a migration from an older version and stamps the new version', () => {
     const v0 = freezeAll({ schemaVersion: 0, name: 'Old', hair: { color: '#112233', seed: 4 } });
-    const result = migrateToCurrent(v0, fakeHistory);
+    const result = migrateToCurrent(v0, fakeHistory, 1);
     expect(result).toEqual({ ok: true, doc: { schemaVersion: 1, name: 'Old', hair: { colour: '#112233', seed: 4 } } });
     // The frozen input was not written to.
     expect(v0.hair.color).toBe('#112233');
+  });
+
+  it('AddModifierStacks (1 → 2) gives every wisp an empty stack and the style an empty default stack, and writes to nothing it was given', () => {
+    const v1 = freezeAll({ schemaVersion: 1, name: 'Old', wisps: [{ id: 'w1', params: {} }, { id: 'w2' }] });
+    const result = migrateToCurrent(v1);
+    expect(result).toEqual({
+      ok: true,
+      doc: { schemaVersion: 2, name: 'Old', wisps: [{ id: 'w1', params: {}, modifiers: [] }, { id: 'w2', modifiers: [] }], defaultModifiers: [] },
+    });
+    expect(MIGRATIONS.map((m) => [m.from, m.name])).toEqual([[1, 'AddModifierStacks']]);
   });
 
   it('applies each migration from the document\'s version upward, in order', () => {

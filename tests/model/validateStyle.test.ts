@@ -7,6 +7,7 @@ import { LIMITS } from '../../src/model/limits';
 import { setDensity } from '../../src/model/ops/setDensity';
 import { validateStyle } from '../../src/model/validateStyle';
 import { countingArray } from '../workCount';
+import { defaultModifier } from '../../src/model/modifiers';
 import { centroid, isFrozenAll, scalpRun, styleWithWisps } from './styleFixtures';
 
 let head: HeadMesh;
@@ -77,7 +78,7 @@ interface Case {
 
 const cases: Case[] = [
   // Structure and types.
-  { rule: 'schemaVersion must be 1', change: (d) => (d.schemaVersion = 0), path: 'schemaVersion', message: /^schemaVersion must be 1 \(got 0\)$/ },
+  { rule: 'schemaVersion must be 2', change: (d) => (d.schemaVersion = 0), path: 'schemaVersion', message: /^schemaVersion must be 2 \(got 0\)$/ },
   { rule: 'unknown top-level key', change: (d) => (d.extra = 1), path: 'extra', message: /^extra is not a known field$/ },
   { rule: 'unknown nested key', change: (d) => (d.wisps[2].params.curl = 3), path: 'wisps[2].params.curl', message: /^wisps\[2\]\.params\.curl is not a known field$/ },
   { rule: 'missing field', change: (d) => delete d.hair.seed, path: 'hair.seed', message: /^hair\.seed is missing$/ },
@@ -147,6 +148,24 @@ const cases: Case[] = [
     path: 'wisps[2].keyStrand[3]',
     message: /^wisps\[2\]\.keyStrand\[3\] must be at least 0\.100 mm from the control point before it \(it is 0\.0173 mm away\)$/,
   },
+  // Modifier stacks: every field's range, named.
+  { rule: 'modifiers not a list', change: (d) => (d.wisps[0].modifiers = {}), path: 'wisps[0].modifiers', message: /^wisps\[0\]\.modifiers must be an array/ },
+  { rule: 'more than 8 modifiers', change: (d) => (d.wisps[0].modifiers = Array.from({ length: 9 }, () => defaultModifier('clump'))), path: 'wisps[0].modifiers', message: /must hold 0 to 8 modifiers/ },
+  { rule: 'unknown modifier type', change: (d) => (d.wisps[0].modifiers = [{ type: 'perm' }]), path: 'wisps[0].modifiers[0]', message: /must have a type: one of "clump", "curl", "wave", "frizz", "cut", "taper"/ },
+  { rule: 'clump amount above 1', change: (d) => (d.wisps[0].modifiers = [{ ...defaultModifier('clump'), amount: 1.5 }]), path: 'wisps[0].modifiers[0].amount', message: /must be from 0 to 1 \(got 1\.5\)$/ },
+  { rule: 'curl radius too large', change: (d) => (d.wisps[1].modifiers = [defaultModifier('clump'), { ...defaultModifier('curl'), radius: 0.5 }]), path: 'wisps[1].modifiers[1].radius', message: /must be from 0 to 0\.03 m/ },
+  { rule: 'curl turns negative', change: (d) => (d.wisps[0].modifiers = [{ ...defaultModifier('curl'), turnsPer10cm: -1 }]), path: 'wisps[0].modifiers[0].turnsPer10cm', message: /must be from 0 to 20/ },
+  { rule: 'wave wavelength zero', change: (d) => (d.wisps[0].modifiers = [{ ...defaultModifier('wave'), wavelength: 0 }]), path: 'wisps[0].modifiers[0].wavelength', message: /must be from 0\.005 to 0\.5 m/ },
+  { rule: 'wave direction NaN', change: (d) => (d.wisps[0].modifiers = [{ ...defaultModifier('wave'), direction: NaN }]), path: 'wisps[0].modifiers[0].direction', message: /must be a finite number/ },
+  { rule: 'frizz fraction above 1', change: (d) => (d.wisps[0].modifiers = [{ ...defaultModifier('frizz'), fraction: 2 }]), path: 'wisps[0].modifiers[0].fraction', message: /must be from 0 to 1/ },
+  { rule: 'cut mode unknown', change: (d) => (d.wisps[0].modifiers = [{ ...defaultModifier('cut'), mode: 'shave' }]), path: 'wisps[0].modifiers[0].mode', message: /must be "length" or "plane"/ },
+  { rule: 'cut plane normal zero', change: (d) => (d.wisps[0].modifiers = [{ ...defaultModifier('cut'), plane: { origin: [0, 0, 0], normal: [0, 0, 0] } }]), path: 'wisps[0].modifiers[0].plane.normal', message: /must be a direction/ },
+  { rule: 'modifier with an unknown field', change: (d) => (d.wisps[0].modifiers = [{ ...defaultModifier('taper'), colour: 1 }]), path: 'wisps[0].modifiers[0].colour', message: /is not a known field/ },
+  { rule: 'profile with one knot', change: (d) => (d.wisps[0].modifiers = [{ ...defaultModifier('taper'), profile: [[0, 1]] }]), path: 'wisps[0].modifiers[0].profile', message: /must hold 2 to 5 knots/ },
+  { rule: 'profile knots out of order', change: (d) => (d.wisps[0].modifiers = [{ ...defaultModifier('curl'), profile: [[0.5, 1], [0.2, 1]] }]), path: 'wisps[0].modifiers[0].profile', message: /rising order/ },
+  { rule: 'profile value above 1', change: (d) => (d.wisps[0].modifiers = [{ ...defaultModifier('frizz'), profile: [[0, 0], [1, 3]] }]), path: 'wisps[0].modifiers[0].profile[1][1]', message: /must be from 0 to 1/ },
+  { rule: 'default stack missing', change: (d) => delete d.defaultModifiers, path: 'defaultModifiers', message: /is missing/ },
+  { rule: 'default stack with a bad modifier', change: (d) => (d.defaultModifiers = [{ ...defaultModifier('clump'), variation: -1 }]), path: 'defaultModifiers[0].variation', message: /must be from 0 to 1/ },
   { rule: 'overrides not sorted', change: (d) => d.density.overrides.reverse(), path: 'density.overrides[1][0]', message: /must be sorted by triangle, each triangle once/ },
   { rule: 'override triangle twice', change: (d) => (d.density.overrides[1][0] = d.density.overrides[0][0]), path: 'density.overrides[1][0]', message: /must be sorted by triangle, each triangle once/ },
   { rule: 'override triangle out of range', change: (d) => d.density.overrides.push([10_000_000, 5]), path: 'density.overrides[5][0]', message: /is triangle 10000000, but the head has only 44548 triangles$/ },

@@ -1,5 +1,6 @@
 import { distanceAt, pushOutOfHead, type DistanceGrid } from '../head/DistanceGrid';
 import { hash32, Random } from '../random';
+import { applyStack, type PreparedStack } from './modifiers/stack';
 import type { KeyStrandSampling } from './sampleKeyStrand';
 
 export type OffsetDistribution = 'linear-offset' | 'choe-ko';
@@ -137,7 +138,10 @@ export function memberControlOffsets(
  * control-point offsets (memberControlOffsets). The paper's offsets keep the
  * key strand's shape; Choe & Ko's make uniformly curved wisps wavy. Members
  * shortened by length variation read the key strand up to their length.
- * Points that would fall inside the head are pushed out to SKIN_MARGIN.
+ * The wisp's modifier stack (prepareStack), if any, then works on each
+ * member in the key strand's frame; only after it are points that would
+ * fall inside the head pushed out to SKIN_MARGIN, so no modifier can put
+ * hair through the skin.
  *
  * @param roots xyz of the members' roots, metres, on the scalp
  * @param rootIds a stable identity per root (rootId: its triangle and its index in the triangle's list, whatever the density): seeds its draws
@@ -151,6 +155,7 @@ export function generateMembers(
   seed: number,
   grid: DistanceGrid | null,
   out: Float32Array,
+  stack: PreparedStack | null = null,
 ): void {
   const strands = rootIds.length;
   const fine = key.fine;
@@ -185,6 +190,10 @@ export function generateMembers(
     // lookups to the points that could be near the skin.
     const reach = Math.hypot(dx, dy, dz) + (choeKo ? params.maxOffset : draw.offset) * maxGrowth * 1.2;
     const base = m * pointsPerStrand;
+    if (stack) {
+      modifiedMember(key, stack, draw.length, fineScale, rootIds[m]!, seed, offsets, choeKo, lt, ln, lb, dx, dy, dz, reach, grid, out, base);
+      continue;
+    }
     out[base * 3] = rx;
     out[base * 3 + 1] = ry;
     out[base * 3 + 2] = rz;
@@ -230,5 +239,96 @@ export function generateMembers(
         keepOutOfHead(grid, out, base + j);
       }
     }
+  }
+}
+
+/**
+ * One member with its wisp's modifiers: the paper's points (as above) into
+ * the stack's scratch member, with where each reads along the key strand;
+ * the stack run over them; then written out, kept outside the head.
+ */
+function modifiedMember(
+  key: KeyStrandSampling,
+  stack: PreparedStack,
+  length: number,
+  fineScale: number,
+  rootId: number,
+  seed: number,
+  offsets: Float64Array,
+  choeKo: boolean,
+  lt: number,
+  ln: number,
+  lb: number,
+  dx: number,
+  dy: number,
+  dz: number,
+  reach: number,
+  grid: DistanceGrid | null,
+  out: Float32Array,
+  base: number,
+): void {
+  const member = stack.member;
+  member.reset();
+  const p = member.points;
+  const along = member.along;
+  const count = member.count;
+  const kp = key.positions;
+  const frames = key.grownFrames;
+  const weights = key.weights;
+  const weightIndex = key.weightIndex;
+  const last = key.fine - 2;
+  p[0] = kp[0]! + dx;
+  p[1] = kp[1]! + dy;
+  p[2] = kp[2]! + dz;
+  along[0] = 0;
+  for (let j = 1; j < count; j++) {
+    const f = j * fineScale * length;
+    let i = f | 0;
+    if (i > last) i = last;
+    const a = f - i;
+    along[j] = i + a;
+    const i3 = i * 3;
+    let ox0 = 0, oy0 = 0, oz0 = 0, ox1 = 0, oy1 = 0, oz1 = 0;
+    if (choeKo) {
+      const i4 = i * 4;
+      for (let q = 0; q < 4; q++) {
+        const w0 = weights[i4 + q]!;
+        const c0 = weightIndex[i4 + q]! * 3;
+        ox0 += w0 * offsets[c0]!;
+        oy0 += w0 * offsets[c0 + 1]!;
+        oz0 += w0 * offsets[c0 + 2]!;
+        const w1 = weights[i4 + 4 + q]!;
+        const c1 = weightIndex[i4 + 4 + q]! * 3;
+        ox1 += w1 * offsets[c1]!;
+        oy1 += w1 * offsets[c1 + 1]!;
+        oz1 += w1 * offsets[c1 + 2]!;
+      }
+    } else {
+      const i9 = i * 9;
+      ox0 = lt * frames[i9]! + ln * frames[i9 + 3]! + lb * frames[i9 + 6]!;
+      oy0 = lt * frames[i9 + 1]! + ln * frames[i9 + 4]! + lb * frames[i9 + 7]!;
+      oz0 = lt * frames[i9 + 2]! + ln * frames[i9 + 5]! + lb * frames[i9 + 8]!;
+      ox1 = lt * frames[i9 + 9]! + ln * frames[i9 + 12]! + lb * frames[i9 + 15]!;
+      oy1 = lt * frames[i9 + 10]! + ln * frames[i9 + 13]! + lb * frames[i9 + 16]!;
+      oz1 = lt * frames[i9 + 11]! + ln * frames[i9 + 14]! + lb * frames[i9 + 17]!;
+    }
+    const o = j * 3;
+    p[o] = kp[i3]! + a * (kp[i3 + 3]! - kp[i3]!) + dx + ox0 + a * (ox1 - ox0);
+    p[o + 1] = kp[i3 + 1]! + a * (kp[i3 + 4]! - kp[i3 + 1]!) + dy + oy0 + a * (oy1 - oy0);
+    p[o + 2] = kp[i3 + 2]! + a * (kp[i3 + 5]! - kp[i3 + 2]!) + dz + oz0 + a * (oz1 - oz0);
+  }
+  // A member whose length was clamped at the tip reads the last span: even spacing holds only while f stays below it.
+  if (along[count - 1]! < (count - 1) * fineScale * length - 1e-9) member.uniform = false;
+  applyStack(stack, key, hash32(seed, rootId, 0x73746b));
+  const wide = reach + stack.reach;
+  for (let j = 0; j < count; j++) {
+    const o = (base + j) * 3;
+    out[o] = p[j * 3]!;
+    out[o + 1] = p[j * 3 + 1]!;
+    out[o + 2] = p[j * 3 + 2]!;
+    if (j === 0 || !grid) continue;
+    let i = along[j]! | 0;
+    if (i > last) i = last;
+    if (key.spanClearance[i]! - wide < SKIN_MARGIN * 2 && !clearOfSkin(grid, out, o)) keepOutOfHead(grid, out, base + j);
   }
 }

@@ -34,6 +34,8 @@ export interface KeyStrandSampling {
    * member offset there is ℓ·(d_T·T̃ + d_N·Ñ + d_B·B̃), no per-member spline.
    */
   readonly grownFrames: Float64Array;
+  /** The rotation-minimising frame at each fine sample: tangent, normal, binormal (9 numbers): where modifiers displace members. */
+  readonly frames: Float64Array;
   /**
    * Per span between fine samples i and i + 1, a lower bound on the signed
    * distance (metres) from any point of the span to the head; +∞ without a head.
@@ -125,8 +127,21 @@ export function sampleKeyStrand(
     }
   }
 
+  const frames = new Float64Array(fine * 9);
+  const tangents = sampled.tangents;
+  for (let i = 0; i < fine; i++) {
+    const tx = tangents[i * 3]!;
+    const ty = tangents[i * 3 + 1]!;
+    const tz = tangents[i * 3 + 2]!;
+    const nx = normals[i * 3]!;
+    const ny = normals[i * 3 + 1]!;
+    const nz = normals[i * 3 + 2]!;
+    frames.set([tx, ty, tz, nx, ny, nz, ty * nz - tz * ny, tz * nx - tx * nz, tx * ny - ty * nx], i * 9);
+  }
+
   return {
     fine,
+    frames,
     positions: sampled.positions,
     weightIndex,
     weights,

@@ -30,7 +30,7 @@ export function createWisp(style: HairStyle, { head, triangles, id }: CreateWisp
   if (!isWispId(wispId)) throw new OpError(OP, `"${String(wispId)}" is not a wisp id (letters, digits, "-", "_"; 1–${LIMITS.wispIdLength})`);
   if (style.wisps.some((w) => w.id === wispId)) throw new OpError(OP, `the style already has a wisp "${wispId}"`);
   const own = requireWispTriangles(OP, style, head, triangles, null);
-  const wisp: Wisp = { id: wispId, triangles: own, keyStrand: defaultKeyStrand(head, own[0]!), params: DEFAULT_WISP_PARAMS };
+  const wisp: Wisp = { id: wispId, triangles: own, keyStrand: defaultKeyStrand(head, own[0]!), params: DEFAULT_WISP_PARAMS, modifiers: style.defaultModifiers };
   const next: HairStyle = { ...style, wisps: [...style.wisps, wisp] };
   requireStrandBudget(OP, next, head);
   return deepFreeze(next);

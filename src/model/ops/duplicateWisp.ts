@@ -29,7 +29,7 @@ export function duplicateWisp(style: HairStyle, { head, wispId, triangles, id }:
   const newId = requireNewWispId(OP, style, id);
   const own = requireWispTriangles(OP, style, head, triangles, null);
   const keyStrand = placeKeyStrand(OP, head, copyKeyStrand(style, head, wispId), own[0]!, newId);
-  const wisp: Wisp = { id: newId, triangles: own, keyStrand, params: source.params };
+  const wisp: Wisp = { id: newId, triangles: own, keyStrand, params: source.params, modifiers: source.modifiers };
   const next: HairStyle = { ...style, wisps: [...style.wisps, wisp] };
   requireStrandBudget(OP, next, head);
   return deepFreeze(next);

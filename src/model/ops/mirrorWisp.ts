@@ -1,3 +1,4 @@
+import { mirrorModifiers } from '../modifiers';
 import { triangleCount, type HeadMesh } from '../../geometry/head/HeadMesh';
 import { deepFreeze } from '../deepFreeze';
 import type { HairStyle, Vec3, Wisp, WispId } from '../HairStyle';
@@ -56,7 +57,7 @@ function mirrorTriangles(op: string, style: HairStyle, head: HeadMesh, source: W
 export function appendMirror(op: string, style: HairStyle, head: HeadMesh, source: Wisp, id: WispId | undefined): HairStyle {
   const newId = requireNewWispId(op, style, id);
   const triangles = mirrorTriangles(op, style, head, source);
-  const wisp: Wisp = { id: newId, triangles, keyStrand: reflectKeyStrand(source.keyStrand), params: source.params };
+  const wisp: Wisp = { id: newId, triangles, keyStrand: reflectKeyStrand(source.keyStrand), params: source.params, modifiers: mirrorModifiers(source.modifiers) };
   const next: HairStyle = { ...style, wisps: [...style.wisps, wisp] };
   requireStrandBudget(op, next, head);
   return deepFreeze(next);

@@ -1,3 +1,4 @@
+import { mirrorModifiers, sameStack } from '../modifiers';
 import { triangleCount, type HeadMesh } from '../../geometry/head/HeadMesh';
 import { deepFreeze } from '../deepFreeze';
 import type { HairStyle, Vec3, Wisp, WispId, WispParams } from '../HairStyle';
@@ -78,8 +79,9 @@ export function reflectOntoTwin(style: HairStyle, { head, wispId }: ReflectOntoT
   }
   const keyStrand = reflectKeyStrand(source.keyStrand);
   const params = sameParams(twin.params, source.params) ? twin.params : source.params;
+  const mirrored = mirrorModifiers(source.modifiers);
   const sameTriangles = triangles.length === twin.triangles.length && triangles.every((x, i) => x === twin.triangles[i]);
-  if (sameTriangles && params === twin.params && sameStrand(keyStrand, twin.keyStrand)) return style;
+  if (sameTriangles && params === twin.params && sameStrand(keyStrand, twin.keyStrand) && sameStack(mirrored, twin.modifiers)) return style;
 
   // Unchanged parts stay shared, so a renderer keyed on them redoes less.
   const next = withWisp(style, t, {
@@ -87,6 +89,7 @@ export function reflectOntoTwin(style: HairStyle, { head, wispId }: ReflectOntoT
     triangles: sameTriangles ? twin.triangles : triangles,
     keyStrand: sameStrand(keyStrand, twin.keyStrand) ? twin.keyStrand : keyStrand,
     params,
+    modifiers: sameStack(mirrored, twin.modifiers) ? twin.modifiers : mirrored,
   });
   requireStrandBudget(OP, next, head);
   return deepFreeze(next);

@@ -28,6 +28,7 @@ export function wispsOf(head: HeadMesh, count: number, keyStrand: (triangle: num
       triangles,
       keyStrand: [anchorRoot, ...points.slice(1).map(round)],
       params,
+      modifiers: [],
     };
   });
 }

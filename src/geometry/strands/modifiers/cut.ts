@@ -1,0 +1,84 @@
+import type { MemberStrand } from './MemberStrand';
+
+/** m: the shortest a cut leaves a strand (a strand cannot vanish: its wisp's strand count is fixed by its roots). */
+export const SHORTEST_CUT = 0.001;
+
+/** Metres along the member's polyline, per point, into `lengths`; returns the whole length. */
+function polylineLengths(member: MemberStrand, lengths: Float64Array): number {
+  const p = member.points;
+  lengths[0] = 0;
+  let total = 0;
+  for (let j = 1; j < member.count; j++) {
+    const o = j * 3;
+    total += Math.hypot(p[o]! - p[o - 3]!, p[o + 1]! - p[o - 2]!, p[o + 2]! - p[o - 1]!);
+    lengths[j] = total;
+  }
+  return total;
+}
+
+/**
+ * Shortens the member to `keep` metres along its polyline, if it is longer:
+ * its points are spread evenly again over what is kept (the same number of
+ * points, so the renderer's layout stays), and where each reads along the
+ * key strand with them.
+ */
+function keepLength(member: MemberStrand, keep: number, lengths: Float64Array, scratch: Float64Array): void {
+  const count = member.count;
+  const p = member.points;
+  const along = member.along;
+  scratch.set(p.subarray(0, count * 3));
+  const alongBefore = scratch.subarray(count * 3, count * 4);
+  alongBefore.set(along);
+  let segment = 1;
+  for (let k = 1; k < count; k++) {
+    const target = (keep * k) / (count - 1);
+    while (segment < count - 1 && lengths[segment]! < target) segment++;
+    const l0 = lengths[segment - 1]!;
+    const l1 = lengths[segment]!;
+    const t = l1 > l0 ? Math.min(1, Math.max(0, (target - l0) / (l1 - l0))) : 0;
+    const a = (segment - 1) * 3;
+    for (let q = 0; q < 3; q++) p[k * 3 + q] = scratch[a + q]! + t * (scratch[a + 3 + q]! - scratch[a + q]!);
+    along[k] = alongBefore[segment - 1]! + t * (alongBefore[segment]! - alongBefore[segment - 1]!);
+  }
+  member.relaid();
+}
+
+/** Trims the member to `length` metres along the strand as drawn (what it is after the modifiers before the cut). */
+export function cutToLength(member: MemberStrand, length: number, lengths: Float64Array, scratch: Float64Array): void {
+  const total = polylineLengths(member, lengths);
+  if (total <= length) return;
+  keepLength(member, Math.max(SHORTEST_CUT, length), lengths, scratch);
+}
+
+/**
+ * Trims the member where it first crosses the plane through `origin` with
+ * unit `normal` (the side the normal points to is cut away). A member whose
+ * root is already beyond the plane keeps the shortest stub.
+ */
+export function cutAtPlane(
+  member: MemberStrand,
+  origin: readonly [number, number, number],
+  normal: readonly [number, number, number],
+  lengths: Float64Array,
+  scratch: Float64Array,
+): void {
+  const p = member.points;
+  const side = (j: number): number =>
+    (p[j * 3]! - origin[0]) * normal[0] + (p[j * 3 + 1]! - origin[1]) * normal[1] + (p[j * 3 + 2]! - origin[2]) * normal[2];
+  let before = side(0);
+  const total = polylineLengths(member, lengths);
+  if (before > 0) {
+    keepLength(member, Math.min(total, SHORTEST_CUT), lengths, scratch);
+    return;
+  }
+  for (let j = 1; j < member.count; j++) {
+    const now = side(j);
+    if (now > 0) {
+      const t = before / (before - now);
+      const keep = lengths[j - 1]! + t * (lengths[j]! - lengths[j - 1]!);
+      keepLength(member, Math.max(Math.min(total, SHORTEST_CUT), keep), lengths, scratch);
+      return;
+    }
+    before = now;
+  }
+}

@@ -1,0 +1,47 @@
+import type { KeyStrandSampling } from '../sampleKeyStrand';
+import type { MemberStrand } from './MemberStrand';
+
+/**
+ * Adds radius[j] × (cos θ · N + sin θ · B) to every point after the root
+ * (faded in from 0 over the first `fadeIn` metres),
+ * θ = phase + ω × (metres along the key strand), in the key strand's frame:
+ * a helix around the member's path (curl). When
+ * the points are evenly spaced the angle is stepped by one rotation per
+ * point instead of a sine and cosine each.
+ */
+export function helix(member: MemberStrand, key: KeyStrandSampling, radius: Float64Array, fadeIn: number, phase: number, omega: number): void {
+  member.frames(key);
+  const p = member.points;
+  const n = member.normals;
+  const b = member.binormals;
+  const stepped = member.uniform && member.count > 1;
+  const step = stepped ? omega * member.arc(key, 1) : 0;
+  const cs = Math.cos(step);
+  const sn = Math.sin(step);
+  let c = Math.cos(phase + step);
+  let s = Math.sin(phase + step);
+  for (let j = 1; j < member.count; j++) {
+    const metres = member.arc(key, j);
+    if (!stepped) {
+      c = Math.cos(phase + omega * metres);
+      s = Math.sin(phase + omega * metres);
+    }
+    const r = fadeIn > 0 && metres < fadeIn ? radius[j]! * ease(metres / fadeIn) : radius[j]!;
+    const o = j * 3;
+    p[o] = p[o]! + r * (c * n[o]! + s * b[o]!);
+    p[o + 1] = p[o + 1]! + r * (c * n[o + 1]! + s * b[o + 1]!);
+    p[o + 2] = p[o + 2]! + r * (c * n[o + 2]! + s * b[o + 2]!);
+    if (stepped) {
+      const c2 = c * cs - s * sn;
+      s = s * cs + c * sn;
+      c = c2;
+    }
+  }
+}
+
+/** Smoothstep: 0 at 0, 1 at 1, flat at both ends (how a curl fades in from the root). */
+export function ease(x: number): number {
+  if (x <= 0) return 0;
+  if (x >= 1) return 1;
+  return x * x * (3 - 2 * x);
+}

@@ -1,0 +1,37 @@
+import type { KeyStrandSampling } from '../sampleKeyStrand';
+import type { MemberStrand } from './MemberStrand';
+
+/**
+ * A planar wave: every point after the root moves amplitude[j] × sin(ω s + phase)
+ * along one direction of the styling frame, `direction` radians from the
+ * key strand's normal toward its binormal (s: metres along the key strand).
+ * All members of a wisp wave in step, so the wisp waves as one.
+ */
+export function wave(member: MemberStrand, key: KeyStrandSampling, amplitude: Float64Array, omega: number, phase: number, direction: number): void {
+  member.frames(key);
+  const p = member.points;
+  const n = member.normals;
+  const b = member.binormals;
+  const cd = Math.cos(direction);
+  const sd = Math.sin(direction);
+  const stepped = member.uniform && member.count > 1;
+  const step = stepped ? omega * member.arc(key, 1) : 0;
+  const cs = Math.cos(step);
+  const sn = Math.sin(step);
+  // sin and cos of the angle at point j, stepped by rotation when the points are even.
+  let s = Math.sin(phase + step);
+  let c = Math.cos(phase + step);
+  for (let j = 1; j < member.count; j++) {
+    if (!stepped) s = Math.sin(phase + omega * member.arc(key, j));
+    const a = amplitude[j]! * s;
+    const o = j * 3;
+    p[o] = p[o]! + a * (cd * n[o]! + sd * b[o]!);
+    p[o + 1] = p[o + 1]! + a * (cd * n[o + 1]! + sd * b[o + 1]!);
+    p[o + 2] = p[o + 2]! + a * (cd * n[o + 2]! + sd * b[o + 2]!);
+    if (stepped) {
+      const s2 = s * cs + c * sn;
+      c = c * cs - s * sn;
+      s = s2;
+    }
+  }
+}
