@@ -127,13 +127,13 @@ const modifierShapes = {
 const modifierTypeList = MODIFIER_TYPES.map((t) => `"${t}"`).join(', ');
 
 /** One modifier: its type is read first, so the message names the field of that type that is wrong. */
-const modifier = v.pipe(
+export const modifierSchema = v.pipe(
   v.custom<Record<string, unknown>>(isPlainObject, 'must be an object'),
   v.check((m) => typeof m['type'] === 'string' && (MODIFIER_TYPES as readonly string[]).includes(m['type']), `must have a type: one of ${modifierTypeList}`),
   v.variant('type', [modifierShapes.clump, modifierShapes.curl, modifierShapes.wave, modifierShapes.frizz, modifierShapes.cut, modifierShapes.taper]),
 );
 
-const modifierStack = list(modifier, 0, MAX_MODIFIERS, 'modifiers');
+const modifierStack = list(modifierSchema, 0, MAX_MODIFIERS, 'modifiers');
 
 const wisp = record({
   id: v.pipe(

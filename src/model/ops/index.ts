@@ -16,3 +16,4 @@ export { renameStyle } from './renameStyle';
 export { setHairParams } from './setHairParams';
 export { setWispParams } from './setWispParams';
 export { setWispTriangles, type SetWispTrianglesArgs } from './setWispTriangles';
+export { addModifier, editModifier, moveModifier, removeModifier, requireModifier, setDefaultModifiers } from './modifierStack';
