@@ -3,6 +3,7 @@ import type { HeadMesh } from '../../src/geometry/head/HeadMesh';
 import { expectedStrandCount } from '../../src/model/density';
 import { HairGenerator } from '../../src/model/HairGenerator';
 import type { HairStyle } from '../../src/model/HairStyle';
+import type { Modifier } from '../../src/model/modifiers';
 import { createWisp, moveControlPoint } from '../../src/model/ops';
 import { validateStyle } from '../../src/model/validateStyle';
 import { median, type BenchResults } from '../table';
@@ -100,6 +101,16 @@ export function benchHairGeneration(head: HeadMesh): BenchResults {
   results['model.full100k_ms'] = median(fullTimes);
   results['model.full100k_strands'] = held.strands;
   results['model.floor100k_ms'] = writeFloor(held.points * 3);
+
+  // The same head with clump, curl, frizz and cut on every wisp (collision included), in the same run.
+  const stack: Modifier[] = [
+    { type: 'clump', amount: 0.6, variation: 0.2, profile: [[0, 0], [1, 1]] },
+    { type: 'curl', radius: 0.006, turnsPer10cm: 3, phaseSpread: 0.2, fadeIn: 0.02, profile: [[0, 1], [1, 1]] },
+    { type: 'frizz', amplitude: 0.002, frequency: 8, fraction: 0.4, profile: [[0, 0], [1, 1]] },
+    { type: 'cut', mode: 'length', length: 0.12, plane: { origin: [0, 0, 0], normal: [0, -1, 0] } },
+  ];
+  const modified: HairStyle = { ...full, wisps: full.wisps.map((w) => ({ ...w, modifiers: stack })) };
+  results['model.full100k_modifiers_ms'] = median(Array.from({ length: 5 }, () => time(() => generateAll(fullGenerator, modified))));
   results['model.bytes_per_point'] = held.bytes / held.points;
 
   // One wisp of about 1,000 strands, regenerated after each move of its tip.

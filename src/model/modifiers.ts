@@ -60,7 +60,12 @@ export interface CutPlane {
   readonly normal: Vec3;
 }
 
-/** Members trimmed to `length` (m, along the strand as drawn), or where they cross `plane` (a fringe cut straight across). */
+/**
+ * Members trimmed to `length` (m along the strand's path: what it measures
+ * combed out, before curl, wave and frizz wind it, wherever the cut stands
+ * in the stack), or where the strand, as the modifiers before the cut shape
+ * it, crosses `plane` (a fringe cut straight across).
+ */
 export interface CutModifier {
   readonly type: 'cut';
   readonly mode: 'length' | 'plane';
@@ -192,6 +197,15 @@ export function mirrorModifiers(stack: readonly Modifier[]): readonly Modifier[]
     }
     return m;
   });
+}
+
+/** The width profile a stack draws its strands with: the last taper's (a later one overrides an earlier), or null for the style's default. */
+export function drawnTaper(stack: readonly Modifier[]): Profile | null {
+  for (let i = stack.length - 1; i >= 0; i--) {
+    const m = stack[i]!;
+    if (m.type === 'taper') return m.profile;
+  }
+  return null;
 }
 
 /** Whether two stacks hold the same modifiers (by value: stacks made apart can still be equal). */

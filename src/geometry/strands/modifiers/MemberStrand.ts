@@ -47,10 +47,15 @@ export class MemberStrand {
       if (i > last) i = last;
       const a = at - i;
       const o = i * 9;
-      for (let c = 0; c < 3; c++) {
-        this.normals[j * 3 + c] = f[o + 3 + c]! + a * (f[o + 12 + c]! - f[o + 3 + c]!);
-        this.binormals[j * 3 + c] = f[o + 6 + c]! + a * (f[o + 15 + c]! - f[o + 6 + c]!);
-      }
+      const n = this.normals;
+      const b = this.binormals;
+      const j3 = j * 3;
+      n[j3] = f[o + 3]! + a * (f[o + 12]! - f[o + 3]!);
+      n[j3 + 1] = f[o + 4]! + a * (f[o + 13]! - f[o + 4]!);
+      n[j3 + 2] = f[o + 5]! + a * (f[o + 14]! - f[o + 5]!);
+      b[j3] = f[o + 6]! + a * (f[o + 15]! - f[o + 6]!);
+      b[j3 + 1] = f[o + 7]! + a * (f[o + 16]! - f[o + 7]!);
+      b[j3 + 2] = f[o + 8]! + a * (f[o + 17]! - f[o + 8]!);
     }
     this.framesAt = this.along;
   }

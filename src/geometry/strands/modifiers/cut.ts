@@ -10,7 +10,10 @@ function polylineLengths(member: MemberStrand, lengths: Float64Array): number {
   let total = 0;
   for (let j = 1; j < member.count; j++) {
     const o = j * 3;
-    total += Math.hypot(p[o]! - p[o - 3]!, p[o + 1]! - p[o - 2]!, p[o + 2]! - p[o - 1]!);
+    const dx = p[o]! - p[o - 3]!;
+    const dy = p[o + 1]! - p[o - 2]!;
+    const dz = p[o + 2]! - p[o - 1]!;
+    total += Math.sqrt(dx * dx + dy * dy + dz * dz);
     lengths[j] = total;
   }
   return total;
@@ -26,9 +29,10 @@ function keepLength(member: MemberStrand, keep: number, lengths: Float64Array, s
   const count = member.count;
   const p = member.points;
   const along = member.along;
-  scratch.set(p.subarray(0, count * 3));
-  const alongBefore = scratch.subarray(count * 3, count * 4);
-  alongBefore.set(along);
+  // scratch: the points as they were (3 per point), then where they read along the key strand.
+  const before = count * 3;
+  for (let i = 0; i < before; i++) scratch[i] = p[i]!;
+  for (let j = 0; j < count; j++) scratch[before + j] = along[j]!;
   let segment = 1;
   for (let k = 1; k < count; k++) {
     const target = (keep * k) / (count - 1);
@@ -38,16 +42,9 @@ function keepLength(member: MemberStrand, keep: number, lengths: Float64Array, s
     const t = l1 > l0 ? Math.min(1, Math.max(0, (target - l0) / (l1 - l0))) : 0;
     const a = (segment - 1) * 3;
     for (let q = 0; q < 3; q++) p[k * 3 + q] = scratch[a + q]! + t * (scratch[a + 3 + q]! - scratch[a + q]!);
-    along[k] = alongBefore[segment - 1]! + t * (alongBefore[segment]! - alongBefore[segment - 1]!);
+    along[k] = scratch[before + segment - 1]! + t * (scratch[before + segment]! - scratch[before + segment - 1]!);
   }
   member.relaid();
-}
-
-/** Trims the member to `length` metres along the strand as drawn (what it is after the modifiers before the cut). */
-export function cutToLength(member: MemberStrand, length: number, lengths: Float64Array, scratch: Float64Array): void {
-  const total = polylineLengths(member, lengths);
-  if (total <= length) return;
-  keepLength(member, Math.max(SHORTEST_CUT, length), lengths, scratch);
 }
 
 /**

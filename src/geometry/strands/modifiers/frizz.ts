@@ -3,23 +3,26 @@ import type { KeyStrandSampling } from '../sampleKeyStrand';
 import type { MemberStrand } from './MemberStrand';
 
 /**
- * Smooth noise in the plane across the strand: one random point of the unit
- * disk per lattice cell along the key strand (cell length 1/frequency m),
- * blended between cells with a smoothstep. A blend of points of the disk
- * stays in the disk, so the offset never exceeds amplitude[j].
+ * Smooth noise in the plane across the strand: one random point per lattice
+ * cell along the key strand (cell length 1/frequency m), in the square of
+ * half-side 1/√2 (so inside the unit disk), blended between cells with a
+ * smoothstep. A blend of points of the disk stays in the disk, so the
+ * offset never exceeds amplitude[j]. No sines: a hash's two halves are the
+ * two coordinates.
  */
 export function frizz(member: MemberStrand, key: KeyStrandSampling, amplitude: Float64Array, cellsPerMetre: number, memberSeed: number): void {
   member.frames(key);
   const p = member.points;
   const n = member.normals;
   const b = member.binormals;
+  const perAlong = (key.length / (key.fine - 1)) * cellsPerMetre;
   let cell = -1;
   let x0 = 0;
   let y0 = 0;
   let x1 = 0;
   let y1 = 0;
   for (let j = 1; j < member.count; j++) {
-    const u = member.arc(key, j) * cellsPerMetre;
+    const u = member.along[j]! * perAlong;
     const k = Math.floor(u);
     if (k !== cell) {
       if (k === cell + 1) {
@@ -47,12 +50,11 @@ export function frizz(member: MemberStrand, key: KeyStrandSampling, amplitude: F
   }
 }
 
-// A hash's low 16 bits pick the angle, the high 16 the radius (√ for an even spread over the disk).
-const diskRadius = (h: number): number => Math.sqrt((h >>> 16) / 65536);
-const diskAngle = (h: number): number => ((h & 0xffff) / 65536) * 2 * Math.PI;
+const HALF_SIDE = Math.SQRT1_2 / 32768;
+// A hash's low 16 bits are one coordinate, its high 16 the other, each in [−1/√2, 1/√2).
 function diskX(h: number): number {
-  return diskRadius(h) * Math.cos(diskAngle(h));
+  return ((h & 0xffff) - 32768) * HALF_SIDE;
 }
 function diskY(h: number): number {
-  return diskRadius(h) * Math.sin(diskAngle(h));
+  return ((h >>> 16) - 32768) * HALF_SIDE;
 }

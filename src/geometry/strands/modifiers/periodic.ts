@@ -14,14 +14,16 @@ export function helix(member: MemberStrand, key: KeyStrandSampling, radius: Floa
   const p = member.points;
   const n = member.normals;
   const b = member.binormals;
+  const metresPerAlong = key.length / (key.fine - 1);
+  const along = member.along;
   const stepped = member.uniform && member.count > 1;
-  const step = stepped ? omega * member.arc(key, 1) : 0;
+  const step = stepped ? omega * along[1]! * metresPerAlong : 0;
   const cs = Math.cos(step);
   const sn = Math.sin(step);
   let c = Math.cos(phase + step);
   let s = Math.sin(phase + step);
   for (let j = 1; j < member.count; j++) {
-    const metres = member.arc(key, j);
+    const metres = along[j]! * metresPerAlong;
     if (!stepped) {
       c = Math.cos(phase + omega * metres);
       s = Math.sin(phase + omega * metres);

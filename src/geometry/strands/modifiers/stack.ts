@@ -1,7 +1,7 @@
 import { hash32 } from '../../random';
 import type { KeyStrandSampling } from '../sampleKeyStrand';
 import { clump } from './clump';
-import { cutAtPlane, cutToLength } from './cut';
+import { cutAtPlane } from './cut';
 import { frizz } from './frizz';
 import { MemberStrand } from './MemberStrand';
 import { profileTable, type ModifierSpec } from './ModifierSpec';
@@ -14,7 +14,6 @@ type Step =
   | { readonly type: 'curl'; readonly radius: Float64Array; readonly fadeIn: number; readonly omega: number; readonly phase: number; readonly spread: number; readonly salt: number }
   | { readonly type: 'wave'; readonly amplitude: Float64Array; readonly omega: number; readonly phase: number; readonly direction: number }
   | { readonly type: 'frizz'; readonly amplitude: Float64Array; readonly cellsPerMetre: number; readonly fraction: number; readonly salt: number }
-  | { readonly type: 'cut-length'; readonly length: number }
   | { readonly type: 'cut-plane'; readonly origin: readonly [number, number, number]; readonly normal: readonly [number, number, number] };
 
 /**
@@ -26,6 +25,13 @@ type Step =
 export interface PreparedStack {
   readonly steps: readonly Step[];
   readonly member: MemberStrand;
+  /**
+   * m: the length cuts leave (the shortest of them; ∞ without one). A cut by
+   * length trims the strand's path — what it measures combed out, before
+   * curl, wave and frizz wind it — wherever it stands in the stack: members
+   * simply read the key strand that far, as shorter members do.
+   */
+  readonly cutLength: number;
   /** m: the most the steps can move a point away from where the offsets put it. */
   readonly reach: number;
   readonly lengths: Float64Array;
@@ -44,6 +50,7 @@ const unit = (u: number): number => u / 4294967296;
 export function prepareStack(stack: readonly ModifierSpec[], pointsPerStrand: number, wispSeed: number): PreparedStack | null {
   const steps: Step[] = [];
   let reach = 0;
+  let cutLength = Infinity;
   stack.forEach((m, index) => {
     const salt = hash32(wispSeed, index, 0x6d6f6466);
     switch (m.type) {
@@ -59,7 +66,7 @@ export function prepareStack(stack: readonly ModifierSpec[], pointsPerStrand: nu
         const radius = profileTable(m.profile, pointsPerStrand);
         for (let j = 0; j < radius.length; j++) radius[j] = radius[j]! * m.radius;
         steps.push({ type: 'curl', radius, fadeIn: m.fadeIn, omega: TWO_PI * m.turnsPer10cm * 10, phase: TWO_PI * unit(hash32(salt, 2)), spread: m.phaseSpread, salt });
-        reach += m.radius * 2;
+        reach += m.radius;
         return;
       }
       case 'wave': {
@@ -79,7 +86,7 @@ export function prepareStack(stack: readonly ModifierSpec[], pointsPerStrand: nu
         return;
       }
       case 'cut': {
-        if (m.mode === 'length') steps.push({ type: 'cut-length', length: m.length });
+        if (m.mode === 'length') cutLength = Math.min(cutLength, m.length);
         else {
           const [x, y, z] = m.plane.normal;
           const l = Math.hypot(x, y, z);
@@ -91,9 +98,10 @@ export function prepareStack(stack: readonly ModifierSpec[], pointsPerStrand: nu
         return;
     }
   });
-  if (steps.length === 0) return null;
+  if (steps.length === 0 && cutLength === Infinity) return null;
   return {
     steps,
+    cutLength,
     member: new MemberStrand(pointsPerStrand),
     reach,
     lengths: new Float64Array(pointsPerStrand),
@@ -127,9 +135,6 @@ export function applyStack(stack: PreparedStack, key: KeyStrandSampling, memberS
         if (unit(draw) < step.fraction) frizz(member, key, step.amplitude, step.cellsPerMetre, hash32(draw, 1));
         break;
       }
-      case 'cut-length':
-        cutToLength(member, step.length, stack.lengths, stack.scratch);
-        break;
       case 'cut-plane':
         cutAtPlane(member, step.origin, step.normal, stack.lengths, stack.scratch);
         break;

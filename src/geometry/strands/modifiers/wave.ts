@@ -14,15 +14,16 @@ export function wave(member: MemberStrand, key: KeyStrandSampling, amplitude: Fl
   const b = member.binormals;
   const cd = Math.cos(direction);
   const sd = Math.sin(direction);
+  const metresPerAlong = key.length / (key.fine - 1);
   const stepped = member.uniform && member.count > 1;
-  const step = stepped ? omega * member.arc(key, 1) : 0;
+  const step = stepped ? omega * member.along[1]! * metresPerAlong : 0;
   const cs = Math.cos(step);
   const sn = Math.sin(step);
   // sin and cos of the angle at point j, stepped by rotation when the points are even.
   let s = Math.sin(phase + step);
   let c = Math.cos(phase + step);
   for (let j = 1; j < member.count; j++) {
-    if (!stepped) s = Math.sin(phase + omega * member.arc(key, j));
+    if (!stepped) s = Math.sin(phase + omega * member.along[j]! * metresPerAlong);
     const a = amplitude[j]! * s;
     const o = j * 3;
     p[o] = p[o]! + a * (cd * n[o]! + sd * b[o]!);
