@@ -53,6 +53,10 @@ export function bobFringe(head: HeadMesh): HairStyle {
       return keyStrandAlong(head, path, 0.03, 7, 0.02);
     },
     params,
+    [
+      { type: 'clump', amount: 0.3, variation: 0.3, profile: [[0, 0], [1, 1]] },
+      { type: 'frizz', amplitude: 0.0008, frequency: 5, fraction: 0.1, profile: [[0, 0], [1, 1]] },
+    ],
   );
   return { ...emptyStyle(head, 'Bob with a fringe'), hair: { ...DEFAULT_HAIR, colour: '#1c1511', pointsPerStrand: 24 }, wisps };
 }

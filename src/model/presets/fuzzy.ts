@@ -35,6 +35,10 @@ export function fuzzy(head: HeadMesh): HairStyle {
       return keyStrandAlong(head, path, 0.025, 7, 0.02);
     },
     params,
+    [
+      { type: 'frizz', amplitude: 0.004, frequency: 9, fraction: 0.7, profile: [[0, 0], [0.3, 0.5], [1, 1]] },
+      { type: 'clump', amount: 0.2, variation: 0.5, profile: [[0, 0], [1, 1]] },
+    ],
   );
   return { ...emptyStyle(head, 'Fuzzy'), hair: { ...DEFAULT_HAIR, colour: '#7a3d1f', pointsPerStrand: 24 }, wisps };
 }

@@ -27,6 +27,10 @@ export function longStraight(head: HeadMesh): HairStyle {
       return keyStrandAlong(head, path, 0.05, 8, 0.03);
     },
     params,
+    [
+      { type: 'clump', amount: 0.5, variation: 0.3, profile: [[0, 0], [0.5, 0.4], [1, 1]] },
+      { type: 'frizz', amplitude: 0.0012, frequency: 6, fraction: 0.12, profile: [[0, 0], [1, 1]] },
+    ],
   );
   return { ...emptyStyle(head, 'Long straight'), hair: { ...DEFAULT_HAIR, colour: '#b08850', pointsPerStrand: 32 }, wisps };
 }

@@ -1,7 +1,6 @@
 import type { HeadMesh } from '../../geometry/head/HeadMesh';
-import { hash32, Random } from '../../geometry/random';
-import { rotationMinimizingFrames } from '../../geometry/spline/rotationMinimizingFrames';
 import { DEFAULT_HAIR, emptyStyle, type HairStyle, type Vec3, type WispParams } from '../HairStyle';
+import type { Modifier } from '../modifiers';
 import { bobFringe } from './bobFringe';
 import { fuzzy } from './fuzzy';
 import { longStraight } from './longStraight';
@@ -48,78 +47,45 @@ function smoothMedium(head: HeadMesh): HairStyle {
       return controlPointsAlong(path, 7);
     },
     params,
+    [{ type: 'clump', amount: 0.35, variation: 0.4, profile: [[0, 0], [0.4, 0.3], [1, 1]] }],
   );
   return { ...emptyStyle(head, 'Smooth medium length'), hair: { ...DEFAULT_HAIR, colour: '#5a3a22', pointsPerStrand: 24 }, wisps };
 }
 
 /**
  * Curly short (the paper's figure 10, left): short hair standing a little
- * off the head, each wisp wound into a helix of a few turns, the curl's
- * phase varied from wisp to wisp.
+ * off the head, each wisp wound into ringlets by a curl modifier on a
+ * five-point key strand (the curl's phase is drawn per wisp, its members
+ * nearly in step), clumped toward the tips so every wisp reads as one curl.
  */
 function curlyShort(head: HeadMesh): HairStyle {
   const params: WispParams = { maxOffset: 0.0018, offsetGrowth: 0.8, lengthVariation: 0.2, distribution: 'linear-offset' };
   const centre: Vec3 = [0, 0.02, -0.01];
-  const radius = 0.0055;
-  const pitch = 0.017;
+  const modifiers: Modifier[] = [
+    { type: 'clump', amount: 0.45, variation: 0.3, profile: [[0, 0], [1, 1]] },
+    { type: 'curl', radius: 0.0055, turnsPer10cm: 5.9, phaseSpread: 0.08, fadeIn: 0.01, profile: [[0, 1], [1, 1]] },
+  ];
   const wisps = wispsOf(
     head,
     240,
-    (triangle, index) => {
+    (triangle) => {
       const { root, normal } = anchor(head, triangle);
       // Shorter over the forehead, so the curls frame the face instead of covering the eyes.
       const fringe = Math.min(1, Math.max(0, (root[2] - 0.02) / 0.05));
       const path = traceStrandPath(head.distance, root, normal, {
         length: 0.065 - 0.025 * fringe,
-        lift: 0.004,
+        // Lifted clear of the skin by more than the curl's radius, so the ringlets stand off the head.
+        lift: 0.009,
         stiffness: 40,
         comb: (p) => {
           const out = [p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]];
           return [out[0]!, out[1]! - 0.06, out[2]! - 0.02];
         },
       });
-      return curl(head, path, radius, pitch, new Random(hash32(7, index)).next() * 2 * Math.PI);
+      return controlPointsAlong(path, 5).map((p, i) => (i === 0 ? p : liftOutOfHead(head, p, 0.008)));
     },
     params,
+    modifiers,
   );
-  return { ...emptyStyle(head, 'Curly short'), hair: { ...DEFAULT_HAIR, colour: '#2e1d14', pointsPerStrand: 48 }, wisps };
-}
-
-/** Winds a helix of the given radius and pitch around a path; four control points per turn. */
-function curl(head: HeadMesh, path: readonly Vec3[], radius: number, pitch: number, phase: number): Vec3[] {
-  const count = path.length;
-  const positions = new Float64Array(count * 3);
-  const tangents = new Float64Array(count * 3);
-  path.forEach((p, i) => positions.set(p, i * 3));
-  for (let i = 0; i < count; i++) {
-    const a = path[Math.max(0, i - 1)]!;
-    const b = path[Math.min(count - 1, i + 1)]!;
-    const t = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
-    const l = Math.hypot(...(t as [number, number, number])) || 1;
-    tangents.set([t[0]! / l, t[1]! / l, t[2]! / l], i * 3);
-  }
-  const { normals, binormals } = rotationMinimizingFrames(positions, tangents, count);
-  const wound: Vec3[] = [];
-  let travelled = 0;
-  for (let i = 0; i < count; i++) {
-    if (i > 0) {
-      const a = path[i - 1]!;
-      const b = path[i]!;
-      travelled += Math.hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
-    }
-    // The curl opens over the first centimetre so the root stays put.
-    const r = radius * Math.min(1, travelled / 0.01);
-    const angle = phase + (2 * Math.PI * travelled) / pitch;
-    const c = Math.cos(angle) * r;
-    const s = Math.sin(angle) * r;
-    wound.push([
-      path[i]![0] + c * normals[i * 3]! + s * binormals[i * 3]!,
-      path[i]![1] + c * normals[i * 3 + 1]! + s * binormals[i * 3 + 1]!,
-      path[i]![2] + c * normals[i * 3 + 2]! + s * binormals[i * 3 + 2]!,
-    ]);
-  }
-  const turns = travelled / pitch;
-  const points = controlPointsAlong(wound, Math.max(6, Math.round(turns * 4) + 2));
-  // Curls that dip toward the skin are lifted back out of it.
-  return points.map((p, i) => (i === 0 ? p : liftOutOfHead(head, p, 0.003)));
+  return { ...emptyStyle(head, 'Curly short'), hair: { ...DEFAULT_HAIR, colour: '#2e1d14', pointsPerStrand: 40 }, wisps };
 }

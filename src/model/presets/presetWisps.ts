@@ -2,6 +2,7 @@ import { distanceAt } from '../../geometry/head/DistanceGrid';
 import type { HeadMesh } from '../../geometry/head/HeadMesh';
 import { centripetalCatmullRom, evaluateSegment } from '../../geometry/spline/catmullRom';
 import type { Vec3, Wisp, WispId, WispParams } from '../HairStyle';
+import type { Modifier } from '../modifiers';
 import { anchorNormal, triangleCentroid } from '../scalpAnchor';
 import { partitionScalp } from './partitionScalp';
 import { controlPointCount, controlPointsBending } from './traceStrandPath';
@@ -18,7 +19,13 @@ function round(p: Vec3): Vec3 {
 }
 
 /** `count` wisps covering the scalp (partitionScalp), each with the key strand `keyStrand` combs from its anchor triangle. */
-export function wispsOf(head: HeadMesh, count: number, keyStrand: (triangle: number, index: number) => Vec3[], params: WispParams): Wisp[] {
+export function wispsOf(
+  head: HeadMesh,
+  count: number,
+  keyStrand: (triangle: number, index: number) => Vec3[],
+  params: WispParams,
+  modifiers: readonly Modifier[] = [],
+): Wisp[] {
   return partitionScalp(head, count).map((triangles, i) => {
     const points = keyStrand(triangles[0]!, i);
     // The root is exactly the anchor centroid; the rest rounded for compact files.
@@ -28,7 +35,7 @@ export function wispsOf(head: HeadMesh, count: number, keyStrand: (triangle: num
       triangles,
       keyStrand: [anchorRoot, ...points.slice(1).map(round)],
       params,
-      modifiers: [],
+      modifiers,
     };
   });
 }
