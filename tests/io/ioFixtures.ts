@@ -4,6 +4,7 @@ import type { HeadMesh } from '../../src/geometry/head/HeadMesh';
 import { emptyStyle, type HairStyle, type Vec3, type Wisp } from '../../src/model/HairStyle';
 import { createWisp } from '../../src/model/ops/createWisp';
 import { setDensity } from '../../src/model/ops/setDensity';
+import type { Modifier } from '../../src/model/modifiers';
 import { centroid, freezeAll } from '../model/styleFixtures';
 
 /** Every message readShareFragment gives starts with this. */
@@ -90,7 +91,25 @@ export function longFormStyle(head: HeadMesh, wisps = 4): HairStyle {
     keyStrand: [given, ...offRoot.keyStrand.slice(1, -1), [-0, 0.123456789, 0.1]],
     params: { ...offRoot.params, distribution: 'choe-ko', maxOffset: 0.0012345 },
   };
-  style = freezeAll({ ...style, wisps: [shuffled, offGrid, ...style.wisps.slice(2)] });
+  // Modifier stacks: every type (−0 among the numbers) on one wisp, a curl on another, one clump shared by the rest; a default stack.
+  const everyType: Modifier[] = [
+    { type: 'clump', amount: 0.7, variation: 0.2, profile: [[0, 0], [0.25, 0.125], [1, 1]] },
+    { type: 'curl', radius: 0.0061, turnsPer10cm: 3.3, phaseSpread: 0.15, fadeIn: 0.02, profile: [[0, 1], [1, 0.5]] },
+    { type: 'wave', amplitude: 0.004, wavelength: 0.05, direction: -0, profile: [[0, 1], [0.5, 0.75], [0.75, 0.5], [0.9, 0.25], [1, 0]] },
+    { type: 'frizz', amplitude: 0.002, frequency: 8, fraction: 0.4, profile: [[-0, 0], [1, 1]] },
+    { type: 'cut', mode: 'plane', length: 0.1, plane: { origin: [-0, 0.05, 0.1], normal: [0, -1, 0.2] } },
+    { type: 'taper', profile: [[0, 1], [1, 0.2]] },
+  ];
+  const shared: Modifier[] = [{ type: 'clump', amount: 0.5, variation: 0, profile: [[0, 0], [1, 1]] }];
+  style = freezeAll({
+    ...style,
+    wisps: [
+      { ...shuffled, modifiers: everyType },
+      { ...offGrid, modifiers: [{ type: 'curl', radius: 0.004, turnsPer10cm: 5, phaseSpread: 0, fadeIn: 0, profile: [[0, 1], [1, 1]] }] },
+      ...style.wisps.slice(2).map((w) => ({ ...w, modifiers: shared })),
+    ],
+    defaultModifiers: [{ type: 'frizz', amplitude: 0.001, frequency: 4, fraction: 1, profile: [[0, 0], [1, 1]] }],
+  });
   style = setDensity(style, { head, triangles: order.slice(-6), density: 40 });
   style = setDensity(style, { head, triangles: order.slice(-9, -6), density: 0 });
   return style;

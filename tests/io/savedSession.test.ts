@@ -8,13 +8,20 @@ import { IO_LIMITS } from '../../src/io/ioLimits';
 import { CURRENT_SCHEMA_VERSION, type HairStyle } from '../../src/model/HairStyle';
 import { moveControlPoint, setHairParams } from '../../src/model/ops';
 import { runs, scaledTimeout } from '../fuzzSettings';
-import { styleWithWisps } from '../model/styleFixtures';
+import { defaultModifier } from '../../src/model/modifiers';
+import { freezeAll, styleWithWisps } from '../model/styleFixtures';
 
 let head: HeadMesh;
 let base: HairStyle;
 beforeAll(() => {
   head = buildMannequinHead();
-  base = styleWithWisps(head, 4);
+  // Modifier stacks ride along in the session: a full stack on one wisp, a default stack for new wisps.
+  const plain = styleWithWisps(head, 4);
+  base = freezeAll({
+    ...plain,
+    wisps: plain.wisps.map((w, i) => (i === 1 ? { ...w, modifiers: [defaultModifier('curl'), defaultModifier('cut'), defaultModifier('taper')] } : w)),
+    defaultModifiers: [defaultModifier('clump')],
+  });
 });
 
 /** A history of `steps` edits (each moves one control point of one wisp), with `undone` of them undone. */

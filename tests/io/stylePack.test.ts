@@ -11,6 +11,7 @@ import { PRESETS } from '../../src/model/presets/presetStyles';
 import { validateStyle } from '../../src/model/validateStyle';
 import { runs } from '../fuzzSettings';
 import { centroid, freezeAll, scalpRun, styleWithWisps } from '../model/styleFixtures';
+import { MAX_MODIFIERS, MODIFIER_FIELDS, type Modifier } from '../../src/model/modifiers';
 import { longFormStyle } from './ioFixtures';
 
 let head: HeadMesh;
@@ -138,6 +139,21 @@ describe('packStyle and unpackStyle', () => {
 
   it('give back exactly any valid random edit of a fixture style', () => {
     const base = styleWithWisps(head, 6);
+    // Any valid modifier: every field across its range, its ends and −0 included.
+    const F = MODIFIER_FIELDS;
+    const ranged = (f: { min: number; max: number }) => fc.oneof(fc.constantFrom(f.min, f.max, ...(f.min === 0 ? [-0] : [])), fc.double({ min: f.min, max: f.max, noNaN: true }));
+    const profile = fc
+      .uniqueArray(fc.double({ min: 0, max: 1, noNaN: true, noDefaultInfinity: true }), { minLength: 2, maxLength: 5, comparator: (a, b) => a === b })
+      .chain((ats) => fc.tuple(...ats.sort((a, b) => a - b).map((at) => fc.tuple(fc.constant(at), fc.double({ min: 0, max: 1, noNaN: true })))));
+    const vec = fc.tuple(fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: 0.01, max: 1, noNaN: true }));
+    const modifier: fc.Arbitrary<Modifier> = fc.oneof(
+      fc.record({ type: fc.constant('clump' as const), amount: ranged(F.clump.amount), variation: ranged(F.clump.variation), profile }),
+      fc.record({ type: fc.constant('curl' as const), radius: ranged(F.curl.radius), turnsPer10cm: ranged(F.curl.turnsPer10cm), phaseSpread: ranged(F.curl.phaseSpread), fadeIn: ranged(F.curl.fadeIn), profile }),
+      fc.record({ type: fc.constant('wave' as const), amplitude: ranged(F.wave.amplitude), wavelength: ranged(F.wave.wavelength), direction: ranged(F.wave.direction), profile }),
+      fc.record({ type: fc.constant('frizz' as const), amplitude: ranged(F.frizz.amplitude), frequency: ranged(F.frizz.frequency), fraction: ranged(F.frizz.fraction), profile }),
+      fc.record({ type: fc.constant('cut' as const), mode: fc.constantFrom('length' as const, 'plane' as const), length: ranged(F.cut.length), plane: fc.record({ origin: vec, normal: vec }) }),
+      fc.record({ type: fc.constant('taper' as const), profile }),
+    );
     const pool = scalpRun(head, 3000, 160);
     const coordinate = fc.oneof(
       fc.integer({ min: -4000, max: 4000 }).map((steps) => steps / 1e5), // on the 10 µm grid
@@ -149,6 +165,7 @@ describe('packStyle and unpackStyle', () => {
       rootOffset: fc.option(fc.tuple(fc.double({ min: -4e-4, max: 4e-4, noNaN: true }), fc.double({ min: -4e-4, max: 4e-4, noNaN: true }), fc.constant(0))),
       order: fc.constantFrom('ascending', 'anchor-last', 'shuffled'),
       seed: fc.nat(),
+      modifiers: fc.array(modifier, { maxLength: MAX_MODIFIERS }),
     });
     const edit = fc.record({
       owners: fc.array(fc.integer({ min: -1, max: base.wisps.length - 1 }), { minLength: pool.length, maxLength: pool.length }),
@@ -173,7 +190,7 @@ describe('packStyle and unpackStyle', () => {
             keyStrand.push([p[0] + s[0], p[1] + 0.01 + Math.abs(s[1]), p[2] + s[2]]);
           }
           // Some points exactly on the grid, as the tools leave them; the rest where the arithmetic put them.
-          made.push({ ...wisp, triangles, keyStrand: keyStrand.map((p, i) => (i > 0 && i % 2 === 0 ? (p.map((v) => Math.round(v * 1e5) / 1e5) as unknown as Vec3) : p)) });
+          made.push({ ...wisp, modifiers: e.modifiers, triangles, keyStrand: keyStrand.map((p, i) => (i > 0 && i % 2 === 0 ? (p.map((v) => Math.round(v * 1e5) / 1e5) as unknown as Vec3) : p)) });
         });
         const overrides = pool
           .map((t, i) => [t, densities[i]] as const)
