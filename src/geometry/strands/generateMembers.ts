@@ -190,15 +190,14 @@ export function generateMembers(
     // lookups to the points that could be near the skin.
     const reach = Math.hypot(dx, dy, dz) + (choeKo ? params.maxOffset : draw.offset) * maxGrowth * 1.2;
     const base = m * pointsPerStrand;
-    if (stack) {
-      modifiedMember(key, stack, draw.length, fineScale, rootIds[m]!, seed, offsets, choeKo, lt, ln, lb, dx, dy, dz, reach, grid, out, base);
-      continue;
-    }
+    // A cut by length shortens how far the member reads its key strand; with a stack, the head is kept out after it.
+    const length = stack !== null && stack.cutLength !== Infinity ? cutReadLength(key, memberOffset(choeKo, offsets, lt, ln, lb, dx, dy, dz), draw.length, stack.cutLength) : draw.length;
+    const collide = grid !== null && stack === null;
     out[base * 3] = rx;
     out[base * 3 + 1] = ry;
     out[base * 3 + 2] = rz;
     for (let j = 1; j < pointsPerStrand; j++) {
-      const f = j * fineScale * draw.length;
+      const f = j * fineScale * length;
       let i = f | 0;
       if (i > last) i = last;
       const a = f - i;
@@ -235,10 +234,11 @@ export function generateMembers(
       out[o + 1] = kp[i3 + 1]! + a * (kp[i3 + 4]! - kp[i3 + 1]!) + dy + oy0 + a * (oy1 - oy0);
       out[o + 2] = kp[i3 + 2]! + a * (kp[i3 + 5]! - kp[i3 + 2]!) + dz + oz0 + a * (oz1 - oz0);
       // Only points that could be near the skin pay for a distance lookup.
-      if (grid && key.spanClearance[i]! - reach < SKIN_MARGIN * 2 && !clearOfSkin(grid, out, o)) {
+      if (collide && key.spanClearance[i]! - reach < SKIN_MARGIN * 2 && !clearOfSkin(grid, out, o)) {
         keepOutOfHead(grid, out, base + j);
       }
     }
+    if (stack) modifyMember(key, stack, fineScale * length, hash32(seed, rootIds[m]!, 0x73746b), reach, grid, out, base);
   }
 }
 
@@ -340,32 +340,7 @@ function cutReadLength(key: KeyStrandSampling, m: MemberOffset, length: number, 
   return total > cut ? (length * cut) / total : length;
 }
 
-/**
- * One member with its wisp's modifiers: its read length cut to size; the
- * paper's points (as above) into the stack's scratch member, with where
- * each reads along the key strand; the stack run over them; then written
- * out, kept outside the head.
- */
-function modifiedMember(
-  key: KeyStrandSampling,
-  stack: PreparedStack,
-  drawLength: number,
-  fineScale: number,
-  rootId: number,
-  seed: number,
-  offsets: Float64Array,
-  choeKo: boolean,
-  lt: number,
-  ln: number,
-  lb: number,
-  dx: number,
-  dy: number,
-  dz: number,
-  reach: number,
-  grid: DistanceGrid | null,
-  out: Float32Array,
-  base: number,
-): void {
+function memberOffset(choeKo: boolean, offsets: Float64Array, lt: number, ln: number, lb: number, dx: number, dy: number, dz: number): MemberOffset {
   const m = offsetScratch;
   m.choeKo = choeKo;
   m.offsets = offsets;
@@ -375,38 +350,33 @@ function modifiedMember(
   m.dx = dx;
   m.dy = dy;
   m.dz = dz;
-  const length = stack.cutLength === Infinity ? drawLength : cutReadLength(key, m, drawLength, stack.cutLength);
+  return m;
+}
+
+/**
+ * Runs the wisp's modifiers on the member just written at point `base` of
+ * `out` (its points read the key strand `step` fine samples apart), then
+ * keeps it outside the head, widening the distance test by how far the
+ * modifiers can move a point.
+ */
+function modifyMember(key: KeyStrandSampling, stack: PreparedStack, step: number, memberSeed: number, reach: number, grid: DistanceGrid | null, out: Float32Array, base: number): void {
   const member = stack.member;
   member.reset();
   const p = member.points;
   const along = member.along;
   const count = member.count;
+  const first = base * 3;
+  for (let k = 0; k < count * 3; k++) p[k] = out[first + k]!;
+  for (let j = 0; j < count; j++) along[j] = j * step;
+  applyStack(stack, key, memberSeed);
   const last = key.fine - 2;
-  const kp = key.positions;
-  p[0] = kp[0]! + dx;
-  p[1] = kp[1]! + dy;
-  p[2] = kp[2]! + dz;
-  along[0] = 0;
-  const step = fineScale * length;
-  if (choeKo) {
-    for (let j = 1; j < count; j++) {
-      along[j] = j * step;
-      choeKoPointAt(key, m, j * step, p, j * 3);
-    }
-  } else {
-    for (let j = 1; j < count; j++) {
-      along[j] = j * step;
-      linearPointAt(key, m, j * step, p, j * 3);
-    }
-  }
-  applyStack(stack, key, hash32(seed, rootId, 0x73746b));
   const wide = reach + stack.reach;
-  for (let j = 0; j < count; j++) {
-    const o = (base + j) * 3;
+  for (let j = 1; j < count; j++) {
+    const o = first + j * 3;
     out[o] = p[j * 3]!;
     out[o + 1] = p[j * 3 + 1]!;
     out[o + 2] = p[j * 3 + 2]!;
-    if (j === 0 || !grid) continue;
+    if (!grid) continue;
     let i = along[j]! | 0;
     if (i > last) i = last;
     if (key.spanClearance[i]! - wide < SKIN_MARGIN * 2 && !clearOfSkin(grid, out, o)) keepOutOfHead(grid, out, base + j);

@@ -1,6 +1,7 @@
 import { hash32 } from '../../random';
 import type { KeyStrandSampling } from '../sampleKeyStrand';
 import type { MemberStrand } from './MemberStrand';
+import { frameIndex } from './periodic';
 
 /**
  * Smooth noise in the plane across the strand: one random point per lattice
@@ -11,10 +12,9 @@ import type { MemberStrand } from './MemberStrand';
  * two coordinates.
  */
 export function frizz(member: MemberStrand, key: KeyStrandSampling, amplitude: Float64Array, cellsPerMetre: number, memberSeed: number): void {
-  member.frames(key);
   const p = member.points;
-  const n = member.normals;
-  const b = member.binormals;
+  const f = key.frames;
+  const top = key.fine - 1;
   const perAlong = (key.length / (key.fine - 1)) * cellsPerMetre;
   let cell = -1;
   let x0 = 0;
@@ -44,9 +44,10 @@ export function frizz(member: MemberStrand, key: KeyStrandSampling, amplitude: F
     const dn = a * (x0 + w * (x1 - x0));
     const db = a * (y0 + w * (y1 - y0));
     const o = j * 3;
-    p[o] = p[o]! + dn * n[o]! + db * b[o]!;
-    p[o + 1] = p[o + 1]! + dn * n[o + 1]! + db * b[o + 1]!;
-    p[o + 2] = p[o + 2]! + dn * n[o + 2]! + db * b[o + 2]!;
+    const q = frameIndex(member.along[j]!, top);
+    p[o] = p[o]! + dn * f[q + 3]! + db * f[q + 6]!;
+    p[o + 1] = p[o + 1]! + dn * f[q + 4]! + db * f[q + 7]!;
+    p[o + 2] = p[o + 2]! + dn * f[q + 5]! + db * f[q + 8]!;
   }
 }
 

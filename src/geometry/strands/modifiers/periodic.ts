@@ -10,10 +10,9 @@ import type { MemberStrand } from './MemberStrand';
  * point instead of a sine and cosine each.
  */
 export function helix(member: MemberStrand, key: KeyStrandSampling, radius: Float64Array, fadeIn: number, phase: number, omega: number): void {
-  member.frames(key);
   const p = member.points;
-  const n = member.normals;
-  const b = member.binormals;
+  const f = key.frames;
+  const top = key.fine - 1;
   const metresPerAlong = key.length / (key.fine - 1);
   const along = member.along;
   const stepped = member.uniform && member.count > 1;
@@ -30,9 +29,10 @@ export function helix(member: MemberStrand, key: KeyStrandSampling, radius: Floa
     }
     const r = fadeIn > 0 && metres < fadeIn ? radius[j]! * ease(metres / fadeIn) : radius[j]!;
     const o = j * 3;
-    p[o] = p[o]! + r * (c * n[o]! + s * b[o]!);
-    p[o + 1] = p[o + 1]! + r * (c * n[o + 1]! + s * b[o + 1]!);
-    p[o + 2] = p[o + 2]! + r * (c * n[o + 2]! + s * b[o + 2]!);
+    const q = frameIndex(along[j]!, top);
+    p[o] = p[o]! + r * (c * f[q + 3]! + s * f[q + 6]!);
+    p[o + 1] = p[o + 1]! + r * (c * f[q + 4]! + s * f[q + 7]!);
+    p[o + 2] = p[o + 2]! + r * (c * f[q + 5]! + s * f[q + 8]!);
     if (stepped) {
       const c2 = c * cs - s * sn;
       s = s * cs + c * sn;
@@ -46,4 +46,16 @@ export function ease(x: number): number {
   if (x <= 0) return 0;
   if (x >= 1) return 1;
   return x * x * (3 - 2 * x);
+}
+
+/**
+ * Where in the key strand's frames (9 numbers a fine sample) the frame
+ * nearest fine coordinate `at` starts. The nearest sample, not a blend: the
+ * samples are a quarter of an output segment apart, where the frame turns
+ * by a fraction of a degree, and a looked-up frame stays exactly unit.
+ */
+export function frameIndex(at: number, top: number): number {
+  let i = (at + 0.5) | 0;
+  if (i > top) i = top;
+  return i * 9;
 }

@@ -1,5 +1,6 @@
 import type { KeyStrandSampling } from '../sampleKeyStrand';
 import type { MemberStrand } from './MemberStrand';
+import { frameIndex } from './periodic';
 
 /**
  * A planar wave: every point after the root moves amplitude[j] × sin(ω s + phase)
@@ -8,10 +9,9 @@ import type { MemberStrand } from './MemberStrand';
  * All members of a wisp wave in step, so the wisp waves as one.
  */
 export function wave(member: MemberStrand, key: KeyStrandSampling, amplitude: Float64Array, omega: number, phase: number, direction: number): void {
-  member.frames(key);
   const p = member.points;
-  const n = member.normals;
-  const b = member.binormals;
+  const f = key.frames;
+  const top = key.fine - 1;
   const cd = Math.cos(direction);
   const sd = Math.sin(direction);
   const metresPerAlong = key.length / (key.fine - 1);
@@ -26,9 +26,10 @@ export function wave(member: MemberStrand, key: KeyStrandSampling, amplitude: Fl
     if (!stepped) s = Math.sin(phase + omega * member.along[j]! * metresPerAlong);
     const a = amplitude[j]! * s;
     const o = j * 3;
-    p[o] = p[o]! + a * (cd * n[o]! + sd * b[o]!);
-    p[o + 1] = p[o + 1]! + a * (cd * n[o + 1]! + sd * b[o + 1]!);
-    p[o + 2] = p[o + 2]! + a * (cd * n[o + 2]! + sd * b[o + 2]!);
+    const q = frameIndex(member.along[j]!, top);
+    p[o] = p[o]! + a * (cd * f[q + 3]! + sd * f[q + 6]!);
+    p[o + 1] = p[o + 1]! + a * (cd * f[q + 4]! + sd * f[q + 7]!);
+    p[o + 2] = p[o + 2]! + a * (cd * f[q + 5]! + sd * f[q + 8]!);
     if (stepped) {
       const s2 = s * cs + c * sn;
       c = c * cs - s * sn;
