@@ -16,6 +16,7 @@ uniform vec3 uHairColour;   // linear RGB
 
 in vec2 corner;             // x: point index along the strand, y: side (-1 or +1)
 in float aSlot;             // the strand's slot in the strand texture
+in float aTaper;            // its row in the taper table (0: the default taper)
 
 out vec3 vTangent;
 out vec3 vToEye;
@@ -24,7 +25,7 @@ out vec2 vCoverageLight;  // x: coverage, y: light reaching the point (opacity m
 flat out float vVariation; // per strand, 0…1: highlight shift and sparkle
 
 void main() {
-  HairRibbon r = hair_ribbon(corner, aSlot, vec3(0.0), cameraPosition, projectionMatrix * viewMatrix, projectionMatrix[1][1], uViewport);
+  HairRibbon r = hair_ribbon(corner, aSlot, aTaper, vec3(0.0), cameraPosition, projectionMatrix * viewMatrix, projectionMatrix[1][1], uViewport);
   vTangent = r.tangent;
   vToEye = cameraPosition - r.point;
   // Per strand, worked out per vertex rather than per fragment: slight colour

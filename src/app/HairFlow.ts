@@ -1,5 +1,6 @@
 import type { HeadMesh } from '../geometry/head/HeadMesh';
 import type { HairStyle, WispId } from '../model/HairStyle';
+import { drawnTaper, type Modifier } from '../model/modifiers';
 import type { HairStrands, WispStrandData } from '../render/hair/HairStrands';
 import { HairClient } from '../worker/HairClient';
 import type { IdleTracker } from './IdleTracker';
@@ -20,11 +21,14 @@ export interface ExtraStrands {
  * The hair flow, owned in one place: each new style in the store goes to
  * the hair client, which asks the worker for exactly the wisps that
  * changed; their strands arrive here, go into the GPU buffers, and a frame
- * is asked for. Colour and strand width go straight to the renderer.
+ * is asked for. Colour, strand width and each wisp's taper (how its
+ * strands are drawn, not grown) go straight to the renderer.
  */
 export class HairFlow implements ExtraStrands {
   private readonly client: HairClient;
   private readonly arrivals = new Set<(wispId: WispId) => void>();
+  /** Per wisp, the stack its taper was last read from: stacks are immutable, so an unchanged one is the same array. */
+  private readonly taperFrom = new Map<WispId, readonly Modifier[]>();
 
   constructor(
     head: HeadMesh,
@@ -109,7 +113,26 @@ export class HairFlow implements ExtraStrands {
   private show(style: HairStyle): void {
     this.hair.setColour(style.hair.colour);
     this.hair.setStrandWidth(style.hair.strandWidth);
+    this.showTapers(style);
     this.client.update(style);
     this.requestFrame();
+  }
+
+  /** Each wisp's taper, read again only where its modifier stack is a new array; wisps gone lose theirs. */
+  private showTapers(style: HairStyle): void {
+    const seen = this.taperFrom;
+    if (seen.size > style.wisps.length || style.wisps.some((w) => !seen.has(w.id))) {
+      const ids = new Set(style.wisps.map((w) => w.id));
+      for (const id of [...seen.keys()]) {
+        if (ids.has(id)) continue;
+        this.hair.setWispTaper(id, null);
+        seen.delete(id);
+      }
+    }
+    for (const wisp of style.wisps) {
+      if (seen.get(wisp.id) === wisp.modifiers) continue;
+      seen.set(wisp.id, wisp.modifiers);
+      this.hair.setWispTaper(wisp.id, drawnTaper(wisp.modifiers));
+    }
   }
 }

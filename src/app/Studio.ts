@@ -1,6 +1,6 @@
 import { headFingerprint } from '../geometry/head/headFingerprint';
 import { headKey, type HeadMesh } from '../geometry/head/HeadMesh';
-import type { HairStyle } from '../model/HairStyle';
+import type { HairStyle, WispId } from '../model/HairStyle';
 import type { HeadRecord } from '../io/head/headRecord';
 import type { LocalStore } from '../io/localStore';
 import type { PresetEntry } from '../io/presets';
@@ -18,6 +18,7 @@ import { Notice } from '../ui/Notice';
 import { RenderPanel, type RenderStats } from '../ui/RenderPanel';
 import { StatusBar } from '../ui/StatusBar';
 import { Toolbar } from '../ui/Toolbar';
+import { ModifierStackPanel } from '../ui/ModifierStackPanel';
 import { WispPanel } from '../ui/WispPanel';
 import { Documents } from './Documents';
 import { editCommands } from './editCommands';
@@ -31,6 +32,7 @@ import { Interchange } from './Interchange';
 import { statusText } from './statusText';
 import { StyleStore } from './StyleStore';
 import { viewCommands } from './viewCommands';
+import { modifierPanelActions, modifierPanelSource } from './modifierPanelWiring';
 import { wispPanelActions, wispPanelSource } from './wispPanelWiring';
 
 export interface StudioElements {
@@ -127,12 +129,13 @@ export class Studio {
         marks: this.scene.headModel,
         redraw: requestFrame,
         setInteracting: (on) => this.scene.setInteracting(on),
+        wispBounds: (wispId) => this.hair.bounds(wispId as WispId),
       },
       notify,
     );
-    // The gizmo's arrows keep their screen length as the camera moves.
+    // The gizmo's arrows keep their screen length as the camera moves (a cut plane's handles their distance apart).
     this.viewport.controls.addEventListener('change', () => {
-      if (this.editorState.point !== null) this.editor.refresh();
+      if (this.editorState.point !== null || this.editor.cutPlane() !== null) this.editor.refresh();
     });
 
     this.documents = new Documents(
@@ -202,7 +205,9 @@ export class Studio {
     const stylingBar = new Toolbar(elements.tools, 'Styling', editCommands(this.editor, () => help.toggle(), notify), changes);
 
     new RenderPanel(elements.panels, this.scene.settings, { read: () => this.renderStats(), subscribe: (listener) => this.onFrame(listener) }, (c) => this.setRenderSettings(c));
-    new WispPanel(elements.panels, wispPanelSource(this.session, this.editorState), wispPanelActions(this.session, this.editorState, head));
+    new WispPanel(elements.panels, wispPanelSource(this.session, this.editorState), wispPanelActions(this.session, this.editorState, head), [
+      (folder) => new ModifierStackPanel(folder, modifierPanelSource(this.session, this.editorState), modifierPanelActions(this.session, this.editorState)),
+    ]);
     showImportedHead(elements.panels, start.loaded, this.editor, this.heads, () => this.store.current, notify);
     new StatusBar(elements.status, {
       text: () => statusText(this.editorState, this.store.current, this.hair.counts(), head),

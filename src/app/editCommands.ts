@@ -1,9 +1,13 @@
 import type { Editor } from '../editor/Editor';
 import type { ToolName } from '../editor/EditorState';
 import { insertionPoint, triangleOwners } from '../editor/ownership';
+import { defaultCutPlane } from '../model/cutPlane';
 import type { WispId } from '../model/HairStyle';
+import { defaultModifier } from '../model/modifiers';
 import {
+  addModifier,
   copyKeyStrand,
+  editModifier,
   createWisp,
   deleteWisp,
   duplicateWisp,
@@ -16,6 +20,7 @@ import {
   type KeyStrandShape,
 } from '../model/ops';
 import type { ToolbarItem } from '../ui/Toolbar';
+import { fillCommands } from './fillCommands';
 
 /**
  * The styling commands: tools, wisps, control points, clipboard, mirror,
@@ -69,14 +74,15 @@ export function editCommands(editor: Editor, showHelp: () => void, report: (mess
       id: 'wisp-new',
       label: 'New wisp',
       key: 'g',
-      title: 'Grow a new wisp on the selected free scalp triangles (its key strand starts at the first one picked)',
+      title: 'Grow a new wisp on the selected free scalp triangles (its key strand starts at the first one picked, shaped like the wisps nearest it)',
       enabled: () => state.triangles.size > 0,
       run: () => {
         const triangles = freeSelection();
         if (triangles.length === 0) return report('Select free scalp triangles first (the Scalp tool, S): every selected triangle already has a wisp.');
-        addWisp('New wisp', (d) => createWisp(d, { head, triangles }));
+        addWisp('New wisp', (d) => createWisp(d, { head, triangles, shape: 'neighbours' }));
       },
     },
+    ...fillCommands(editor, freeSelection, report),
     {
       id: 'wisp-grow',
       label: 'Grow',
@@ -247,6 +253,14 @@ export function editCommands(editor: Editor, showHelp: () => void, report: (mess
         session.apply('Paste key strand', (d) => pasteKeyStrand(d, { head, shape, targets }), targets);
       },
     },
+    {
+      id: 'cut-plane',
+      label: 'Cut plane',
+      key: 'p',
+      title: "Cut the selected wisps across a plane: drag the plane's blue handle or arrow to move it, its orange handle to tilt it (a cut by length becomes a cut by plane)",
+      enabled: () => !!state.wisp,
+      run: () => void placeCutPlane(editor, report),
+    },
     'separator',
     { id: 'undo', label: 'Undo', key: 'mod+z', title: 'Undo the last change', enabled: () => session.history.canUndo, run: () => session.undo() },
     { id: 'redo', label: 'Redo', key: 'mod+shift+z', keys: ['mod+y'], title: 'Redo what was undone', enabled: () => session.history.canRedo, run: () => session.redo() },
@@ -254,6 +268,51 @@ export function editCommands(editor: Editor, showHelp: () => void, report: (mess
     { id: 'brush-larger', label: '+', key: ']', title: 'Larger brush', run: () => setBrush(state, 1.25) },
     { id: 'help', label: '?', key: '?', title: 'Show every shortcut', run: showHelp },
   ];
+}
+
+/**
+ * Shows the cut-plane gizmo over the selected wisps, for their cut at
+ * `index` of the stack (default: the first selected wisp's last cut, or a
+ * new cut added to each selected wisp). A cut that trims by length is
+ * switched to plane mode with the default plane (defaultCutPlane: level, 2/3
+ * of the way down the wisps); one undo step where the document changes.
+ * Switches to the Style tool, where the gizmo is dragged. Returns whether
+ * the gizmo shows (false, with a message, when it cannot).
+ */
+export function placeCutPlane(editor: Editor, report: (message: string) => void, index?: number): boolean {
+  const { state, session } = editor;
+  const ids = [...state.wisps];
+  const doc = session.current;
+  const selected = ids.map((id) => doc.wisps.find((w) => w.id === id)).filter((w) => w !== undefined);
+  const first = selected[0];
+  if (!first) {
+    report('Select the wisps to cut first (Style tool, V).');
+    return false;
+  }
+  const stack = first.modifiers;
+  let at = index ?? stack.map((m) => m.type).lastIndexOf('cut');
+  const cut = stack[at];
+  if (index !== undefined && cut?.type !== 'cut') {
+    report('That modifier is not a cut.');
+    return false;
+  }
+  if (!cut) {
+    at = stack.length;
+    const modifier = { ...defaultModifier('cut'), mode: 'plane' as const, plane: defaultCutPlane(selected) };
+    // A refused op has said why (the session reports it).
+    if (!session.apply('Cut plane', (d) => addModifier(d, { wispIds: ids, modifier }), ids)) return false;
+    if (session.current.wisps.find((w) => w.id === first.id)?.modifiers[at]?.type !== 'cut') {
+      report('The wisp has as many modifiers as it can hold: remove one to add a cut.');
+      return false;
+    }
+  } else if (cut.type === 'cut' && cut.mode !== 'plane') {
+    const plane = defaultCutPlane(selected);
+    if (!session.apply('Cut plane', (d) => editModifier(d, { wispIds: ids, index: at, type: 'cut', changes: { mode: 'plane', plane } }), ids)) return false;
+  }
+  editor.setTool('style');
+  state.cutIndex = at;
+  state.changed();
+  return true;
 }
 
 function setBrush(state: Editor['state'], factor: number): void {

@@ -1,6 +1,8 @@
 import { Vector3, type PerspectiveCamera } from 'three';
 import type { HeadMesh } from '../geometry/head/HeadMesh';
+import type { CutPlanePatch } from '../model/cutPlane';
 import type { HairStyle, Vec3 } from '../model/HairStyle';
+import { cutPlaneGizmo, type WispBounds } from './cutPlaneGizmo';
 import type { EditorState, ToolName } from './EditorState';
 import type { EditSession } from './EditSession';
 import { triangleOwners } from './ownership';
@@ -13,12 +15,14 @@ import { densityTool } from './tools/DensityTool';
 import { scalpPaintTool } from './tools/ScalpPaintTool';
 import { scalpTool } from './tools/ScalpTool';
 import { StyleTool } from './tools/StyleTool';
-import type { GizmoPose, Tool, ToolContext } from './tools/Tool';
+import type { CutPlaneGizmo, GizmoPose, Tool, ToolContext } from './tools/Tool';
 
 /** What the editor draws over the head: handles that keep their size on screen. */
 export interface HandlesView {
   showKeyStrands(strands: readonly (readonly Vec3[])[], selected: number | null): void;
   showGizmo(at: Vec3 | null, axes: readonly [Vec3, Vec3, Vec3] | null, active: number): void;
+  /** The selected wisp's cut plane with its handles (null hides it). */
+  showCutPlane(patch: CutPlanePatch | null): void;
   /** The brush ring, lying on the skin at `at` (null hides it); radius m. */
   showBrush(at: Vec3 | null, normal: Vec3 | null, radius: number): void;
   /** m: how long the gizmo's arrows are drawn at a point now. */
@@ -43,6 +47,8 @@ export interface EditorView {
   readonly marks: HeadMarksView;
   readonly redraw: () => void;
   readonly setInteracting: (on: boolean) => void;
+  /** Bounds of a wisp's strands as drawn (m), or null: what its cut plane is sized to. */
+  readonly wispBounds?: WispBounds;
 }
 
 /**
@@ -82,6 +88,7 @@ export class Editor {
       screen: this.screen,
       rotating: () => this.rotateHeld,
       gizmo: () => this.gizmo(),
+      cutPlane: () => this.cutPlane(),
       setInteracting: view.setInteracting,
       showBrush: (at, normal, radius) => {
         view.handles.showBrush(at, normal, radius);
@@ -146,6 +153,11 @@ export class Editor {
     return { at, axes, length: this.view.handles.gizmoLength(at) };
   }
 
+  /** The cut-plane gizmo over the first selected wisp, if it has a cut in plane mode (see cutPlaneGizmo). */
+  cutPlane(): CutPlaneGizmo | null {
+    return cutPlaneGizmo(this.session.current, this.state, this.view.wispBounds, (at) => this.view.handles.gizmoLength(at));
+  }
+
   /** Brings the overlay and the triangle marks up to date (after a document, selection or camera change). */
   refresh(): void {
     const doc = this.session.current;
@@ -157,6 +169,7 @@ export class Editor {
     );
     const gizmo = this.gizmo();
     view.handles.showGizmo(gizmo?.at ?? null, gizmo?.axes ?? null, state.axis);
+    view.handles.showCutPlane(this.cutPlane()?.patch ?? null);
     // Repainting the head's 44k triangles is the costly part: only when ownership or the selection changed, not while a key strand moves.
     const triangles = doc.wisps.map((w) => w.triangles);
     const m = this.marksFor;

@@ -32,6 +32,11 @@ export class EditorState {
   /** The selected control point of the first selected wisp, or null. */
   point: number | null = null;
   axis: Axis = 0;
+  /**
+   * Which modifier of the first selected wisp's stack the cut-plane gizmo
+   * edits, when that is a cut in plane mode (else the last such cut there).
+   */
+  cutIndex: number | null = null;
   /** Per key strand: how the user turned its styling frame. */
   readonly rotations = new Map<WispId, FrameRotation>();
   /** m: radius of the scalp and density brushes. */

@@ -2,8 +2,6 @@ import {
   BufferAttribute,
   BufferGeometry,
   Color,
-  ConeGeometry,
-  CylinderGeometry,
   Group,
   Line,
   LineBasicMaterial,
@@ -15,13 +13,15 @@ import {
   type Camera,
 } from 'three';
 import { centripetalCatmullRom, curveEnd, evaluateCurve } from '../geometry/spline/catmullRom';
+import type { CutPlanePatch } from '../model/cutPlane';
 import type { Vec3 } from '../model/HairStyle';
+import { CutPlaneOverlay } from './CutPlaneOverlay';
+import { OVERLAY_ORDER, overlayArrow, overlayMaterial } from './overlayParts';
 import { SCREEN_ONLY } from './Viewport';
 
 const scratch = new Vector3();
 
-/** Drawn after the hair, over everything: handles must stay visible and pickable behind hair. */
-const ORDER = 100;
+const ORDER = OVERLAY_ORDER;
 const CURVE_SAMPLES = 48;
 const ACTIVE = new Color('#ff3b30');
 const INACTIVE = new Color('#ffd60a');
@@ -30,31 +30,13 @@ const POINT_SELECTED = new Color('#ffffff');
 const CURVE = new Color('#e8f1ff');
 const CURVE_OTHER = new Color('#8aa0b8');
 
-function overlayMaterial<T extends MeshBasicMaterial | LineBasicMaterial>(material: T): T {
-  material.depthTest = false;
-  material.depthWrite = false;
-  material.transparent = true;
-  material.toneMapped = false;
-  return material;
-}
-
-/** An arrow along +y of unit length: a shaft and a cone, scaled and turned into place. */
-function arrow(): Group {
-  const group = new Group();
-  const material = overlayMaterial(new MeshBasicMaterial({ color: INACTIVE }));
-  const shaft = new Mesh(new CylinderGeometry(0.035, 0.035, 0.78, 8), material);
-  shaft.position.y = 0.39;
-  const head = new Mesh(new ConeGeometry(0.1, 0.22, 12), material);
-  head.position.y = 0.89;
-  group.add(shaft, head);
-  for (const m of [shaft, head]) m.renderOrder = ORDER + 2;
-  return group;
-}
+const arrow = (): Group => overlayArrow(INACTIVE);
 
 /**
  * What the editor shows over the head: the selected wisps' key strands, the
  * control points of the first, the styling-direction gizmo at the selected
- * control point (active arrow red, the others yellow) and the brush ring.
+ * control point (active arrow red, the others yellow), the selected wisp's
+ * cut plane and the brush ring.
  * Sizes follow the camera distance so handles keep their size on screen.
  */
 export class EditorOverlay {
@@ -66,6 +48,7 @@ export class EditorOverlay {
   private readonly brush: LineLoop;
   private readonly pointGeometry = new SphereGeometry(1, 12, 8);
   private gizmoAt: Vector3 | null = null;
+  private readonly cutPlane = new CutPlaneOverlay();
 
   /** `heightPx`: the view's height in CSS pixels now (handles are sized in screen pixels). */
   constructor(
@@ -86,7 +69,12 @@ export class EditorOverlay {
     this.brush = new LineLoop(ringGeometry, overlayMaterial(new LineBasicMaterial({ color: '#ffffff', opacity: 0.8 })));
     this.brush.renderOrder = ORDER;
     this.brush.visible = false;
-    this.group.add(this.gizmo, this.brush);
+    this.group.add(this.gizmo, this.brush, this.cutPlane.group);
+  }
+
+  /** The selected wisp's cut plane, with its move and tilt handles (null hides it). */
+  showCutPlane(patch: CutPlanePatch | null): void {
+    this.cutPlane.show(patch);
   }
 
   /** Key strands to draw; the first with its control points, `selected` highlighted. */
@@ -171,6 +159,7 @@ export class EditorOverlay {
       if (m.visible) m.scale.setScalar(EditorOverlay.metresPerPixel(this.camera, m.position, height) * 5);
     }
     if (this.gizmoAt) this.gizmo.scale.setScalar(EditorOverlay.metresPerPixel(this.camera, this.gizmoAt, height) * GIZMO_PIXELS);
+    this.cutPlane.fit((at) => EditorOverlay.metresPerPixel(this.camera, at, height), GIZMO_PIXELS);
   }
 }
 

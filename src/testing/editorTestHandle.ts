@@ -21,6 +21,19 @@ export interface EditorTestHandle {
   toPage(point: Vec3): { x: number; y: number };
   /** The gizmo at the selected control point: its axes and where each arrow's tip is on the page. */
   gizmo(): { at: Vec3; axes: [Vec3, Vec3, Vec3]; tips: Array<{ x: number; y: number }> } | null;
+  /**
+   * The cut-plane gizmo over the selected wisp, or null: which modifier it
+   * edits, the plane, and where its move handle (the centre), the tip of its
+   * arrow and its tilt handles (the edges along u and v) are on the page.
+   */
+  cutPlane(): {
+    index: number;
+    origin: Vec3;
+    normal: Vec3;
+    centre: { x: number; y: number };
+    arrowTip: { x: number; y: number };
+    edges: [{ x: number; y: number }, { x: number; y: number }];
+  } | null;
   /** The scalp triangle the picker finds at a page position, or null. */
   scalpAt(x: number, y: number): number | null;
   /** Centroid of a head triangle. */
@@ -60,6 +73,21 @@ export function editorTestHandle(need: () => Studio): EditorTestHandle {
       if (!g) return null;
       const tips = g.axes.map((a) => toPage(s, [g.at[0] + a[0] * g.length, g.at[1] + a[1] * g.length, g.at[2] + a[2] * g.length]));
       return { at: g.at, axes: [...g.axes] as [Vec3, Vec3, Vec3], tips };
+    },
+    cutPlane() {
+      const s = need();
+      const g = s.editor.cutPlane();
+      if (!g) return null;
+      const { centre, normal, u, v, halfU, halfV } = g.patch;
+      const along = (axis: Vec3, by: number): Vec3 => [centre[0] + axis[0] * by, centre[1] + axis[1] * by, centre[2] + axis[2] * by];
+      return {
+        index: g.index,
+        origin: g.plane.origin,
+        normal: g.plane.normal,
+        centre: toPage(s, centre),
+        arrowTip: toPage(s, along(normal, g.length)),
+        edges: [toPage(s, along(u, halfU)), toPage(s, along(v, halfV))],
+      };
     },
     scalpAt(x, y) {
       const s = need();

@@ -42,6 +42,8 @@ export interface StudioTestHandle {
   wispPositions(wispId: string): number[] | null;
   /** The same wisp generated on this thread by the same model code. */
   wispPositionsOnMainThread(wispId: string): number[];
+  /** The wisps whose new strands reached the renderer since the last call, in order of arrival (the first call starts listening and returns []). */
+  takeStrandArrivals(): string[];
   /** Kills the hair worker and reports it failed, as the browser reports a crashed worker (no-op on the main-thread fallback). */
   crashWorker(): void;
   /** Hair workers started again after a crash. */
@@ -54,8 +56,8 @@ export interface StudioTestHandle {
     unsaved(): boolean;
     /** Resolves once every committed change is written to the browser's storage. */
     whenSaved(): Promise<void>;
-    /** The undo and redo steps held now. */
-    steps(): { undo: number; redo: number };
+    /** The undo and redo steps held now, and the label of the step Undo would take back. */
+    steps(): { undo: number; redo: number; undoLabel: string | null };
   };
   /** Imported grooms and exports. */
   readonly interchange: {
@@ -129,6 +131,7 @@ export function installTestHandle(ready: Promise<void>, studio: () => Studio | n
     return s;
   };
   let mainThread: HairGenerator | null = null;
+  let arrivals: string[] | null = null;
   window.__hair = {
     ready,
     whenIdle: () => studio()?.idle.whenIdle() ?? Promise.resolve(),
@@ -164,6 +167,13 @@ export function installTestHandle(ready: Promise<void>, studio: () => Studio | n
       mainThread.setRootSettings({ density: style.density, densityScale: style.hair.densityScale, seed: style.hair.seed });
       return Array.from(mainThread.generateWisp(wisp, style.hair).positions);
     },
+    takeStrandArrivals: () => {
+      if (!arrivals) {
+        arrivals = [];
+        need().hair.onStrands((wispId) => arrivals!.push(wispId));
+      }
+      return arrivals.splice(0);
+    },
     crashWorker: () => need().hair.crashWorker(),
     workerRestarts: () => need().hair.restarts,
     documents: {
@@ -172,7 +182,7 @@ export function installTestHandle(ready: Promise<void>, studio: () => Studio | n
       whenSaved: () => need().documents.autosaver.whenSaved(),
       steps: () => {
         const snapshot = need().session.history.snapshot();
-        return { undo: snapshot.undo.length, redo: snapshot.redo.length };
+        return { undo: snapshot.undo.length, redo: snapshot.redo.length, undoLabel: snapshot.undo.at(-1)?.label ?? null };
       },
     },
     interchange: {

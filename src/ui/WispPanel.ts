@@ -52,7 +52,8 @@ export class WispPanel {
   private readonly controllers: Controller[] = [];
   private dragging = false;
 
-  constructor(container: HTMLElement, source: WispPanelSource, private readonly actions: WispPanelActions) {
+  /** `sections`: folders of their own (the modifier stack), each given a folder placed just after the selected wisp's settings. */
+  constructor(container: HTMLElement, source: WispPanelSource, private readonly actions: WispPanelActions, sections: readonly ((folder: GUI) => void)[] = []) {
     this.gui = new GUI({ container, title: 'Wisp' });
     this.gui.domElement.id = 'wisp-panel';
     if (window.innerWidth < 800) this.gui.close();
@@ -68,6 +69,7 @@ export class WispPanel {
         .name('Distribution')
         .onChange((v: Distribution) => this.once('Distribution', () => actions.setWisp({ distribution: v }))),
     );
+    for (const section of sections) section(this.gui.addFolder(''));
     const hair = this.gui.addFolder('Hair');
     // The name is committed when the field is left (one undo step), not per keystroke.
     this.controllers.push(hair.add(m, 'name').name('Style name').onFinishChange((v: string) => this.once('Rename', () => actions.rename(v))));

@@ -58,6 +58,7 @@ function harness(style: HairStyle = emptyStyle(head, 'brush')): Harness {
     screen,
     rotating: () => false,
     gizmo: () => null,
+    cutPlane: () => null,
     setInteracting: (on) => interacting.push(on),
     showBrush: (at, _normal, radius) => rings.push({ at, radius }),
     report: (m) => {

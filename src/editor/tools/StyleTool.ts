@@ -5,6 +5,7 @@ import type { Axis } from '../EditorState';
 import { keyStrandSamples, triangleOwners } from '../ownership';
 import { distanceToSegment, type PointerInfo } from '../ScreenSpace';
 import { dragAlongAxis, keepOutsideHead, rotateFrameAbout, type FrameRotation } from '../stylingFrame';
+import { CutPlaneTool } from './CutPlaneTool';
 import { beginEdit, endEdit, type Tool, type ToolContext } from './Tool';
 
 /** Pixels around a handle that still hit it (the paper's hit region). */
@@ -15,19 +16,24 @@ const TURN_PER_PX = 0.01;
 type State =
   | { kind: 'idle' }
   | { kind: 'dragging'; wisp: WispId; index: number; start: Vec3; axis: Vec3; x: number; y: number; moved: boolean }
-  | { kind: 'rotating'; wisp: WispId; axis: Axis; start: FrameRotation; x: number };
+  | { kind: 'rotating'; wisp: WispId; axis: Axis; start: FrameRotation; x: number }
+  | { kind: 'cut-plane' };
 
 /**
  * Shaping key strands: click a wisp's hair or triangles to select it
  * (shift adds or removes), click a control point to select it, click an
  * arrow of the gizmo to make it the active styling direction, drag a point
  * to move it along the active direction only, hold R and drag to turn the
- * styling frame about the active arrow.
+ * styling frame about the active arrow; drag the selected wisp's cut plane
+ * by its handles (CutPlaneTool).
  */
 export class StyleTool implements Tool {
   private state: State = { kind: 'idle' };
+  private readonly cutPlane: CutPlaneTool;
 
-  constructor(private readonly c: ToolContext) {}
+  constructor(private readonly c: ToolContext) {
+    this.cutPlane = new CutPlaneTool(c);
+  }
 
   down(p: PointerInfo): boolean {
     const { state } = this.c;
@@ -38,7 +44,14 @@ export class StyleTool implements Tool {
       this.state = { kind: 'rotating', wisp: wisp.id, axis: state.axis, start: state.rotation(wisp.id), x: p.x };
       return true;
     }
-    // Control points first: arrows seen end-on shrink onto their point.
+    // A cut plane shows only when asked for, and its centre sits on the key
+    // strand: its handles come before the control points they may cover (its
+    // arrow reaches clear of them, and a turn of the view parts them).
+    if (this.cutPlane.down(p)) {
+      this.state = { kind: 'cut-plane' };
+      return true;
+    }
+    // Control points next: arrows seen end-on shrink onto their point.
     if (wisp) {
       const point = this.controlPointAt(p, wisp.keyStrand);
       if (point !== null) {
@@ -67,6 +80,7 @@ export class StyleTool implements Tool {
 
   move(p: PointerInfo): void {
     const s = this.state;
+    if (s.kind === 'cut-plane') return this.cutPlane.move(p);
     if (s.kind === 'rotating') {
       this.c.state.rotations.set(s.wisp, rotateFrameAbout(s.start, s.axis, (p.x - s.x) * TURN_PER_PX));
       this.c.state.changed();
@@ -89,6 +103,7 @@ export class StyleTool implements Tool {
   }
 
   up(): void {
+    if (this.state.kind === 'cut-plane') this.cutPlane.up();
     if (this.state.kind === 'dragging' && this.state.moved) {
       endEdit(this.c, true);
     }
@@ -98,6 +113,7 @@ export class StyleTool implements Tool {
   hover(): void {}
 
   cancel(): void {
+    if (this.state.kind === 'cut-plane') this.cutPlane.cancel();
     if (this.state.kind === 'dragging' && this.state.moved) {
       endEdit(this.c, false);
     }

@@ -1,5 +1,7 @@
 import type { HeadMesh } from '../../geometry/head/HeadMesh';
+import type { CutPlanePatch } from '../../model/cutPlane';
 import type { Vec3 } from '../../model/HairStyle';
+import type { CutPlane } from '../../model/modifiers';
 import type { EditorState } from '../EditorState';
 import type { EditSession } from '../EditSession';
 import type { ScalpPicker } from '../ScalpPicker';
@@ -13,6 +15,15 @@ export interface GizmoPose {
   readonly length: number;
 }
 
+/** The cut-plane gizmo where it stands now: over the first selected wisp, for its cut at `index` of the stack. */
+export interface CutPlaneGizmo {
+  readonly index: number;
+  readonly plane: CutPlane;
+  readonly patch: CutPlanePatch;
+  /** Screen length of the arrow along the normal, metres (as the styling gizmo's arrows). */
+  readonly length: number;
+}
+
 /** What every tool works with. */
 export interface ToolContext {
   readonly head: HeadMesh;
@@ -23,6 +34,8 @@ export interface ToolContext {
   /** Whether the rotate key (R) is held: a drag turns the styling frame. */
   readonly rotating: () => boolean;
   readonly gizmo: () => GizmoPose | null;
+  /** The selected wisp's cut plane, when it has one and the Style tool is on. */
+  readonly cutPlane: () => CutPlaneGizmo | null;
   /** Preview quality while something moves. */
   readonly setInteracting: (on: boolean) => void;
   /** The brush ring at a head point, lying on the skin (null hides it); radius m. */

@@ -8,14 +8,18 @@ import { STRAND_TEXTURE_WIDTH } from './StrandTexture';
 /** Ribbons narrower than this many pixels are drawn this wide, with their coverage scaled down. */
 export const MIN_RIBBON_PIXELS = 1;
 
+/** Width at the tip as a share of the root's, for strands without a taper of their own. */
+export const DEFAULT_TIP_FRACTION = 0.35;
+
 /** The uniforms that place and size ribbons: shared by the hair and its shadow passes. */
-export function ribbonUniforms(points: Texture): Record<string, IUniform> {
+export function ribbonUniforms(points: Texture, tapers: Texture): Record<string, IUniform> {
   return {
     uPoints: { value: points },
+    uTapers: { value: tapers },
     uFrames: { value: null as Texture | null },
     uPointsPerStrand: { value: 24 },
     uRootWidth: { value: 8e-5 },
-    uTipWidth: { value: 0.35 },
+    uTipWidth: { value: DEFAULT_TIP_FRACTION },
     uMinPixels: { value: MIN_RIBBON_PIXELS },
   };
 }

@@ -1,11 +1,15 @@
 import { Box3, LineSegments, Mesh, type IUniform, type WebGLRenderer } from 'three';
 import type { WispId } from '../../model/HairStyle';
-import { HairMaterial, ribbonUniforms } from './HairMaterial';
-import { hash32 } from '../../geometry/random';
+import type { Profile } from '../../model/modifiers';
+import { DEFAULT_TIP_FRACTION, HairMaterial, ribbonUniforms } from './HairMaterial';
 import { StrandFrames } from './StrandFrames';
 import { StrandGeometry, type StrandPrimitive } from './StrandGeometry';
+import { PREVIEW_FRACTION, StrandInstances } from './StrandInstances';
 import { StrandSlots } from './StrandSlots';
 import { StrandTexture } from './StrandTexture';
+import { TaperTable } from './TaperTable';
+
+export { PREVIEW_FRACTION };
 
 /** One wisp's strands to draw: xyz per point, `strandCount` strands of `pointsPerStrand` points. */
 export interface WispStrandData {
@@ -14,15 +18,13 @@ export interface WispStrandData {
   readonly pointsPerStrand: number;
 }
 
-/** Share of the strands drawn while the camera or an edit moves. */
-export const PREVIEW_FRACTION = 0.25;
-
 /**
  * The hair on the GPU: every wisp's strands in one strand texture (a run of
  * slots per wisp) with a texture of per-point tangents and light beside it,
  * drawn as instanced ribbons (or, when every strand is under a pixel wide,
  * 1-pixel lines) in one draw call. A new wisp result rewrites that wisp's
- * texture rows and nothing else.
+ * texture rows and nothing else. A wisp with a taper of its own is drawn
+ * with it (a row of the taper table, named per strand beside its slot).
  */
 export class HairStrands {
   readonly mesh: Mesh<StrandGeometry, HairMaterial>;
@@ -36,10 +38,12 @@ export class HairStrands {
   private readonly texture = new StrandTexture();
   /** Tangents and light per point, derived from the strand texture. */
   readonly frames: StrandFrames;
+  private readonly tapers = new TaperTable<WispId>(DEFAULT_TIP_FRACTION);
   private pointsPerStrand = 0;
-  private slotList = new Float32Array(1024);
-  private previewList = new Float32Array(1024);
+  private readonly instances = new StrandInstances<WispId>();
   private slotListDirty = false;
+  /** Wisps whose taper row changed since the instance lists were last written. */
+  private readonly retagged = new Set<WispId>();
   private readonly wispBounds = new Map<WispId, Box3>();
   private boundsCache: Box3 | null = null;
   private changes = 0;
@@ -47,7 +51,7 @@ export class HairStrands {
   readonly ribbonUniforms: Record<string, IUniform>;
 
   constructor(shared: Record<string, IUniform> = {}) {
-    this.ribbonUniforms = ribbonUniforms(this.texture.texture);
+    this.ribbonUniforms = ribbonUniforms(this.texture.texture, this.tapers.texture);
     this.frames = new StrandFrames(this.ribbonUniforms);
     this.mesh = new Mesh(new StrandGeometry(2), new HairMaterial(this.ribbonUniforms, shared));
     this.mesh.name = 'hair';
@@ -160,6 +164,25 @@ export class HairStrands {
     return this.shownFilter === null || this.shownFilter(key);
   }
 
+  /**
+   * The width profile one wisp is drawn with, root to tip, as shares of the
+   * strand width (its taper modifier), or null for the default taper. Held
+   * apart from the strands: it may come before them, and outlives a
+   * regrowth. A new profile for a wisp that has one rewrites one small row;
+   * gaining or losing one rewrites that wisp's run of the instance lists.
+   */
+  setWispTaper(wispId: WispId, profile: Profile | null): void {
+    const change = this.tapers.set(wispId, profile);
+    if (change === 'none') return;
+    this.changes++;
+    if (change === 'row') this.retagged.add(wispId);
+  }
+
+  /** The taper-table row a wisp's strands are drawn with (0: the default taper). */
+  taperRow(wispId: WispId | string): number {
+    return this.tapers.rowOf(wispId as WispId);
+  }
+
   /** Replaces one wisp's strands (null removes the wisp). */
   setWisp(wispId: WispId, strands: WispStrandData | null): void {
     this.changes++;
@@ -186,12 +209,15 @@ export class HairStrands {
   prepare(renderer: WebGLRenderer): void {
     if (this.ribbonUniforms.uPoints!.value !== this.texture.texture) this.ribbonUniforms.uPoints!.value = this.texture.texture;
     const sent = this.texture.upload(renderer);
+    this.tapers.upload(renderer);
+    if (this.ribbonUniforms.uTapers!.value !== this.tapers.texture) this.ribbonUniforms.uTapers!.value = this.tapers.texture;
     this.frames.resize(this.texture.rowCount);
     this.ribbonUniforms.uFrames!.value = this.frames.texture;
     // The light of new points comes from the maps as they are; the maps
     // themselves are rebuilt when the studio is next idle.
     for (const rows of sent) this.frames.update(renderer, rows.from, rows.to);
     if (this.slotListDirty) this.rebuildSlotList();
+    else if (this.retagged.size > 0) this.retag();
   }
 
   /**
@@ -202,6 +228,7 @@ export class HairStrands {
    */
   restore(): void {
     this.texture.restore();
+    this.tapers.restore();
   }
 
   /** Looks up every point's light again: after the shadow maps changed. */
@@ -239,20 +266,21 @@ export class HairStrands {
     return { wisps, strands, points: strands * this.pointsPerStrand };
   }
 
-  /** GPU bytes held for the hair: strand texture, slot lists, base ribbons. */
+  /** GPU bytes held for the hair: strand texture, taper table, instance lists, base ribbons. */
   get gpuBytes(): number {
-    return this.texture.bytes + this.frames.bytes + this.objects.reduce((sum, object) => sum + object.geometry.bytes, 0);
+    return this.texture.bytes + this.frames.bytes + this.tapers.bytes + this.objects.reduce((sum, object) => sum + object.geometry.bytes, 0);
   }
 
-  /** Bytes uploaded since the last call (tests check that an edit stays local). */
+  /** Bytes uploaded to the strand texture and the taper table since the last call (tests check that an edit stays local). */
   takeUploadedBytes(): number {
-    return this.texture.takeUploadedBytes();
+    return this.texture.takeUploadedBytes() + this.tapers.takeUploadedBytes();
   }
 
   dispose(): void {
     for (const object of this.objects) object.geometry.dispose();
     for (const material of this.materials) material.dispose();
     this.texture.dispose();
+    this.tapers.dispose();
     this.frames.dispose();
   }
 
@@ -269,28 +297,25 @@ export class HairStrands {
   }
 
   private rebuildSlotList(): void {
-    let total = 0;
-    for (const [key, range] of this.slots.entries()) if (this.isShown(key)) total += range.count;
-    if (this.slotList.length < total) {
-      this.slotList = new Float32Array(Math.ceil(total * 1.25));
-      this.previewList = new Float32Array(this.slotList.length);
-    }
-    let n = 0;
-    for (const [key, range] of this.slots.entries()) {
-      if (!this.isShown(key)) continue;
-      for (let s = 0; s < range.count; s++) this.slotList[n++] = range.start + s;
-    }
-    this.mesh.geometry.setSlots(this.slotList, n);
+    const lists = this.instances;
+    lists.rebuild(this.slots.entries(), (key) => this.isShown(key), (key) => this.tapers.rowOf(key));
+    this.mesh.geometry.setSlots(lists.slots, lists.tapers, lists.count);
     this.lines.geometry.shareSlots(this.mesh.geometry);
-    // The preview: the strands whose slot hashes below the fraction (stable while slots stay).
-    let k = 0;
-    for (let i = 0; i < n; i++) {
-      const slot = this.slotList[i]!;
-      if (hash32(slot) / 4294967296 < PREVIEW_FRACTION) this.previewList[k++] = slot;
-    }
-    this.previewMesh.geometry.setSlots(this.previewList, k);
+    this.previewMesh.geometry.setSlots(lists.previewSlots, lists.previewTapers, lists.previewCount);
     this.previewLines.geometry.shareSlots(this.previewMesh.geometry);
     this.slotListDirty = false;
+    this.retagged.clear();
+  }
+
+  /** Wisps that gained or lost a taper of their own: only their runs of the taper lists are written and sent. */
+  private retag(): void {
+    for (const key of this.retagged) {
+      const span = this.instances.retag(key, this.tapers.rowOf(key));
+      if (!span) continue;
+      this.mesh.geometry.setTapers(this.instances.tapers, span.start, span.count);
+      this.previewMesh.geometry.setTapers(this.instances.previewTapers, span.previewStart, span.previewCount);
+    }
+    this.retagged.clear();
   }
 }
 

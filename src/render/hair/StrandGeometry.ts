@@ -10,11 +10,13 @@ export type StrandPrimitive = 'ribbons' | 'lines';
 
 /**
  * One strand per instance: the base mesh is a single strand's ribbon or
- * line, and each instance names the strand slot it draws. Everything else
- * comes from the strand texture, so the only per-strand GPU data is one float.
+ * line, and each instance names the strand slot it draws and the row of the
+ * taper table its width follows (0: the default taper). Everything else
+ * comes from the strand texture, so the only per-strand GPU data is two floats.
  */
 export class StrandGeometry extends InstancedBufferGeometry {
   private slots: InstancedBufferAttribute;
+  private tapers: InstancedBufferAttribute;
 
   constructor(
     pointsPerStrand: number,
@@ -24,6 +26,8 @@ export class StrandGeometry extends InstancedBufferGeometry {
     this.setRibbon(pointsPerStrand);
     this.slots = new InstancedBufferAttribute(new Float32Array(1), 1);
     this.setAttribute('aSlot', this.slots);
+    this.tapers = new InstancedBufferAttribute(new Float32Array(1), 1);
+    this.setAttribute('aTaper', this.tapers);
     this.instanceCount = 0;
     // Hair is culled by hand (it is never far outside the head's bounds).
     this.boundingSphere = new Sphere(new Vector3(0, -0.05, 0), 0.6);
@@ -54,34 +58,54 @@ export class StrandGeometry extends InstancedBufferGeometry {
     this.setIndex(new BufferAttribute(index, 1));
   }
 
-  /** The strand slots to draw, the first `count` entries of `slots`. */
-  setSlots(slots: Float32Array, count: number): void {
+  /** The strands to draw: the first `count` entries of `slots` and, per strand, its taper row in `tapers`. */
+  setSlots(slots: Float32Array, tapers: Float32Array, count: number): void {
     if (count > this.slots.array.length) {
-      // Grow with room to spare; the old buffer goes with the attribute.
-      const grown = new InstancedBufferAttribute(new Float32Array(Math.ceil(count * 1.25)), 1);
+      // Grow with room to spare; the old buffers go with their attributes.
+      const size = Math.ceil(count * 1.25);
+      this.slots = new InstancedBufferAttribute(new Float32Array(size), 1);
+      this.tapers = new InstancedBufferAttribute(new Float32Array(size), 1);
       this.deleteAttribute('aSlot');
-      this.slots = grown;
-      this.setAttribute('aSlot', grown);
+      this.deleteAttribute('aTaper');
+      this.setAttribute('aSlot', this.slots);
+      this.setAttribute('aTaper', this.tapers);
       // three caps instanced draws at the instance attribute's length, but
       // measures it only once per geometry: let it measure the new one.
       (this as unknown as { _maxInstanceCount?: number })._maxInstanceCount = undefined;
     }
-    (this.slots.array as Float32Array).set(slots.subarray(0, count));
-    this.slots.clearUpdateRanges();
-    this.slots.addUpdateRange(0, count);
-    this.slots.needsUpdate = true;
+    for (const [attribute, values] of [
+      [this.slots, slots],
+      [this.tapers, tapers],
+    ] as const) {
+      (attribute.array as Float32Array).set(values.subarray(0, count));
+      attribute.clearUpdateRanges();
+      attribute.addUpdateRange(0, count);
+      attribute.needsUpdate = true;
+    }
     this.instanceCount = count;
   }
 
+  /** Rewrites the taper rows of instances [from, from + count) from `tapers` (same indices), uploading only those. */
+  setTapers(tapers: Float32Array, from: number, count: number): void {
+    if (count <= 0) return;
+    (this.tapers.array as Float32Array).set(tapers.subarray(from, from + count), from);
+    // three uploads the ranges added since the last upload, then forgets them.
+    this.tapers.addUpdateRange(from, count);
+    this.tapers.needsUpdate = true;
+  }
+
   /**
-   * Draws the strands `other` draws, from the same slot buffer (one upload
-   * and one GPU copy for both, e.g. the ribbons and the lines of one hair).
+   * Draws the strands `other` draws, from the same instance buffers (one
+   * upload and one GPU copy for both, e.g. the ribbons and the lines of one hair).
    */
   shareSlots(other: StrandGeometry): void {
-    if (this.slots !== other.slots) {
+    if (this.slots !== other.slots || this.tapers !== other.tapers) {
       this.deleteAttribute('aSlot');
+      this.deleteAttribute('aTaper');
       this.slots = other.slots;
+      this.tapers = other.tapers;
       this.setAttribute('aSlot', other.slots);
+      this.setAttribute('aTaper', other.tapers);
       (this as unknown as { _maxInstanceCount?: number })._maxInstanceCount = undefined;
       this.sharesSlots = true;
     }
@@ -90,9 +114,9 @@ export class StrandGeometry extends InstancedBufferGeometry {
 
   private sharesSlots = false;
 
-  /** GPU bytes of the per-strand list (unless shared: counted once, where it is owned) and the base ribbon. */
+  /** GPU bytes of the per-strand lists (unless shared: counted once, where they are owned) and the base ribbon. */
   get bytes(): number {
     const corner = this.getAttribute('corner');
-    return (this.sharesSlots ? 0 : this.slots.array.byteLength) + (corner ? corner.array.byteLength : 0) + (this.index ? this.index.array.byteLength : 0);
+    return (this.sharesSlots ? 0 : this.slots.array.byteLength + this.tapers.array.byteLength) + (corner ? corner.array.byteLength : 0) + (this.index ? this.index.array.byteLength : 0);
   }
 }

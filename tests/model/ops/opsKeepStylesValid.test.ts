@@ -72,6 +72,8 @@ describe('ops', () => {
       (s) => duplicateWisp(s, { head, wispId: pick(s.wisps).id, triangles: scalpRun(head, Math.floor(rand() * scalp), 1 + Math.floor(rand() * 6)) }),
       (s) => mirrorWisp(s, { head, wispId: pick(s.wisps).id }),
       (s) => reflectOntoTwin(s, { head, wispId: pick(s.wisps).id }),
+      // Shaped like its neighbours, however the walk has bent them.
+      (s) => createWisp(s, { head, triangles: scalpRun(head, Math.floor(rand() * scalp), 1 + Math.floor(rand() * 6)), shape: 'neighbours' }),
     ];
     for (let step = 0; step < 400; step++) {
       const before = style;
