@@ -38,6 +38,8 @@ const notes: Record<string, string> = {
   'worker.wisp1k_strands': 'strands in the wisp sent through the worker (count)',
   'worker.wisp1k_roundtrip_ms': 'the same through the real worker in Chromium, transfer included, median of 40; goal <= 5',
   'edit.wisp_strands': 'strands in the wisp whose control point is dragged (count)',
+  'edit.modifier_drag_strands': 'strands of the wisp whose curl radius is dragged (count)',
+  'edit.modifier_drag_ms': 'mouse-move on the Wisp panel\'s curl-radius slider to the wisp\'s new strands uploaded, drawing excluded, median of 20; goal <= 16',
   'edit.update_ms': 'pointer-move on its control point to its new strands uploaded, drawing excluded, median of 20; goal <= 16',
   'edit.density_strands': 'strands of the smooth medium style at full density, where the density dabs land (count)',
   'edit.density_dab_ms': 'one 8 mm density-brush dab by pointer events to the regrown wisps uploaded, median of 20; goal <= 0.1 x full_regen',

@@ -43,6 +43,11 @@ export async function benchInBrowser(): Promise<BenchResults> {
     const editUpdate = await edit.evaluate(() => window.__hair!.bench.editUpdate(20));
     await edit.close();
 
+    // The Wisp panel's curl-radius slider dragged by mouse events, its wisp's strands regenerated and uploaded.
+    const drag = await openStudio(browser, '?style=empty');
+    const modifierDrag = await drag.evaluate(() => window.__hair!.bench.modifierDrag(20));
+    await drag.close();
+
     // Density dabs on the smooth medium style at its full density (107k strands), against the whole style regrown.
     const density = await openStudio(browser, '?style=empty');
     const densityRun = await density.evaluate(async () => {
@@ -84,6 +89,8 @@ export async function benchInBrowser(): Promise<BenchResults> {
       'worker.wisp1k_roundtrip_ms': median(roundtrip.times),
       'edit.wisp_strands': editUpdate.strands,
       'edit.update_ms': median(editUpdate.times),
+      'edit.modifier_drag_strands': modifierDrag.strands,
+      'edit.modifier_drag_ms': median(modifierDrag.times),
       'edit.density_strands': densityRun.strands,
       'edit.density_dab_ms': median(densityRun.dab),
       'edit.full_regen_ms': median(densityRun.full),

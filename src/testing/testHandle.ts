@@ -6,6 +6,7 @@ import { validateStyle } from '../model/validateStyle';
 import { benchHeadBuild, benchWispRoundtrip } from './bench/benchInPage';
 import { benchDensityDab } from './bench/densityBench';
 import { benchEditUpdate } from './bench/editBench';
+import { benchModifierDrag } from './bench/modifierBench';
 import { renderBench as benchRender } from './bench/renderBench';
 import { editorTestHandle, type EditorTestHandle } from './editorTestHandle';
 import type { GroomUp } from '../io/groom/groomPlacement';
@@ -105,6 +106,7 @@ export interface StudioTestHandle {
     wispRoundtrip(runs: number): Promise<{ times: number[]; strands: number }>;
     /** A control point of a 1,000-strand wisp dragged by pointer events: ms from each move to its strands on the GPU. */
     editUpdate(moves: number): Promise<{ times: number[]; strands: number }>;
+    modifierDrag(moves: number): Promise<{ times: number[]; strands: number }>;
     /** Density dabs by pointer events on the style shown, and whole-scalp density changes, through the worker to the GPU: times in ms. */
     densityDab(dabs: number, regens: number): Promise<{ dab: number[]; full: number[]; strands: number }>;
     /** Frame and pass times of the hair shown now (see renderBench). */
@@ -228,6 +230,7 @@ export function installTestHandle(ready: Promise<void>, studio: () => Studio | n
       firstFrameAt: () => studio()?.viewport.frames.firstFrameAt ?? null,
       wispRoundtrip: (runs) => benchWispRoundtrip(need().head, runs),
       editUpdate: (moves) => benchEditUpdate(need(), moves),
+      modifierDrag: (moves) => benchModifierDrag(need(), moves),
       densityDab: (dabs, regens) => benchDensityDab(need(), dabs, regens),
       render: (frames, withBaselines, fullOnly) => benchRender(need(), frames, withBaselines, fullOnly),
     },
