@@ -361,22 +361,17 @@ function memberOffset(choeKo: boolean, offsets: Float64Array, lt: number, ln: nu
  */
 function modifyMember(key: KeyStrandSampling, stack: PreparedStack, step: number, memberSeed: number, reach: number, grid: DistanceGrid | null, out: Float32Array, base: number): void {
   const member = stack.member;
-  member.reset();
-  const p = member.points;
+  const first = base * 3;
+  member.reset(out, first);
   const along = member.along;
   const count = member.count;
-  const first = base * 3;
-  for (let k = 0; k < count * 3; k++) p[k] = out[first + k]!;
   for (let j = 0; j < count; j++) along[j] = j * step;
   applyStack(stack, key, memberSeed);
+  if (!grid) return;
   const last = key.fine - 2;
   const wide = reach + stack.reach;
   for (let j = 1; j < count; j++) {
     const o = first + j * 3;
-    out[o] = p[j * 3]!;
-    out[o + 1] = p[j * 3 + 1]!;
-    out[o + 2] = p[j * 3 + 2]!;
-    if (!grid) continue;
     let i = along[j]! | 0;
     if (i > last) i = last;
     if (key.spanClearance[i]! - wide < SKIN_MARGIN * 2 && !clearOfSkin(grid, out, o)) keepOutOfHead(grid, out, base + j);

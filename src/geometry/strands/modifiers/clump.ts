@@ -10,18 +10,23 @@ export function clump(member: MemberStrand, key: KeyStrandSampling, strength: Fl
   const kp = key.positions;
   const last = key.fine - 2;
   const p = member.points;
-  for (let j = 1; j < member.count; j++) {
+  const at0 = member.first;
+  const along = member.along;
+  const count = member.count;
+  for (let j = 1; j < count; j++) {
     const c = strength[j]!;
     if (c === 0) continue;
-    const at = member.along[j]!;
+    const at = along[j]!;
     let i = at | 0;
     if (i > last) i = last;
     const a = at - i;
     const i3 = i * 3;
-    const o = j * 3;
-    for (let q = 0; q < 3; q++) {
-      const target = kp[i3 + q]! + a * (kp[i3 + 3 + q]! - kp[i3 + q]!);
-      p[o + q] = p[o + q]! + c * (target - p[o + q]!);
-    }
+    const o = at0 + j * 3;
+    const x = p[o]!;
+    const y = p[o + 1]!;
+    const z = p[o + 2]!;
+    p[o] = x + c * (kp[i3]! + a * (kp[i3 + 3]! - kp[i3]!) - x);
+    p[o + 1] = y + c * (kp[i3 + 1]! + a * (kp[i3 + 4]! - kp[i3 + 1]!) - y);
+    p[o + 2] = z + c * (kp[i3 + 2]! + a * (kp[i3 + 5]! - kp[i3 + 2]!) - z);
   }
 }

@@ -6,10 +6,11 @@ export const SHORTEST_CUT = 0.001;
 /** Metres along the member's polyline, per point, into `lengths`; returns the whole length. */
 function polylineLengths(member: MemberStrand, lengths: Float64Array): number {
   const p = member.points;
+  const at0 = member.first;
   lengths[0] = 0;
   let total = 0;
   for (let j = 1; j < member.count; j++) {
-    const o = j * 3;
+    const o = at0 + j * 3;
     const dx = p[o]! - p[o - 3]!;
     const dy = p[o + 1]! - p[o - 2]!;
     const dz = p[o + 2]! - p[o - 1]!;
@@ -31,7 +32,8 @@ function keepLength(member: MemberStrand, keep: number, lengths: Float64Array, s
   const along = member.along;
   // scratch: the points as they were (3 per point), then where they read along the key strand.
   const before = count * 3;
-  for (let i = 0; i < before; i++) scratch[i] = p[i]!;
+  const at0 = member.first;
+  for (let i = 0; i < before; i++) scratch[i] = p[at0 + i]!;
   for (let j = 0; j < count; j++) scratch[before + j] = along[j]!;
   let segment = 1;
   for (let k = 1; k < count; k++) {
@@ -41,7 +43,7 @@ function keepLength(member: MemberStrand, keep: number, lengths: Float64Array, s
     const l1 = lengths[segment]!;
     const t = l1 > l0 ? Math.min(1, Math.max(0, (target - l0) / (l1 - l0))) : 0;
     const a = (segment - 1) * 3;
-    for (let q = 0; q < 3; q++) p[k * 3 + q] = scratch[a + q]! + t * (scratch[a + 3 + q]! - scratch[a + q]!);
+    for (let q = 0; q < 3; q++) p[at0 + k * 3 + q] = scratch[a + q]! + t * (scratch[a + 3 + q]! - scratch[a + q]!);
     along[k] = scratch[before + segment - 1]! + t * (scratch[before + segment]! - scratch[before + segment - 1]!);
   }
   member.relaid();
@@ -60,8 +62,9 @@ export function cutAtPlane(
   scratch: Float64Array,
 ): void {
   const p = member.points;
+  const at0 = member.first;
   const side = (j: number): number =>
-    (p[j * 3]! - origin[0]) * normal[0] + (p[j * 3 + 1]! - origin[1]) * normal[1] + (p[j * 3 + 2]! - origin[2]) * normal[2];
+    (p[at0 + j * 3]! - origin[0]) * normal[0] + (p[at0 + j * 3 + 1]! - origin[1]) * normal[1] + (p[at0 + j * 3 + 2]! - origin[2]) * normal[2];
   let before = side(0);
   const total = polylineLengths(member, lengths);
   if (before > 0) {

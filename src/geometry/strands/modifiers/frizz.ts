@@ -13,6 +13,7 @@ import { frameIndex } from './periodic';
  */
 export function frizz(member: MemberStrand, key: KeyStrandSampling, amplitude: Float64Array, cellsPerMetre: number, memberSeed: number): void {
   const p = member.points;
+  const at0 = member.first;
   const f = key.frames;
   const top = key.fine - 1;
   const perAlong = (key.length / (key.fine - 1)) * cellsPerMetre;
@@ -21,7 +22,8 @@ export function frizz(member: MemberStrand, key: KeyStrandSampling, amplitude: F
   let y0 = 0;
   let x1 = 0;
   let y1 = 0;
-  for (let j = 1; j < member.count; j++) {
+  const count = member.count;
+  for (let j = 1; j < count; j++) {
     const u = member.along[j]! * perAlong;
     const k = Math.floor(u);
     if (k !== cell) {
@@ -43,7 +45,7 @@ export function frizz(member: MemberStrand, key: KeyStrandSampling, amplitude: F
     const a = amplitude[j]!;
     const dn = a * (x0 + w * (x1 - x0));
     const db = a * (y0 + w * (y1 - y0));
-    const o = j * 3;
+    const o = at0 + j * 3;
     const q = frameIndex(member.along[j]!, top);
     p[o] = p[o]! + dn * f[q + 3]! + db * f[q + 6]!;
     p[o + 1] = p[o + 1]! + dn * f[q + 4]! + db * f[q + 7]!;

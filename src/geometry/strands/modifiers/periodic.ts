@@ -11,6 +11,7 @@ import type { MemberStrand } from './MemberStrand';
  */
 export function helix(member: MemberStrand, key: KeyStrandSampling, radius: Float64Array, fadeIn: number, phase: number, omega: number): void {
   const p = member.points;
+  const at0 = member.first;
   const f = key.frames;
   const top = key.fine - 1;
   const metresPerAlong = key.length / (key.fine - 1);
@@ -21,14 +22,15 @@ export function helix(member: MemberStrand, key: KeyStrandSampling, radius: Floa
   const sn = Math.sin(step);
   let c = Math.cos(phase + step);
   let s = Math.sin(phase + step);
-  for (let j = 1; j < member.count; j++) {
+  const count = member.count;
+  for (let j = 1; j < count; j++) {
     const metres = along[j]! * metresPerAlong;
     if (!stepped) {
       c = Math.cos(phase + omega * metres);
       s = Math.sin(phase + omega * metres);
     }
     const r = fadeIn > 0 && metres < fadeIn ? radius[j]! * ease(metres / fadeIn) : radius[j]!;
-    const o = j * 3;
+    const o = at0 + j * 3;
     const q = frameIndex(along[j]!, top);
     p[o] = p[o]! + r * (c * f[q + 3]! + s * f[q + 6]!);
     p[o + 1] = p[o + 1]! + r * (c * f[q + 4]! + s * f[q + 7]!);

@@ -10,6 +10,7 @@ import { frameIndex } from './periodic';
  */
 export function wave(member: MemberStrand, key: KeyStrandSampling, amplitude: Float64Array, omega: number, phase: number, direction: number): void {
   const p = member.points;
+  const at0 = member.first;
   const f = key.frames;
   const top = key.fine - 1;
   const cd = Math.cos(direction);
@@ -22,10 +23,11 @@ export function wave(member: MemberStrand, key: KeyStrandSampling, amplitude: Fl
   // sin and cos of the angle at point j, stepped by rotation when the points are even.
   let s = Math.sin(phase + step);
   let c = Math.cos(phase + step);
-  for (let j = 1; j < member.count; j++) {
+  const count = member.count;
+  for (let j = 1; j < count; j++) {
     if (!stepped) s = Math.sin(phase + omega * member.along[j]! * metresPerAlong);
     const a = amplitude[j]! * s;
-    const o = j * 3;
+    const o = at0 + j * 3;
     const q = frameIndex(member.along[j]!, top);
     p[o] = p[o]! + a * (cd * f[q + 3]! + sd * f[q + 6]!);
     p[o + 1] = p[o + 1]! + a * (cd * f[q + 4]! + sd * f[q + 7]!);
