@@ -57,6 +57,59 @@ export function distanceAt(grid: DistanceGrid, x: number, y: number, z: number):
 }
 
 /**
+ * Signed distance at (x, y, z) and, into `gradient`, the gradient of the
+ * trilinear interpolant there (exact within the cell: one read of its eight
+ * samples instead of six more lookups). Beyond the grid, sampled around the
+ * point as pushOutOfHead does.
+ */
+export function distanceWithGradient(grid: DistanceGrid, x: number, y: number, z: number, gradient: Float64Array): number {
+  const nx = grid.size[0];
+  const ny = grid.size[1];
+  const nz = grid.size[2];
+  const inverse = grid.inverseCell;
+  const fx = (x - grid.origin[0]) * inverse;
+  const fy = (y - grid.origin[1]) * inverse;
+  const fz = (z - grid.origin[2]) * inverse;
+  if (!(fx >= 0 && fy >= 0 && fz >= 0 && fx < nx - 1 && fy < ny - 1 && fz < nz - 1)) {
+    const e = grid.cell * 0.25;
+    gradient[0] = (distanceAt(grid, x + e, y, z) - distanceAt(grid, x - e, y, z)) / (2 * e);
+    gradient[1] = (distanceAt(grid, x, y + e, z) - distanceAt(grid, x, y - e, z)) / (2 * e);
+    gradient[2] = (distanceAt(grid, x, y, z + e) - distanceAt(grid, x, y, z - e)) / (2 * e);
+    return beyondGrid(grid, fx, fy, fz);
+  }
+  const i = fx | 0;
+  const j = fy | 0;
+  const k = fz | 0;
+  const u = fx - i;
+  const v = fy - j;
+  const w = fz - k;
+  const values = grid.values;
+  const o = (k * ny + j) * nx + i;
+  const sy = nx;
+  const sz = nx * ny;
+  const v000 = values[o]!;
+  const v100 = values[o + 1]!;
+  const v010 = values[o + sy]!;
+  const v110 = values[o + sy + 1]!;
+  const v001 = values[o + sz]!;
+  const v101 = values[o + sz + 1]!;
+  const v011 = values[o + sz + sy]!;
+  const v111 = values[o + sz + sy + 1]!;
+  const c00 = v000 + u * (v100 - v000);
+  const c10 = v010 + u * (v110 - v010);
+  const c01 = v001 + u * (v101 - v001);
+  const c11 = v011 + u * (v111 - v011);
+  const c0 = c00 + v * (c10 - c00);
+  const c1 = c01 + v * (c11 - c01);
+  const dx0 = v100 - v000 + v * (v110 - v010 - v100 + v000);
+  const dx1 = v101 - v001 + v * (v111 - v011 - v101 + v001);
+  gradient[0] = (dx0 + w * (dx1 - dx0)) * inverse;
+  gradient[1] = (c10 - c00 + w * (c11 - c01 - c10 + c00)) * inverse;
+  gradient[2] = (c1 - c0) * inverse;
+  return c0 + w * (c1 - c0);
+}
+
+/**
  * Outside the grid (which encloses the head with room to spare): the value
  * at the nearest point of the grid plus the way there. Continuous, with a
  * gradient pointing away from the head, so long hair hanging past the grid
@@ -80,25 +133,34 @@ function beyondGrid(grid: DistanceGrid, fx: number, fy: number, fz: number): num
  * that would move it farther than `maxMove` or leave it inside: deep inside
  * (in a crease behind the ear, near the medial axis) the gradient can lead
  * to some far side of the head.
+ *
+ * `gradient`: sampled around the point (six lookups a step: smooth across
+ * cell faces; what the paper's strands have always been pushed by), or the
+ * trilinear interpolant's own (one lookup a step: what modified strands,
+ * which dip into the skin far more often, are pushed by).
  */
+const slope = new Float64Array(3);
+
 export function pushOutOfHead(
   grid: DistanceGrid,
   points: Float32Array | Float64Array,
   index: number,
   margin: number,
   maxMove = Infinity,
+  gradient: 'sampled' | 'trilinear' = 'sampled',
 ): boolean {
   const o = index * 3;
   let x = points[o]!;
   let y = points[o + 1]!;
   let z = points[o + 2]!;
-  let d = distanceAt(grid, x, y, z);
+  const trilinear = gradient === 'trilinear';
+  let d = trilinear ? distanceWithGradient(grid, x, y, z, slope) : distanceAt(grid, x, y, z);
   if (d >= margin) return true;
   const e = grid.cell * 0.25;
   for (let step = 0; step < 8 && d < margin; step++) {
-    const gx = (distanceAt(grid, x + e, y, z) - distanceAt(grid, x - e, y, z)) / (2 * e);
-    const gy = (distanceAt(grid, x, y + e, z) - distanceAt(grid, x, y - e, z)) / (2 * e);
-    const gz = (distanceAt(grid, x, y, z + e) - distanceAt(grid, x, y, z - e)) / (2 * e);
+    const gx = trilinear ? slope[0]! : (distanceAt(grid, x + e, y, z) - distanceAt(grid, x - e, y, z)) / (2 * e);
+    const gy = trilinear ? slope[1]! : (distanceAt(grid, x, y + e, z) - distanceAt(grid, x, y - e, z)) / (2 * e);
+    const gz = trilinear ? slope[2]! : (distanceAt(grid, x, y, z + e) - distanceAt(grid, x, y, z - e)) / (2 * e);
     const g2 = gx * gx + gy * gy + gz * gz;
     if (g2 < 1e-12) break;
     // A little past the margin: float32 storage must not round the point back inside.
@@ -106,7 +168,7 @@ export function pushOutOfHead(
     x += s * gx;
     y += s * gy;
     z += s * gz;
-    d = distanceAt(grid, x, y, z);
+    d = trilinear ? distanceWithGradient(grid, x, y, z, slope) : distanceAt(grid, x, y, z);
   }
   if (d < 0 || (x - points[o]!) ** 2 + (y - points[o + 1]!) ** 2 + (z - points[o + 2]!) ** 2 > maxMove * maxMove) return false;
   points[o] = x;

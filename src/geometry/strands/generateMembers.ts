@@ -47,8 +47,8 @@ const MAX_PUSH = 0.015;
  * which is outside, to where it enters the skin, and the point is put there,
  * on the margin: the strand rests against the head instead of jumping.
  */
-function keepOutOfHead(grid: DistanceGrid, points: Float32Array, index: number): void {
-  if (pushOutOfHead(grid, points, index, SKIN_MARGIN, MAX_PUSH)) return;
+function keepOutOfHead(grid: DistanceGrid, points: Float32Array, index: number, gradient: 'sampled' | 'trilinear' = 'sampled'): void {
+  if (pushOutOfHead(grid, points, index, SKIN_MARGIN, MAX_PUSH, gradient)) return;
   const o = index * 3;
   const px = points[o - 3]!;
   const py = points[o - 2]!;
@@ -264,6 +264,6 @@ function modifyMember(key: KeyStrandSampling, stack: PreparedStack, step: number
     const o = first + j * 3;
     let i = along[j]! | 0;
     if (i > last) i = last;
-    if (key.spanClearance[i]! - wide < SKIN_MARGIN * 2 && !clearOfSkin(grid, out, o)) keepOutOfHead(grid, out, base + j);
+    if (key.spanClearance[i]! - wide < SKIN_MARGIN * 2 && !clearOfSkin(grid, out, o)) keepOutOfHead(grid, out, base + j, 'trilinear');
   }
 }
