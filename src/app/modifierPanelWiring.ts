@@ -3,7 +3,8 @@ import type { EditSession } from '../editor/EditSession';
 import type { HairStyle, Wisp } from '../model/HairStyle';
 import { defaultModifier, sameStack, type Profile } from '../model/modifiers';
 import { addModifier, editModifier, moveModifier, removeModifier, setDefaultModifiers } from '../model/ops';
-import type { ModifierStackActions, ModifierStackSource } from '../ui/ModifierStackPanel';
+import type { CutMode, ModifierStackActions, ModifierStackSource } from '../ui/ModifierStackPanel';
+import { placeCutPlane, type CutPlaneHost } from './editCommands';
 
 const selectedWisps = (style: HairStyle, state: EditorState): Wisp[] => {
   const ids = new Set(state.wisps);
@@ -17,9 +18,10 @@ export function modifierPanelSource(session: EditSession, state: EditorState): M
     values: () => {
       const style = session.current;
       const [first, ...others] = selectedWisps(style, state);
-      if (!first) return { stack: null, differing: 0, isDefault: false };
+      if (!first) return { stack: null, differing: 0, isDefault: false, pointsPerTurn: null };
       return {
         stack: first.modifiers,
+        pointsPerTurn: pointsPerTurn(first, style.hair.pointsPerStrand),
         differing: others.filter((w) => !sameStack(w.modifiers, first.modifiers)).length,
         isDefault: sameStack(first.modifiers, style.defaultModifiers),
       };
@@ -40,9 +42,12 @@ export function modifierPanelSource(session: EditSession, state: EditorState): M
  * its twin in symmetry mode): buttons and menus are one undo step each; a
  * slider drag is one step, each move applied afresh to the document as
  * the drag found it, so only the selected wisps change (and grow again).
+ * A cut switched to "across a plane" gets the default plane and shows its
+ * gizmo, as Cut plane (P) does (`editor`: where the gizmo is shown).
  */
-export function modifierPanelActions(session: EditSession, state: EditorState): ModifierStackActions {
+export function modifierPanelActions(session: EditSession, state: EditorState, editor: Pick<CutPlaneHost, 'setTool'>, report: (message: string) => void): ModifierStackActions {
   const ids = () => [...state.wisps];
+  const host: CutPlaneHost = { session, state, setTool: (tool) => editor.setTool(tool) };
   return {
     begin: (label) => session.begin(label),
     end: () => session.commit(),
@@ -61,6 +66,12 @@ export function modifierPanelActions(session: EditSession, state: EditorState): 
     edit: (index, type, changes) => {
       const wispIds = ids();
       session.update((d) => editModifier(d, { wispIds, index, type, changes }), wispIds);
+    },
+    cutMode: (index, mode: CutMode) => {
+      // A plane at the origin would cut nothing where the hair is: the plane Cut plane (P) places instead, its gizmo shown.
+      if (mode === 'plane') return void placeCutPlane(host, report, index);
+      const wispIds = ids();
+      session.apply('Cut mode', (d) => editModifier(d, { wispIds, index, type: 'cut', changes: { mode } }), wispIds);
     },
     editKnot: (index, type, knot, knots, value) => {
       const wispIds = ids();
@@ -81,4 +92,18 @@ export function modifierPanelActions(session: EditSession, state: EditorState): 
       if (first) session.apply('Modifiers for new wisps', (d) => setDefaultModifiers(d, { modifiers: first.modifiers }));
     },
   };
+}
+
+/** Points per turn of the wisp's tightest curl: its key strand's length in turns, over the style's points per strand. */
+function pointsPerTurn(wisp: Wisp, pointsPerStrand: number): number | null {
+  let turns = 0;
+  for (const m of wisp.modifiers) if (m.type === 'curl' && m.radius > 0) turns = Math.max(turns, m.turnsPer10cm);
+  if (turns === 0) return null;
+  let length = 0;
+  for (let i = 1; i < wisp.keyStrand.length; i++) {
+    const a = wisp.keyStrand[i - 1]!;
+    const b = wisp.keyStrand[i]!;
+    length += Math.hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
+  }
+  return (pointsPerStrand - 1) / ((turns * length) / 0.1);
 }

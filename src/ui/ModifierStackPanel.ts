@@ -1,6 +1,6 @@
 import type GUI from 'lil-gui';
 import type { Controller } from 'lil-gui';
-import { MAX_MODIFIERS, MODIFIER_FIELDS, MODIFIER_TYPES, PROFILE_MEANING, type Modifier, type ModifierField, type ModifierType, type Profile } from '../model/modifiers';
+import { MAX_MODIFIERS, MODIFIER_FIELDS, MODIFIER_TYPES, PROFILE_MEANING, type CutModifier, type Modifier, type ModifierField, type ModifierType, type Profile } from '../model/modifiers';
 
 /** What the stack panel shows: the first selected wisp's stack (null: no wisp selected). */
 export interface ModifierStackValues {
@@ -9,7 +9,12 @@ export interface ModifierStackValues {
   readonly differing: number;
   /** Whether new wisps start with this stack already. */
   readonly isDefault: boolean;
+  /** Points a turn of the stack's tightest curl on the first wisp (null: no curl): too few and the curl reads as noise. */
+  readonly pointsPerTurn: number | null;
 }
+
+/** Below this many points a turn a curl is a zigzag: the panel says how to fix it. */
+export const ROUND_CURL_POINTS = 6;
 
 export interface ModifierStackSource {
   values(): ModifierStackValues;
@@ -25,10 +30,15 @@ export interface ModifierStackActions {
   move(from: number, to: number, type: ModifierType): void;
   /** During a drag: sets these fields (m, as the document holds them) of the modifier at `index`. */
   edit(index: number, type: ModifierType, changes: Readonly<Record<string, unknown>>): void;
+  /** A cut's mode chosen in its menu: one step (to a plane: the default plane, its gizmo shown). */
+  cutMode(index: number, mode: CutMode): void;
   /** During a drag: sets the value (0..1) of knot `knot` of the modifier's profile, in the wisps whose profile has `knots` knots. */
   editKnot(index: number, type: ModifierType, knot: number, knots: number, value: number): void;
   useForNewWisps(): void;
 }
+
+/** How a cut trims its strands. */
+export type CutMode = CutModifier['mode'];
 
 /** A control showing one value of one modifier: read again from the stack when the document changes. */
 interface Shown {
@@ -101,7 +111,9 @@ export class ModifierStackPanel {
         ? 'Select a wisp to see its modifiers.'
         : values.differing > 0
           ? `${values.differing} other selected wisp${values.differing > 1 ? 's have' : ' has'} another stack: this is the first one's. An edit changes each wisp with the same modifier at that place.`
-          : '';
+          : values.pointsPerTurn !== null && values.pointsPerTurn < ROUND_CURL_POINTS
+            ? `The curl has about ${Math.max(1, Math.round(values.pointsPerTurn))} points a turn: raise Points per strand (Hair) for round curls.`
+            : '';
     this.note.hidden = this.note.textContent === '';
     const layout = layoutOf(stack);
     if (layout !== this.layout) this.rebuild(stack ?? []);
@@ -137,7 +149,7 @@ export class ModifierStackPanel {
       const controller = folder
         .add(model, 'value', { 'to a length': 'length', 'across a plane': 'plane' })
         .name('cut')
-        .onChange((mode: string) => this.once('Cut mode', () => this.actions.edit(index, 'cut', { mode })));
+        .onChange((mode: CutMode) => this.actions.cutMode(index, mode));
       rows.push({ controller, model, read: (x) => (x as typeof m).mode });
     }
     for (const [field, f] of Object.entries(fields)) {
@@ -205,11 +217,5 @@ export class ModifierStackPanel {
         this.actions.end();
         this.refresh();
       });
-  }
-
-  private once(label: string, apply: () => void): void {
-    this.actions.begin(label);
-    apply();
-    this.actions.end();
   }
 }
