@@ -37,7 +37,8 @@ test('opening another built-in style regrows the hair', async ({ page }) => {
   await idle(page);
   const state = await studioState(page);
   expect(state.style.name).toBe('Curly short');
-  expect(state.hair.points).toBe(state.hair.strands * 48);
+  // Curly short's points per strand (40; smooth medium's are 24): the hair regrown with the new style's settings.
+  expect(state.hair.points).toBe(state.hair.strands * 40);
   expect(differingFraction(before, await canvasPixels(page))).toBeGreaterThan(0.05);
 });
 
@@ -70,7 +71,14 @@ test('curly short, seen from the side', async ({ page }) => {
 });
 
 test('switching to Choe & Ko offsets regrows every wisp with per-control-point offsets', async ({ page }) => {
-  await openPreset(page, 'curly-short', 0.2);
+  // The two distributions alone, where they part: fuzzy (wide offsets growing to the tip on seven control points)
+  // on linear offsets, without its frizz and clump. Curly short no longer shows them: its curls are a modifier now,
+  // on five-point key strands (they had 18 control points, each its own offset under Choe & Ko), and its curl and
+  // clump move the members more than the 1.8 mm offsets do (1.4 % of the picture changed, 1.9 % without them).
+  await openPreset(page, 'fuzzy', 0.2, (style) => ({
+    ...style,
+    wisps: style.wisps.map((w) => ({ ...w, params: { ...w.params, distribution: 'linear-offset' }, modifiers: [] })),
+  }));
   const ours = await canvasPixels(page);
   const offsets = page.getByLabel('Offsets');
   await expect(offsets).toHaveValue('linear-offset');
@@ -78,5 +86,6 @@ test('switching to Choe & Ko offsets regrows every wisp with per-control-point o
   await idle(page);
   const distributions = await page.evaluate(() => [...new Set(window.__hair!.style().wisps.map((w) => w.params.distribution))]);
   expect(distributions).toEqual(['choe-ko']);
-  expect(differingFraction(ours, await canvasPixels(page))).toBeGreaterThan(0.02);
+  // 6 % of the picture on this machine.
+  expect(differingFraction(ours, await canvasPixels(page))).toBeGreaterThan(0.04);
 });

@@ -1,6 +1,7 @@
 import { expect, test, type Locator, type Page } from '@playwright/test';
 import { click, doc, docText, editorState, press, toPage, type V3 } from './editing';
 import { idle, openStudio } from './studio';
+import { addModifier, openWispPanel, settled } from './wispPanel';
 
 // Room for the Wisp panel beside the head: a small laptop window.
 test.use({ viewport: { width: 760, height: 560 } });
@@ -30,37 +31,6 @@ async function twoWisps(page: Page): Promise<[string, string]> {
 async function selectWisp(page: Page, id: string, shift = false): Promise<void> {
   const strand = (await doc(page)).wisps.find((w) => w.id === id)!.keyStrand;
   await click(page, await toPage(page, strand[2] as V3), shift ? ['Shift'] : []);
-}
-
-/** Waits until an element stops moving (lil-gui folders slide open). */
-async function settled(page: Page, target: Locator): Promise<{ x: number; y: number; width: number; height: number }> {
-  await target.waitFor();
-  let box = (await target.boundingBox())!;
-  for (let still = false; !still; ) {
-    await page.evaluate(() => new Promise(requestAnimationFrame));
-    const now = (await target.boundingBox())!;
-    still = now.x === box.x && now.y === box.y && now.width === box.width && now.height === box.height;
-    box = now;
-  }
-  return box;
-}
-
-/** The Wisp panel, opened by a click on its title (it starts closed in narrow windows). */
-async function openWispPanel(page: Page): Promise<Locator> {
-  const panel = page.locator('#wisp-panel');
-  if (await panel.evaluate((e) => e.classList.contains('lil-closed'))) await panel.locator('.lil-title').first().click();
-  return panel;
-}
-
-/** Adds a modifier with the Add menu: a click opens it, the arrow keys walk to the type, Enter picks it. */
-async function addModifier(page: Page, panel: Locator, type: string): Promise<void> {
-  const menu = panel.locator('.modifier-stack .lil-controller', { hasText: 'Add' }).locator('select');
-  await settled(page, menu);
-  const options = await menu.locator('option').allTextContents();
-  await menu.click();
-  for (let i = 0; i < options.indexOf(type); i++) await page.keyboard.press('ArrowDown');
-  await page.keyboard.press('Enter');
-  await idle(page);
 }
 
 /** The folder of the modifier at `index` (0 first). */

@@ -1,6 +1,7 @@
 import { readFileSync } from 'node:fs';
 import { expect, type Page } from '@playwright/test';
 import { PNG } from 'pngjs';
+import type { HairStyle } from '../src/model/HairStyle';
 
 /** Opens the studio and waits until it has drawn and gone quiet; collects console errors. */
 export async function openStudio(page: Page, path = '/'): Promise<{ errors: string[] }> {
@@ -72,19 +73,14 @@ export function differingFraction(a: PNG, b: PNG, tolerance = 8): number {
 
 /**
  * Opens a built-in style at a fraction of its density, starting from a bald
- * head so that software rendering never has to draw the full head of hair.
+ * head so that software rendering never has to draw the full head of hair;
+ * `edit` changes the style first (in Node, on its JSON).
  */
-export async function openPreset(page: Page, id: string, densityScale: number): Promise<{ errors: string[] }> {
+export async function openPreset(page: Page, id: string, densityScale: number, edit?: (style: HairStyle) => HairStyle): Promise<{ errors: string[] }> {
   const opened = await openStudio(page, '/?style=empty');
-  const problem = await page.evaluate(
-    async ([presetId, scale]) => {
-      const response = await fetch(`styles/${presetId}.json`);
-      const doc = await response.json();
-      doc.hair.densityScale = scale;
-      return window.__hair!.openStyle(doc);
-    },
-    [id, densityScale] as const,
-  );
+  const fetched = await page.evaluate(async (presetId) => (await fetch(`styles/${presetId}.json`)).json() as Promise<HairStyle>, id);
+  const style = { ...fetched, hair: { ...fetched.hair, densityScale } };
+  const problem = await page.evaluate((doc) => window.__hair!.openStyle(doc), edit ? edit(style) : style);
   expect(problem).toBeNull();
   await idle(page);
   return opened;

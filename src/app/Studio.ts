@@ -206,7 +206,7 @@ export class Studio {
 
     new RenderPanel(elements.panels, this.scene.settings, { read: () => this.renderStats(), subscribe: (listener) => this.onFrame(listener) }, (c) => this.setRenderSettings(c));
     new WispPanel(elements.panels, wispPanelSource(this.session, this.editorState), wispPanelActions(this.session, this.editorState, head), [
-      (folder) => new ModifierStackPanel(folder, modifierPanelSource(this.session, this.editorState), modifierPanelActions(this.session, this.editorState)),
+      (folder) => new ModifierStackPanel(folder, modifierPanelSource(this.session, this.editorState), modifierPanelActions(this.session, this.editorState, this.editor, notify)),
     ]);
     showImportedHead(elements.panels, start.loaded, this.editor, this.heads, () => this.store.current, notify);
     new StatusBar(elements.status, {

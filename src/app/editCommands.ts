@@ -162,7 +162,7 @@ export function editCommands(editor: Editor, showHelp: () => void, report: (mess
       id: 'select-all',
       label: 'Select all',
       key: 'mod+a',
-      title: 'Select every wisp (to paste a shape onto all of them, or mirror them)',
+      title: 'Select every wisp (to give them all a modifier in the Wisp panel, paste a shape onto them, or mirror them)',
       enabled: () => doc().wisps.length > 0,
       run: () => state.selectWisps(doc().wisps.map((w) => w.id)),
     },
@@ -270,6 +270,9 @@ export function editCommands(editor: Editor, showHelp: () => void, report: (mess
   ];
 }
 
+/** What placing a cut plane needs of the editor (the Editor has it; so does a test's stand-in). */
+export type CutPlaneHost = Pick<Editor, 'state' | 'session' | 'setTool'>;
+
 /**
  * Shows the cut-plane gizmo over the selected wisps, for their cut at
  * `index` of the stack (default: the first selected wisp's last cut, or a
@@ -279,7 +282,7 @@ export function editCommands(editor: Editor, showHelp: () => void, report: (mess
  * Switches to the Style tool, where the gizmo is dragged. Returns whether
  * the gizmo shows (false, with a message, when it cannot).
  */
-export function placeCutPlane(editor: Editor, report: (message: string) => void, index?: number): boolean {
+export function placeCutPlane(editor: CutPlaneHost, report: (message: string) => void, index?: number): boolean {
   const { state, session } = editor;
   const ids = [...state.wisps];
   const doc = session.current;

@@ -1,12 +1,14 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import { modifierPanelActions, modifierPanelSource } from '../../src/app/modifierPanelWiring';
 import { StyleStore } from '../../src/app/StyleStore';
-import { EditorState } from '../../src/editor/EditorState';
+import { cutPlaneGizmo } from '../../src/editor/cutPlaneGizmo';
+import { EditorState, type ToolName } from '../../src/editor/EditorState';
 import { EditSession } from '../../src/editor/EditSession';
 import type { HeadMesh } from '../../src/geometry/head/HeadMesh';
 import { buildMannequinHead } from '../../src/geometry/head/mannequin';
+import { defaultCutPlane } from '../../src/model/cutPlane';
 import type { HairStyle } from '../../src/model/HairStyle';
-import { defaultModifier, type CurlModifier, type Modifier } from '../../src/model/modifiers';
+import { defaultModifier, type CurlModifier, type CutModifier, type Modifier } from '../../src/model/modifiers';
 import { freezeAll, id, styleWithWisps } from '../model/styleFixtures';
 
 /**
@@ -21,10 +23,20 @@ beforeAll(() => {
 const curl = defaultModifier('curl') as CurlModifier;
 const threeKnots: CurlModifier = { ...curl, turnsPer10cm: 5, profile: [[0, 0.2], [0.5, 0.6], [1, 1]] };
 
-/** w1 [curl], w2 [curl with 3 knots and its own turns], w3 [curl] not selected; w1 and w2 selected. */
-function setup(): { store: StyleStore; session: EditSession; state: EditorState; style: HairStyle } {
+/** The editor as the panel's actions see it: switching tools, as Editor.setTool does. */
+const editorOf = (state: EditorState) => ({
+  setTool: (tool: ToolName) => {
+    state.tool = tool;
+    state.changed();
+  },
+});
+const noReport = (message: string): void => {
+  throw new Error(message);
+};
+
+/** w1 [curl], w2 [curl with 3 knots and its own turns], w3 [curl] not selected (or the stacks given); w1 and w2 selected. */
+function setup(stacks: Modifier[][] = [[curl], [threeKnots], [curl]]): { store: StyleStore; session: EditSession; state: EditorState; style: HairStyle } {
   const base = styleWithWisps(head, 3);
-  const stacks: Modifier[][] = [[curl], [threeKnots], [curl]];
   const style = freezeAll({ ...base, wisps: base.wisps.map((w, i) => ({ ...w, modifiers: stacks[i]! })) });
   const store = new StyleStore(style);
   const state = new EditorState();
@@ -38,7 +50,7 @@ function setup(): { store: StyleStore; session: EditSession; state: EditorState;
 describe('modifierPanelActions', () => {
   it('a drag of many values is one undo step, each move applied to the document as the drag found it', () => {
     const { store, session, state, style } = setup();
-    const actions = modifierPanelActions(session, state);
+    const actions = modifierPanelActions(session, state, editorOf(state), noReport);
     actions.begin('Curl radius');
     for (const radius of [0.007, 0.012, 0.009]) actions.edit(0, 'curl', { radius });
     actions.end();
@@ -55,7 +67,7 @@ describe('modifierPanelActions', () => {
 
   it("a profile knot sets that knot's value alone, in each selected wisp whose profile has as many knots", () => {
     const { store, session, state, style } = setup();
-    const actions = modifierPanelActions(session, state);
+    const actions = modifierPanelActions(session, state, editorOf(state), noReport);
     actions.begin('Curl profile');
     actions.editKnot(0, 'curl', 1, 3, 0.4);
     actions.editKnot(0, 'curl', 1, 3, 0.3);
@@ -68,7 +80,7 @@ describe('modifierPanelActions', () => {
 
   it('add, move, remove and the default stack are one step each, named', () => {
     const { store, session, state, style } = setup();
-    const actions = modifierPanelActions(session, state);
+    const actions = modifierPanelActions(session, state, editorOf(state), noReport);
     actions.add('wave');
     actions.move(1, 0, 'wave');
     actions.useForNewWisps();
@@ -81,14 +93,45 @@ describe('modifierPanelActions', () => {
   });
 });
 
+describe('a cut switched to "across a plane" in its menu', () => {
+  const lengthCut = { ...(defaultModifier('cut') as CutModifier), length: 0.06 };
+
+  it("gets the default plane of the selected wisps (not the origin), in one step, and its gizmo shows in the Style tool", () => {
+    const { store, session, state, style } = setup([[curl, lengthCut], [curl, lengthCut], [curl, lengthCut]]);
+    state.tool = 'comb';
+    const actions = modifierPanelActions(session, state, editorOf(state), noReport);
+    actions.cutMode(1, 'plane');
+    const plane = defaultCutPlane([style.wisps[0]!, style.wisps[1]!]);
+    // The plane crosses the hair: below the roots, beside the first key strand, not at the head's centre.
+    expect(plane.origin).not.toEqual([0, 0, 0]);
+    expect(plane.origin[1]).toBeLessThan(style.wisps[0]!.keyStrand[0]![1]);
+    for (const k of [0, 1]) expect(store.current.wisps[k]!.modifiers).toEqual([curl, { ...lengthCut, mode: 'plane', plane }]);
+    expect(store.current.wisps[2]).toBe(style.wisps[2]);
+    expect(session.history.snapshot().undo.map((s) => s.label)).toEqual(['Cut plane']);
+    expect(state.tool).toBe('style');
+    expect(state.cutIndex).toBe(1);
+    const gizmo = cutPlaneGizmo(store.current, state, undefined, () => 0.01);
+    expect(gizmo).toMatchObject({ index: 1, plane });
+
+    // Back to a length: one more step, the plane kept in the document for next time.
+    actions.cutMode(1, 'length');
+    expect(store.current.wisps[0]!.modifiers[1]).toEqual({ ...lengthCut, mode: 'length', plane });
+    expect(session.history.snapshot().undo.map((s) => s.label)).toEqual(['Cut plane', 'Cut mode']);
+    expect(cutPlaneGizmo(store.current, state, undefined, () => 0.01)).toBeNull();
+    session.undo();
+    session.undo();
+    expect(store.current).toBe(style);
+  });
+});
+
 describe('modifierPanelSource', () => {
   it("shows the first selected wisp's stack and counts the selected wisps holding another", () => {
     const { session, state } = setup();
     const source = modifierPanelSource(session, state);
-    expect(source.values()).toEqual({ stack: [curl], differing: 1, isDefault: false });
+    expect(source.values()).toMatchObject({ stack: [curl], differing: 1, isDefault: false });
     state.selectWisps([id('w3'), id('w1')]);
-    expect(source.values()).toEqual({ stack: [curl], differing: 0, isDefault: false });
+    expect(source.values()).toMatchObject({ stack: [curl], differing: 0, isDefault: false });
     state.selectWisps([]);
-    expect(source.values()).toEqual({ stack: null, differing: 0, isDefault: false });
+    expect(source.values()).toMatchObject({ stack: null, differing: 0, isDefault: false });
   });
 });
