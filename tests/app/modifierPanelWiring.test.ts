@@ -135,3 +135,18 @@ describe('modifierPanelSource', () => {
     expect(source.values()).toMatchObject({ stack: null, differing: 0, isDefault: false });
   });
 });
+
+describe('the points a turn the panel warns about', () => {
+  it("count the style's points per strand over the first wisp's tightest curl, turns over its key strand's length", () => {
+    const { session, state, style } = setup();
+    const w1 = style.wisps[0]!;
+    let length = 0;
+    for (let i = 1; i < w1.keyStrand.length; i++) length += Math.hypot(...([0, 1, 2].map((c) => w1.keyStrand[i]![c]! - w1.keyStrand[i - 1]![c]!) as [number, number, number]));
+    const expected = (style.hair.pointsPerStrand - 1) / ((curl.turnsPer10cm * length) / 0.1);
+    expect(modifierPanelSource(session, state).values().pointsPerTurn).toBeCloseTo(expected, 9);
+    // A wisp without a curl has nothing to warn about.
+    state.selectWisps([id('w1')]);
+    session.apply('Remove curl', (d) => ({ ...d, wisps: d.wisps.map((w) => (w.id === 'w1' ? { ...w, modifiers: [] } : w)) }));
+    expect(modifierPanelSource(session, state).values().pointsPerTurn).toBeNull();
+  });
+});
