@@ -24,7 +24,7 @@ test('a share link opens the same style in a fresh browser', async ({ page, brow
   const dialog = page.getByTestId('share-link');
   await expect(dialog).toBeVisible();
   const url = await dialog.getByRole('textbox').inputValue();
-  expect(url).toContain('#s=1.');
+  expect(url).toContain('#s=2.');
   expect(url).toBe(await page.evaluate(() => window.__hair!.documents.link()));
 
   const other = await browser.newContext({ viewport: { width: 400, height: 400 } });
@@ -146,10 +146,10 @@ test('a truncated and a tampered link each say so and keep the current style', a
   expect(await problemText(page)).toMatch(/^This link does not hold a style that can be opened: .+Your current style is unchanged\.$/);
   expect(await styleJson(page)).toBe(before);
 
-  const payload = fragment.slice('s=1.'.length);
+  const payload = fragment.slice('s=2.'.length);
   const middle = Math.floor(payload.length / 2);
   const flipped = payload.slice(0, middle) + (payload[middle] === 'A' ? 'B' : 'A') + payload.slice(middle + 1);
-  await page.evaluate((f) => (location.hash = f), `s=1.${flipped}`);
+  await page.evaluate((f) => (location.hash = f), `s=2.${flipped}`);
   expect(await problemText(page)).toMatch(/^This link does not hold a style that can be opened: /);
   expect(await styleJson(page)).toBe(before);
   expect(await page.evaluate(() => window.__hair!.documents.unsaved())).toBe(true);
