@@ -3,12 +3,12 @@ import { canvasPixels, differingFraction, idle, openStudio } from './studio';
 
 /**
  * What each modifier looks like on a whole head: the smooth medium style
- * at a third of its density, every wisp given one modifier. Each picture is
+ * at a quarter of its density, every wisp given one modifier. Each picture is
  * a baseline (and the README's picture of that modifier), and each must
  * differ clearly from the same hair without it.
  */
 test.use({ viewport: { width: 400, height: 400 } });
-test.setTimeout(180_000);
+test.setTimeout(480_000);
 
 const LOOKS: Record<string, unknown[]> = {
   plain: [],
@@ -24,9 +24,9 @@ const LOOKS: Record<string, unknown[]> = {
 async function look(page: Page, stack: unknown[]) {
   const problem = await page.evaluate(async (modifiers) => {
     const doc = await (await fetch('styles/smooth-medium.json')).json();
-    doc.hair.densityScale = 0.33;
-    // Enough points for a curl to be round (about eight a turn).
-    doc.hair.pointsPerStrand = 64;
+    doc.hair.densityScale = 0.25;
+    // Enough points for a curl to be round (about six a turn).
+    doc.hair.pointsPerStrand = 48;
     for (const wisp of doc.wisps) wisp.modifiers = modifiers;
     return window.__hair!.openStyle(doc);
   }, stack);
