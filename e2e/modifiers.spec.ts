@@ -148,3 +148,27 @@ test('with two wisps selected: add, reorder, remove and the default stack, each 
   expect(await docText(page)).toBe(start);
   expect(errors).toEqual([]);
 });
+
+test('the wheel over the panels scrolls them and never changes a value', async ({ page }) => {
+  await openStudio(page, '/?style=empty');
+  const [selected] = await twoWisps(page);
+  await selectWisp(page, selected);
+  const panel = await openWispPanel(page);
+  await addModifier(page, panel, 'curl');
+  const before = await docText(page);
+  const stepsBefore = (await steps(page)).undo;
+  // Over every slider of the panels in turn, a notch each way, as a person scrolling past them would.
+  const sliders = page.locator('#panels .lil-slider');
+  const count = await sliders.count();
+  expect(count).toBeGreaterThan(4);
+  for (let i = 0; i < count; i++) {
+    const box = await sliders.nth(i).boundingBox();
+    if (!box || box.width === 0) continue;
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    await page.mouse.wheel(0, 120);
+    await page.mouse.wheel(0, -120);
+  }
+  await idle(page);
+  expect(await docText(page)).toBe(before);
+  expect((await steps(page)).undo).toBe(stepsBefore);
+});

@@ -19,6 +19,7 @@ import { RenderPanel, type RenderStats } from '../ui/RenderPanel';
 import { StatusBar } from '../ui/StatusBar';
 import { Toolbar } from '../ui/Toolbar';
 import { ModifierStackPanel } from '../ui/ModifierStackPanel';
+import { keepWheelForScrolling } from '../ui/panelWheel';
 import { WispPanel } from '../ui/WispPanel';
 import { Documents } from './Documents';
 import { editCommands } from './editCommands';
@@ -204,6 +205,7 @@ export class Studio {
     const help: HelpOverlay = new HelpOverlay(overlayParent, () => [...topBar.shortcuts(), ...stylingBar.shortcuts()]);
     const stylingBar = new Toolbar(elements.tools, 'Styling', editCommands(this.editor, () => help.toggle(), notify), changes);
 
+    keepWheelForScrolling(elements.panels);
     new RenderPanel(elements.panels, this.scene.settings, { read: () => this.renderStats(), subscribe: (listener) => this.onFrame(listener) }, (c) => this.setRenderSettings(c));
     new WispPanel(elements.panels, wispPanelSource(this.session, this.editorState), wispPanelActions(this.session, this.editorState, head), [
       (folder) => new ModifierStackPanel(folder, modifierPanelSource(this.session, this.editorState), modifierPanelActions(this.session, this.editorState, this.editor, notify)),
