@@ -312,6 +312,11 @@ export function placeCutPlane(editor: CutPlaneHost, report: (message: string) =>
     const plane = defaultCutPlane(selected);
     if (!session.apply('Cut plane', (d) => editModifier(d, { wispIds: ids, index: at, type: 'cut', changes: { mode: 'plane', plane } }), ids)) return false;
   }
+  // The gizmo moves the cut at this place of each stack: say which selected wisps it leaves out, rather than nothing.
+  const left = session.current.wisps.filter((w) => ids.includes(w.id) && w.modifiers[at]?.type !== 'cut').length;
+  if (left > 0) {
+    report(`The plane moves the cut of ${ids.length - left} of the ${ids.length} selected wisps: ${left} ${left === 1 ? 'has' : 'have'} no cut in place ${at + 1} of ${left === 1 ? 'its' : 'their'} stack (select ${left === 1 ? 'it' : 'them'} alone and press P to give ${left === 1 ? 'it' : 'them'} one).`);
+  }
   editor.setTool('style');
   state.cutIndex = at;
   state.changed();

@@ -1,4 +1,5 @@
 import { beforeAll, describe, expect, it } from 'vitest';
+import { placeCutPlane } from '../../src/app/editCommands';
 import { modifierPanelActions, modifierPanelSource } from '../../src/app/modifierPanelWiring';
 import { StyleStore } from '../../src/app/StyleStore';
 import { cutPlaneGizmo } from '../../src/editor/cutPlaneGizmo';
@@ -148,5 +149,18 @@ describe('the points a turn the panel warns about', () => {
     state.selectWisps([id('w1')]);
     session.apply('Remove curl', (d) => ({ ...d, wisps: d.wisps.map((w) => (w.id === 'w1' ? { ...w, modifiers: [] } : w)) }));
     expect(modifierPanelSource(session, state).values().pointsPerTurn).toBeNull();
+  });
+});
+
+describe('Cut plane (P) over wisps whose stacks differ', () => {
+  it('says which selected wisps its plane leaves out, instead of nothing', () => {
+    const cut: CutModifier = { ...(defaultModifier('cut') as CutModifier), mode: 'plane' };
+    const { session, state } = setup([[cut], [curl], [curl]]);
+    const said: string[] = [];
+    expect(placeCutPlane({ session, state, setTool: editorOf(state).setTool }, (m) => said.push(m))).toBe(true);
+    expect(said).toEqual([
+      'The plane moves the cut of 1 of the 2 selected wisps: 1 has no cut in place 1 of its stack (select it alone and press P to give it one).',
+    ]);
+    expect(state.cutIndex).toBe(0);
   });
 });
