@@ -1,3 +1,4 @@
+import { profileValue } from '../geometry/strands/modifiers/ModifierSpec';
 import type { Vec3 } from './HairStyle';
 
 /**
@@ -167,19 +168,8 @@ export function defaultModifier(type: ModifierType): Modifier {
   }
 }
 
-/** The profile's value at `at` (0 root … 1 tip): straight between knots, flat beyond the ends. */
-export function profileAt(profile: Profile, at: number): number {
-  const first = profile[0]!;
-  if (at <= first[0]) return first[1];
-  for (let k = 1; k < profile.length; k++) {
-    const b = profile[k]!;
-    if (at <= b[0]) {
-      const a = profile[k - 1]!;
-      return a[1] + ((at - a[0]) / (b[0] - a[0])) * (b[1] - a[1]);
-    }
-  }
-  return profile[profile.length - 1]![1];
-}
+/** The profile's value at `at` (0 root … 1 tip): straight between knots, flat beyond the ends — the generator's own reading of it. */
+export const profileAt: (profile: Profile, at: number) => number = profileValue;
 
 /**
  * A stack as it reads on the other side of the symmetry plane (x = 0): a

@@ -1,4 +1,5 @@
-import { emptyStyle } from '../../model/HairStyle';
+import type { HeadMesh } from '../../geometry/head/HeadMesh';
+import { emptyStyle, type HairStyle } from '../../model/HairStyle';
 import { createWisp } from '../../model/ops';
 import type { Studio } from '../../app/Studio';
 import { gpuFinish, hidePanels } from './gpu';
@@ -13,15 +14,7 @@ import { gpuFinish, hidePanels } from './gpu';
  * would count), and so are the panels (see hidePanels).
  */
 export async function benchEditUpdate(studio: Studio, moves: number): Promise<{ times: number[]; strands: number }> {
-  const head = studio.head;
-  const triangles: number[] = [];
-  const base = emptyStyle(head, 'bench');
-  for (let i = 5000, expected = 0; expected < 1000; i++) {
-    const t = head.scalpTriangles[i]!;
-    triangles.push(t);
-    expected += base.density.default * 1e4 * head.topology.areas[t]!;
-  }
-  const style = createWisp({ ...base, hair: { ...base.hair, pointsPerStrand: 32 } }, { head, triangles });
+  const style = benchWispStyle(studio.head);
   const wispId = style.wisps[0]!.id;
   studio.session.open(style);
   await studio.idle.whenIdle();
@@ -67,4 +60,16 @@ export async function benchEditUpdate(studio: Studio, moves: number): Promise<{ 
   await studio.idle.whenIdle();
   showPanels();
   return { times, strands: studio.scene.hair.counts().strands };
+}
+
+/** A bald style with one wisp of about 1,000 strands of 32 points (triangles from the 5,000th scalp triangle on): what the edit benchmarks drag. */
+export function benchWispStyle(head: HeadMesh): HairStyle {
+  const triangles: number[] = [];
+  const base = emptyStyle(head, 'bench');
+  for (let i = 5000, expected = 0; expected < 1000; i++) {
+    const t = head.scalpTriangles[i]!;
+    triangles.push(t);
+    expected += base.density.default * 1e4 * head.topology.areas[t]!;
+  }
+  return createWisp({ ...base, hair: { ...base.hair, pointsPerStrand: 32 } }, { head, triangles });
 }

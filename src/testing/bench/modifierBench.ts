@@ -1,7 +1,7 @@
 import type { Studio } from '../../app/Studio';
-import { emptyStyle } from '../../model/HairStyle';
 import { defaultModifier } from '../../model/modifiers';
-import { addModifier, createWisp } from '../../model/ops';
+import { addModifier } from '../../model/ops';
+import { benchWispStyle } from './editBench';
 import { gpuFinish, hidePanels } from './gpu';
 
 /**
@@ -14,15 +14,7 @@ import { gpuFinish, hidePanels } from './gpu';
  * takes the events; see hidePanels for why).
  */
 export async function benchModifierDrag(studio: Studio, moves: number): Promise<{ times: number[]; strands: number }> {
-  const head = studio.head;
-  const triangles: number[] = [];
-  const base = emptyStyle(head, 'bench');
-  for (let i = 5000, expected = 0; expected < 1000; i++) {
-    const t = head.scalpTriangles[i]!;
-    triangles.push(t);
-    expected += base.density.default * 1e4 * head.topology.areas[t]!;
-  }
-  const grown = createWisp({ ...base, hair: { ...base.hair, pointsPerStrand: 32 } }, { head, triangles });
+  const grown = benchWispStyle(studio.head);
   const wispId = grown.wisps[0]!.id;
   studio.session.open(addModifier(grown, { wispIds: [wispId], modifier: defaultModifier('curl') }));
   studio.editorState.selectWisps([wispId]);
