@@ -1,6 +1,6 @@
-import { distanceAt, pushOutOfHead, type DistanceGrid } from '../head/DistanceGrid';
+import { distanceAt, pushOutOfHead, skinFloor, type DistanceGrid, type SkinFloor } from '../head/DistanceGrid';
 import { hash32, Random } from '../random';
-import { cutReadLength, memberOffset } from './memberPath';
+import { cutReadLength, writeModifiedPoints, type MemberOffset } from './memberPath';
 import { applyStack, type PreparedStack } from './modifiers/stack';
 import type { KeyStrandSampling } from './sampleKeyStrand';
 
@@ -158,45 +158,78 @@ export function generateMembers(
   out: Float32Array,
   stack: PreparedStack | null = null,
 ): void {
+  // Two loops, so that the paper's (every strand without modifiers) stays as small as it was for the compiler.
+  if (stack) generateModifiedMembers(key, roots, rootIds, params, pointsPerStrand, seed, grid, out, stack);
+  else generatePaperMembers(key, roots, rootIds, params, pointsPerStrand, seed, grid, out);
+}
+
+/** A member made ready to be written: its draws, its offset from the key strand, and how far it can stray from it. */
+class MemberPlacement {
+  readonly random = new Random(0);
+  readonly draw: MemberDraw = { length: 1, offset: 0, dt: 0, dn: 0, db: 0 };
+  readonly offset: MemberOffset;
+  /** m: how far this member can stray from the key strand (bounds the distance lookups to the points that could be near the skin). */
+  reach = 0;
+  private readonly maxGrowth: number;
+
+  constructor(
+    private readonly key: KeyStrandSampling,
+    private readonly params: MemberParams,
+    private readonly seed: number,
+  ) {
+    this.maxGrowth = key.controlGrowth[key.controlPointCount - 1]!;
+    this.offset = { choeKo: params.distribution === 'choe-ko', offsets: new Float64Array(key.controlPointCount * 3), lt: 0, ln: 0, lb: 0, dx: 0, dy: 0, dz: 0 };
+  }
+
+  /** Places member `m`, rooted at roots[3m..3m+2]. */
+  place(roots: Float32Array, rootIds: Uint32Array, m: number): void {
+    const { key, params, draw, offset } = this;
+    drawMember(this.random, this.seed, rootIds[m]!, params, draw);
+    if (offset.choeKo) memberControlOffsets(key, draw, params, this.random, offset.offsets);
+    offset.lt = draw.offset * draw.dt;
+    offset.ln = draw.offset * draw.dn;
+    offset.lb = draw.offset * draw.db;
+    const kp = key.positions;
+    offset.dx = roots[m * 3]! - kp[0]!;
+    offset.dy = roots[m * 3 + 1]! - kp[1]!;
+    offset.dz = roots[m * 3 + 2]! - kp[2]!;
+    this.reach = Math.hypot(offset.dx, offset.dy, offset.dz) + (offset.choeKo ? params.maxOffset : draw.offset) * this.maxGrowth * 1.2;
+  }
+}
+
+/** The paper's members: the key strand's spline through their offsets, pushed out of the head where they dip into it. */
+function generatePaperMembers(
+  key: KeyStrandSampling,
+  roots: Float32Array,
+  rootIds: Uint32Array,
+  params: MemberParams,
+  pointsPerStrand: number,
+  seed: number,
+  grid: DistanceGrid | null,
+  out: Float32Array,
+): void {
   const strands = rootIds.length;
   const fine = key.fine;
   const last = fine - 2;
   const kp = key.positions;
   const weights = key.weights;
   const weightIndex = key.weightIndex;
-  const maxGrowth = key.controlGrowth[key.controlPointCount - 1]!;
-  const random = new Random(0);
-  const draw: MemberDraw = { length: 1, offset: 0, dt: 0, dn: 0, db: 0 };
-  const offsets = new Float64Array(key.controlPointCount * 3);
   const frames = key.grownFrames;
-  const choeKo = params.distribution === 'choe-ko';
   const fineScale = (fine - 1) / (pointsPerStrand - 1);
-  const kx0 = kp[0]!;
-  const ky0 = kp[1]!;
-  const kz0 = kp[2]!;
+  const placement = new MemberPlacement(key, params, seed);
+  const member = placement.offset;
+  const offsets = member.offsets;
+  const choeKo = member.choeKo;
 
   for (let m = 0; m < strands; m++) {
-    drawMember(random, seed, rootIds[m]!, params, draw);
-    if (choeKo) memberControlOffsets(key, draw, params, random, offsets);
-    const lt = draw.offset * draw.dt;
-    const ln = draw.offset * draw.dn;
-    const lb = draw.offset * draw.db;
-    const rx = roots[m * 3]!;
-    const ry = roots[m * 3 + 1]!;
-    const rz = roots[m * 3 + 2]!;
-    const dx = rx - kx0;
-    const dy = ry - ky0;
-    const dz = rz - kz0;
-    // How far this member can stray from the key strand: bounds the distance
-    // lookups to the points that could be near the skin.
-    const reach = Math.hypot(dx, dy, dz) + (choeKo ? params.maxOffset : draw.offset) * maxGrowth * 1.2;
+    placement.place(roots, rootIds, m);
+    const { lt, ln, lb, dx, dy, dz } = member;
+    const reach = placement.reach;
+    const length = placement.draw.length;
     const base = m * pointsPerStrand;
-    // A cut by length shortens how far the member reads its key strand; with a stack, the head is kept out after it.
-    const length = stack !== null && stack.cutLength !== Infinity ? cutReadLength(key, memberOffset(choeKo, offsets, lt, ln, lb, dx, dy, dz), draw.length, stack.cutLength) : draw.length;
-    const collide = grid !== null && stack === null;
-    out[base * 3] = rx;
-    out[base * 3 + 1] = ry;
-    out[base * 3 + 2] = rz;
+    out[base * 3] = roots[m * 3]!;
+    out[base * 3 + 1] = roots[m * 3 + 1]!;
+    out[base * 3 + 2] = roots[m * 3 + 2]!;
     for (let j = 1; j < pointsPerStrand; j++) {
       const f = j * fineScale * length;
       let i = f | 0;
@@ -235,35 +268,69 @@ export function generateMembers(
       out[o + 1] = kp[i3 + 1]! + a * (kp[i3 + 4]! - kp[i3 + 1]!) + dy + oy0 + a * (oy1 - oy0);
       out[o + 2] = kp[i3 + 2]! + a * (kp[i3 + 5]! - kp[i3 + 2]!) + dz + oz0 + a * (oz1 - oz0);
       // Only points that could be near the skin pay for a distance lookup.
-      if (collide && key.spanClearance[i]! - reach < SKIN_MARGIN * 2 && !clearOfSkin(grid, out, o)) {
+      if (grid !== null && key.spanClearance[i]! - reach < SKIN_MARGIN * 2 && !clearOfSkin(grid, out, o)) {
         keepOutOfHead(grid, out, base + j);
       }
     }
-    if (stack) modifyMember(key, stack, fineScale * length, hash32(seed, rootIds[m]!, 0x73746b), reach, grid, out, base);
   }
 }
 
 /**
- * Runs the wisp's modifiers on the member just written at point `base` of
- * `out` (its points read the key strand `step` fine samples apart), then
- * keeps it outside the head, widening the distance test by how far the
- * modifiers can move a point.
+ * Members a modifier stack works on: each is placed as the paper's, read
+ * shorter by a cut by length, worked on by the stack (modifyMember) and
+ * then written, the head kept out after every modifier.
  */
-function modifyMember(key: KeyStrandSampling, stack: PreparedStack, step: number, memberSeed: number, reach: number, grid: DistanceGrid | null, out: Float32Array, base: number): void {
-  const member = stack.member;
-  const first = base * 3;
-  member.reset(out, first);
-  const along = member.along;
-  const count = member.count;
-  for (let j = 0; j < count; j++) along[j] = j * step;
-  applyStack(stack, key, memberSeed);
-  if (!grid) return;
-  const last = key.fine - 2;
-  const wide = reach + stack.reach;
-  for (let j = 1; j < count; j++) {
-    const o = first + j * 3;
-    let i = along[j]! | 0;
-    if (i > last) i = last;
-    if (key.spanClearance[i]! - wide < SKIN_MARGIN * 2 && !clearOfSkin(grid, out, o)) keepOutOfHead(grid, out, base + j, 'trilinear');
+function generateModifiedMembers(
+  key: KeyStrandSampling,
+  roots: Float32Array,
+  rootIds: Uint32Array,
+  params: MemberParams,
+  pointsPerStrand: number,
+  seed: number,
+  grid: DistanceGrid | null,
+  out: Float32Array,
+  stack: PreparedStack,
+): void {
+  const fineScale = (key.fine - 1) / (pointsPerStrand - 1);
+  const placement = new MemberPlacement(key, params, seed);
+  const skin = grid === null ? null : skinFloor(grid, SKIN_MARGIN);
+  for (let m = 0; m < rootIds.length; m++) {
+    placement.place(roots, rootIds, m);
+    const base = m * pointsPerStrand;
+    out[base * 3] = roots[m * 3]!;
+    out[base * 3 + 1] = roots[m * 3 + 1]!;
+    out[base * 3 + 2] = roots[m * 3 + 2]!;
+    const draw = placement.draw;
+    const length = stack.cutLength !== Infinity ? cutReadLength(key, placement.offset, draw.length, stack.cutLength) : draw.length;
+    modifyMember(key, stack, placement.offset, fineScale * length, hash32(seed, rootIds[m]!, 0x73746b), grid, skin, out, base);
   }
+}
+
+/**
+ * Runs the wisp's modifiers on member `offset`, whose points read the key
+ * strand `step` fine samples apart, and writes its points after the root
+ * (written already) at point `base` of `out`, then keeps outside the head
+ * those that `skin` cannot prove clear of it: modifiers can put any point
+ * anywhere near the skin, so every point is tested, by one read.
+ */
+function modifyMember(
+  key: KeyStrandSampling,
+  stack: PreparedStack,
+  offset: MemberOffset,
+  step: number,
+  memberSeed: number,
+  grid: DistanceGrid | null,
+  skin: SkinFloor | null,
+  out: Float32Array,
+  base: number,
+): void {
+  const member = stack.member;
+  member.reset(step);
+  applyStack(stack, key, memberSeed, offset, out, base);
+  const near = stack.near;
+  writeModifiedPoints(key, offset, member, out, base);
+  if (grid === null || skin === null) return;
+  // The root (point 0) is on the scalp, where it belongs.
+  const touching = skin.nearPoints(out, base + 1, member.count - 1, near);
+  for (let k = 0; k < touching; k++) keepOutOfHead(grid, out, base + 1 + near[k]!, 'trilinear');
 }

@@ -163,7 +163,8 @@ describe('cut', () => {
     });
     let lowest = 0;
     for (let i = 1; i < out.length; i += 3) lowest = Math.min(lowest, out[i]!);
-    expect(lowest).toBeGreaterThan(-0.07 - 1e-6);
+    // The cut moves where the points read the key strand, and the tip is made from that: on the plane within a few µm (a hair is 80).
+    expect(lowest).toBeGreaterThan(-0.07 - 1e-5);
     expect(lowest).toBeLessThan(-0.07 + 1e-3);
   });
 });

@@ -1,7 +1,6 @@
 import { hash32 } from '../../random';
 import type { KeyStrandSampling } from '../sampleKeyStrand';
 import type { MemberStrand } from './MemberStrand';
-import { frameIndex } from './periodic';
 
 /**
  * Smooth noise in the plane across the strand: one random point per lattice
@@ -12,10 +11,8 @@ import { frameIndex } from './periodic';
  * two coordinates.
  */
 export function frizz(member: MemberStrand, key: KeyStrandSampling, amplitude: Float64Array, cellsPerMetre: number, memberSeed: number): void {
-  const p = member.points;
-  const at0 = member.first;
-  const f = key.frames;
-  const top = key.fine - 1;
+  const normal = member.normal;
+  const binormal = member.binormal;
   const perAlong = (key.length / (key.fine - 1)) * cellsPerMetre;
   let cell = -1;
   let x0 = 0;
@@ -43,13 +40,8 @@ export function frizz(member: MemberStrand, key: KeyStrandSampling, amplitude: F
     const t = u - k;
     const w = t * t * (3 - 2 * t);
     const a = amplitude[j]!;
-    const dn = a * (x0 + w * (x1 - x0));
-    const db = a * (y0 + w * (y1 - y0));
-    const o = at0 + j * 3;
-    const q = frameIndex(member.along[j]!, top);
-    p[o] = p[o]! + dn * f[q + 3]! + db * f[q + 6]!;
-    p[o + 1] = p[o + 1]! + dn * f[q + 4]! + db * f[q + 7]!;
-    p[o + 2] = p[o + 2]! + dn * f[q + 5]! + db * f[q + 8]!;
+    normal[j] = normal[j]! + a * (x0 + w * (x1 - x0));
+    binormal[j] = binormal[j]! + a * (y0 + w * (y1 - y0));
   }
 }
 

@@ -2,18 +2,15 @@ import type { KeyStrandSampling } from '../sampleKeyStrand';
 import type { MemberStrand } from './MemberStrand';
 
 /**
- * Adds radius[j] × (cos θ · N + sin θ · B) to every point after the root
- * (faded in from 0 over the first `fadeIn` metres),
- * θ = phase + ω × (metres along the key strand), in the key strand's frame:
- * a helix around the member's path (curl). When
- * the points are evenly spaced the angle is stepped by one rotation per
- * point instead of a sine and cosine each.
+ * Adds radius[j] × (cos θ, sin θ) to every point's (normal, binormal)
+ * displacement after the root (faded in from 0 over the first `fadeIn`
+ * metres), θ = phase + ω × (metres along the key strand): a helix around
+ * the member's path (curl). When the points are evenly spaced the angle is
+ * stepped by one rotation per point instead of a sine and cosine each.
  */
 export function helix(member: MemberStrand, key: KeyStrandSampling, radius: Float64Array, fadeIn: number, phase: number, omega: number): void {
-  const p = member.points;
-  const at0 = member.first;
-  const f = key.frames;
-  const top = key.fine - 1;
+  const normal = member.normal;
+  const binormal = member.binormal;
   const metresPerAlong = key.length / (key.fine - 1);
   const along = member.along;
   const stepped = member.uniform && member.count > 1;
@@ -30,11 +27,8 @@ export function helix(member: MemberStrand, key: KeyStrandSampling, radius: Floa
       s = Math.sin(phase + omega * metres);
     }
     const r = fadeIn > 0 && metres < fadeIn ? radius[j]! * ease(metres / fadeIn) : radius[j]!;
-    const o = at0 + j * 3;
-    const q = frameIndex(along[j]!, top);
-    p[o] = p[o]! + r * (c * f[q + 3]! + s * f[q + 6]!);
-    p[o + 1] = p[o + 1]! + r * (c * f[q + 4]! + s * f[q + 7]!);
-    p[o + 2] = p[o + 2]! + r * (c * f[q + 5]! + s * f[q + 8]!);
+    normal[j] = normal[j]! + r * c;
+    binormal[j] = binormal[j]! + r * s;
     if (stepped) {
       const c2 = c * cs - s * sn;
       s = s * cs + c * sn;
@@ -48,16 +42,4 @@ export function ease(x: number): number {
   if (x <= 0) return 0;
   if (x >= 1) return 1;
   return x * x * (3 - 2 * x);
-}
-
-/**
- * Where in the key strand's frames (9 numbers a fine sample) the frame
- * nearest fine coordinate `at` starts. The nearest sample, not a blend: the
- * samples are a quarter of an output segment apart, where the frame turns
- * by a fraction of a degree, and a looked-up frame stays exactly unit.
- */
-export function frameIndex(at: number, top: number): number {
-  let i = (at + 0.5) | 0;
-  if (i > top) i = top;
-  return i * 9;
 }

@@ -1,4 +1,5 @@
 import { hash32 } from '../../random';
+import { writeModifiedPoints, type MemberOffset } from '../memberPath';
 import type { KeyStrandSampling } from '../sampleKeyStrand';
 import { clump } from './clump';
 import { cutAtPlane } from './cut';
@@ -32,8 +33,10 @@ export interface PreparedStack {
    * simply read the key strand that far, as shorter members do.
    */
   readonly cutLength: number;
-  /** m: the most the steps can move a point away from where the offsets put it. */
-  readonly reach: number;
+  /** Scratch for a plane cut: the member's points (its root first), metres along it, its fields before it is relaid. */
+  readonly points: Float32Array;
+  /** Scratch: the points of a member that may touch the skin. */
+  readonly near: Int32Array;
   readonly lengths: Float64Array;
   readonly scratch: Float64Array;
 }
@@ -49,7 +52,6 @@ const unit = (u: number): number => u / 4294967296;
  */
 export function prepareStack(stack: readonly ModifierSpec[], pointsPerStrand: number, wispSeed: number): PreparedStack | null {
   const steps: Step[] = [];
-  let reach = 0;
   let cutLength = Infinity;
   stack.forEach((m, index) => {
     const salt = hash32(wispSeed, index, 0x6d6f6466);
@@ -66,7 +68,6 @@ export function prepareStack(stack: readonly ModifierSpec[], pointsPerStrand: nu
         const radius = profileTable(m.profile, pointsPerStrand);
         for (let j = 0; j < radius.length; j++) radius[j] = radius[j]! * m.radius;
         steps.push({ type: 'curl', radius, fadeIn: m.fadeIn, omega: TWO_PI * m.turnsPer10cm * 10, phase: TWO_PI * unit(hash32(salt, 2)), spread: m.phaseSpread, salt });
-        reach += m.radius;
         return;
       }
       case 'wave': {
@@ -74,7 +75,6 @@ export function prepareStack(stack: readonly ModifierSpec[], pointsPerStrand: nu
         const amplitude = profileTable(m.profile, pointsPerStrand);
         for (let j = 0; j < amplitude.length; j++) amplitude[j] = amplitude[j]! * m.amplitude;
         steps.push({ type: 'wave', amplitude, omega: TWO_PI / m.wavelength, phase: TWO_PI * unit(hash32(salt, 3)), direction: (m.direction * Math.PI) / 180 });
-        reach += m.amplitude;
         return;
       }
       case 'frizz': {
@@ -82,7 +82,6 @@ export function prepareStack(stack: readonly ModifierSpec[], pointsPerStrand: nu
         const amplitude = profileTable(m.profile, pointsPerStrand);
         for (let j = 0; j < amplitude.length; j++) amplitude[j] = amplitude[j]! * m.amplitude;
         steps.push({ type: 'frizz', amplitude, cellsPerMetre: m.frequency * 10, fraction: m.fraction, salt });
-        reach += m.amplitude;
         return;
       }
       case 'cut': {
@@ -103,7 +102,8 @@ export function prepareStack(stack: readonly ModifierSpec[], pointsPerStrand: nu
     steps,
     cutLength,
     member: new MemberStrand(pointsPerStrand),
-    reach,
+    points: new Float32Array(pointsPerStrand * 3),
+    near: new Int32Array(pointsPerStrand),
     lengths: new Float64Array(pointsPerStrand),
     scratch: new Float64Array(pointsPerStrand * 4),
   };
@@ -111,16 +111,17 @@ export function prepareStack(stack: readonly ModifierSpec[], pointsPerStrand: nu
 
 /**
  * Runs the prepared steps, in the stack's order, on the member in
- * `stack.member` (its points and where they read along the key strand set
- * by the caller). `memberSeed` is the member's own identity (its root's):
- * its phase and its noise depend on nothing else.
+ * `stack.member` (reset by the caller to where its points read along the key
+ * strand; `offset`, its own offset from the key strand, and its root at
+ * point `root` of `points`, are what a plane cut needs to find its points). `memberSeed` is the member's own identity (its
+ * root's): its phase and its noise depend on nothing else.
  */
-export function applyStack(stack: PreparedStack, key: KeyStrandSampling, memberSeed: number): void {
+export function applyStack(stack: PreparedStack, key: KeyStrandSampling, memberSeed: number, offset: MemberOffset, points: Float32Array, root: number): void {
   const member = stack.member;
   for (const step of stack.steps) {
     switch (step.type) {
       case 'clump':
-        clump(member, key, step.strength);
+        clump(member, step.strength);
         break;
       case 'curl': {
         const phase = step.phase + TWO_PI * step.spread * (unit(hash32(memberSeed, step.salt)) - 0.5);
@@ -136,7 +137,9 @@ export function applyStack(stack: PreparedStack, key: KeyStrandSampling, memberS
         break;
       }
       case 'cut-plane':
-        cutAtPlane(member, step.origin, step.normal, stack.lengths, stack.scratch);
+        for (let c = 0; c < 3; c++) stack.points[c] = points[root * 3 + c]!;
+        writeModifiedPoints(key, offset, member, stack.points, 0);
+        cutAtPlane(member, stack.points, step.origin, step.normal, stack.lengths, stack.scratch);
         break;
     }
   }
