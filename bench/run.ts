@@ -28,8 +28,9 @@ const notes: Record<string, string> = {
   'model.paper_strands': 'strands at the paper scale (count)',
   'model.paper_ms': 'all wisps, 16,215 strands x 23 points, median of 5',
   'model.roots100k_ms': 'root field for 100k strands (sampled once per density map and seed)',
-  'model.full100k_ms': 'all wisps, 100k strands x 32 points, collision included, median of 5 (see the ratio to the floor below)',
-  'model.full100k_modifiers_ms': 'the same 100k strands with clump, curl, frizz and cut on every wisp, collision included, median of 5; goal <= 1.5 x full100k',
+  'model.full100k_ms': 'all wisps of the smooth medium preset (each carries a clump), 100k strands x 32 points, collision included, median of 7 rounds (see the ratio to the floor below)',
+  'model.full100k_plain_ms': 'the same 100k strands with no modifier at all (the paper\'s model alone), median of 7 rounds interleaved with full100k',
+  'model.full100k_modifiers_ms': 'the same 100k strands with clump, curl, frizz and cut on every wisp, collision included, median of 7 rounds interleaved with full100k; goal <= 1.5 x full100k',
   'model.full100k_strands': 'strands in the full head (count)',
   'model.floor100k_ms': 'the floor: the same output written point by point into a Float32Array made beforehand, best of 9',
   'model.bytes_per_point': 'JS memory held per generated point (bytes); goal <= 16',
@@ -85,6 +86,7 @@ if (results['render.ribbons_ms'] !== undefined) {
 }
 console.log(`  full100k / floor100k       ${ratio('model.full100k_ms', 'model.floor100k_ms')}`);
 console.log(`  modifiers / full100k       ${ratio('model.full100k_modifiers_ms', 'model.full100k_ms')}  [<= 1.5]`);
+console.log(`  modifiers / plain          ${ratio('model.full100k_modifiers_ms', 'model.full100k_plain_ms')}  (no modifier at all)`);
 if (results['edit.density_dab_ms'] !== undefined) console.log(`  density_dab / full_regen   ${ratio('edit.density_dab_ms', 'edit.full_regen_ms')}  [<= 0.1]`);
 writeFileSync('bench-results.json', `${JSON.stringify(results, null, 2)}\n`);
 console.log(`\nwritten to bench-results.json (${new Date().toISOString().slice(0, 10)}, ${cpus()[0]?.model ?? 'unknown CPU'} x${cpus().length})`);

@@ -96,13 +96,10 @@ export function benchHairGeneration(head: HeadMesh): BenchResults {
   const full = presetAt(head, 100_000, 32);
   const fullGenerator = generatorFor(head, full);
   results['model.roots100k_ms'] = time(() => fullGenerator.rootField());
-  let held = { strands: 0, points: 0, bytes: 0 };
-  const fullTimes = Array.from({ length: 5 }, () => time(() => (held = generateAll(fullGenerator, full))));
-  results['model.full100k_ms'] = median(fullTimes);
-  results['model.full100k_strands'] = held.strands;
-  results['model.floor100k_ms'] = writeFloor(held.points * 3);
-
-  // The same head with clump, curl, frizz and cut on every wisp (collision included), in the same run.
+  // The preset as it ships (its wisps carry a clump), the same strands with no modifier at all (the
+  // paper's model alone), and with clump, curl, frizz and cut on every wisp (collision included):
+  // timed in interleaved rounds, so that the machine's drifts and the compiler's warming fall on all three alike.
+  const plain: HairStyle = { ...full, wisps: full.wisps.map((w) => ({ ...w, modifiers: [] })) };
   const stack: Modifier[] = [
     { type: 'clump', amount: 0.6, variation: 0.2, profile: [[0, 0], [1, 1]] },
     { type: 'curl', radius: 0.006, turnsPer10cm: 3, phaseSpread: 0.2, fadeIn: 0.02, profile: [[0, 1], [1, 1]] },
@@ -110,7 +107,24 @@ export function benchHairGeneration(head: HeadMesh): BenchResults {
     { type: 'cut', mode: 'length', length: 0.12, plane: { origin: [0, 0, 0], normal: [0, -1, 0] } },
   ];
   const modified: HairStyle = { ...full, wisps: full.wisps.map((w) => ({ ...w, modifiers: stack })) };
-  results['model.full100k_modifiers_ms'] = median(Array.from({ length: 5 }, () => time(() => generateAll(fullGenerator, modified))));
+  let held = { strands: 0, points: 0, bytes: 0 };
+  const rounds = { preset: [] as number[], plain: [] as number[], modified: [] as number[] };
+  // Each generation leaves 38 MB of strands behind: collected before the next is timed (npm run bench
+  // gives Node --expose-gc), so that no row pays for another's garbage.
+  const collected = (run: () => void): number => {
+    (globalThis as { gc?: () => void }).gc?.();
+    return time(run);
+  };
+  for (let round = 0; round < 7; round++) {
+    rounds.preset.push(collected(() => (held = generateAll(fullGenerator, full))));
+    rounds.plain.push(collected(() => generateAll(fullGenerator, plain)));
+    rounds.modified.push(collected(() => generateAll(fullGenerator, modified)));
+  }
+  results['model.full100k_ms'] = median(rounds.preset);
+  results['model.full100k_strands'] = held.strands;
+  results['model.floor100k_ms'] = writeFloor(held.points * 3);
+  results['model.full100k_plain_ms'] = median(rounds.plain);
+  results['model.full100k_modifiers_ms'] = median(rounds.modified);
   results['model.bytes_per_point'] = held.bytes / held.points;
 
   // One wisp of about 1,000 strands, regenerated after each move of its tip.

@@ -111,13 +111,12 @@ export class SkinFloor {
     let found = 0;
     for (let p = 0; p < count; p++) {
       const o = (first + p) * 3;
-      // Truncated toward zero, a point up to a cell before the grid reads its first cell, clear like everything beyond the grid.
-      const i = ((points[o]! - ox) * inverse) | 0;
-      const j = ((points[o + 1]! - oy) * inverse) | 0;
-      const k = ((points[o + 2]! - oz) * inverse) | 0;
-      // Beyond the grid, which encloses the head with room to spare, is clear (negative indices compare as huge).
-      if (i >>> 0 >= mx || j >>> 0 >= my || k >>> 0 >= mz) continue;
-      const cell = (k * ny + j) * nx + i;
+      const fx = (points[o]! - ox) * inverse;
+      const fy = (points[o + 1]! - oy) * inverse;
+      const fz = (points[o + 2]! - oz) * inverse;
+      // Beyond the grid, which encloses the head with room to spare, is clear.
+      if (!(fx >= 0 && fy >= 0 && fz >= 0 && fx < mx && fy < my && fz < mz)) continue;
+      const cell = ((fz | 0) * ny + (fy | 0)) * nx + (fx | 0);
       if ((clear[cell >> 3]! & (1 << (cell & 7))) === 0) near[found++] = p;
     }
     return found;
@@ -134,59 +133,6 @@ export function skinFloor(grid: DistanceGrid, margin: number): SkinFloor {
     skinFloors.set(grid, floor);
   }
   return floor;
-}
-
-/**
- * Signed distance at (x, y, z) and, into `gradient`, the gradient of the
- * trilinear interpolant there (exact within the cell: one read of its eight
- * samples instead of six more lookups). Beyond the grid, sampled around the
- * point as pushOutOfHead does.
- */
-export function distanceWithGradient(grid: DistanceGrid, x: number, y: number, z: number, gradient: Float64Array): number {
-  const nx = grid.size[0];
-  const ny = grid.size[1];
-  const nz = grid.size[2];
-  const inverse = grid.inverseCell;
-  const fx = (x - grid.origin[0]) * inverse;
-  const fy = (y - grid.origin[1]) * inverse;
-  const fz = (z - grid.origin[2]) * inverse;
-  if (!(fx >= 0 && fy >= 0 && fz >= 0 && fx < nx - 1 && fy < ny - 1 && fz < nz - 1)) {
-    const e = grid.cell * 0.25;
-    gradient[0] = (distanceAt(grid, x + e, y, z) - distanceAt(grid, x - e, y, z)) / (2 * e);
-    gradient[1] = (distanceAt(grid, x, y + e, z) - distanceAt(grid, x, y - e, z)) / (2 * e);
-    gradient[2] = (distanceAt(grid, x, y, z + e) - distanceAt(grid, x, y, z - e)) / (2 * e);
-    return beyondGrid(grid, fx, fy, fz);
-  }
-  const i = fx | 0;
-  const j = fy | 0;
-  const k = fz | 0;
-  const u = fx - i;
-  const v = fy - j;
-  const w = fz - k;
-  const values = grid.values;
-  const o = (k * ny + j) * nx + i;
-  const sy = nx;
-  const sz = nx * ny;
-  const v000 = values[o]!;
-  const v100 = values[o + 1]!;
-  const v010 = values[o + sy]!;
-  const v110 = values[o + sy + 1]!;
-  const v001 = values[o + sz]!;
-  const v101 = values[o + sz + 1]!;
-  const v011 = values[o + sz + sy]!;
-  const v111 = values[o + sz + sy + 1]!;
-  const c00 = v000 + u * (v100 - v000);
-  const c10 = v010 + u * (v110 - v010);
-  const c01 = v001 + u * (v101 - v001);
-  const c11 = v011 + u * (v111 - v011);
-  const c0 = c00 + v * (c10 - c00);
-  const c1 = c01 + v * (c11 - c01);
-  const dx0 = v100 - v000 + v * (v110 - v010 - v100 + v000);
-  const dx1 = v101 - v001 + v * (v111 - v011 - v101 + v001);
-  gradient[0] = (dx0 + w * (dx1 - dx0)) * inverse;
-  gradient[1] = (c10 - c00 + w * (c11 - c01 - c10 + c00)) * inverse;
-  gradient[2] = (c1 - c0) * inverse;
-  return c0 + w * (c1 - c0);
 }
 
 /**
@@ -216,11 +162,9 @@ function beyondGrid(grid: DistanceGrid, fx: number, fy: number, fz: number): num
  *
  * `gradient`: sampled around the point (six lookups a step: smooth across
  * cell faces; what the paper's strands have always been pushed by), or the
- * trilinear interpolant's own (one lookup a step: what modified strands,
- * which dip into the skin far more often, are pushed by).
+ * trilinear interpolant's own (one read of the cell a step: what modified
+ * strands, which dip into the skin far more often, are pushed by).
  */
-const slope = new Float64Array(3);
-
 export function pushOutOfHead(
   grid: DistanceGrid,
   points: Float32Array | Float64Array,
@@ -234,14 +178,13 @@ export function pushOutOfHead(
   let x = points[o]!;
   let y = points[o + 1]!;
   let z = points[o + 2]!;
-  const trilinear = false as boolean;
-  let d = trilinear ? distanceWithGradient(grid, x, y, z, slope) : distanceAt(grid, x, y, z);
+  let d = distanceAt(grid, x, y, z);
   if (d >= margin) return true;
   const e = grid.cell * 0.25;
   for (let step = 0; step < 8 && d < margin; step++) {
-    const gx = trilinear ? slope[0]! : (distanceAt(grid, x + e, y, z) - distanceAt(grid, x - e, y, z)) / (2 * e);
-    const gy = trilinear ? slope[1]! : (distanceAt(grid, x, y + e, z) - distanceAt(grid, x, y - e, z)) / (2 * e);
-    const gz = trilinear ? slope[2]! : (distanceAt(grid, x, y, z + e) - distanceAt(grid, x, y, z - e)) / (2 * e);
+    const gx = (distanceAt(grid, x + e, y, z) - distanceAt(grid, x - e, y, z)) / (2 * e);
+    const gy = (distanceAt(grid, x, y + e, z) - distanceAt(grid, x, y - e, z)) / (2 * e);
+    const gz = (distanceAt(grid, x, y, z + e) - distanceAt(grid, x, y, z - e)) / (2 * e);
     const g2 = gx * gx + gy * gy + gz * gz;
     if (g2 < 1e-12) break;
     // A little past the margin: float32 storage must not round the point back inside.
@@ -249,7 +192,7 @@ export function pushOutOfHead(
     x += s * gx;
     y += s * gy;
     z += s * gz;
-    d = trilinear ? distanceWithGradient(grid, x, y, z, slope) : distanceAt(grid, x, y, z);
+    d = distanceAt(grid, x, y, z);
   }
   if (d < 0 || (x - points[o]!) ** 2 + (y - points[o + 1]!) ** 2 + (z - points[o + 2]!) ** 2 > maxMove * maxMove) return false;
   points[o] = x;

@@ -26,7 +26,8 @@ export function helix(member: MemberStrand, key: KeyStrandSampling, radius: Floa
       c = Math.cos(phase + omega * metres);
       s = Math.sin(phase + omega * metres);
     }
-    const r = fadeIn > 0 && metres < fadeIn ? radius[j]! * ease(metres / fadeIn) : radius[j]!;
+    // Faded in over the first points only: past fadeIn the radius is the profile's.
+    const r = metres < fadeIn ? radius[j]! * ease(metres / fadeIn) : radius[j]!;
     normal[j] = normal[j]! + r * c;
     binormal[j] = binormal[j]! + r * s;
     if (stepped) {
