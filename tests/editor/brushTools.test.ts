@@ -1,3 +1,4 @@
+import fc from 'fast-check';
 import { PerspectiveCamera } from 'three';
 import { beforeAll, beforeEach, describe, expect, it } from 'vitest';
 import { StyleStore } from '../../src/app/StyleStore';
@@ -16,6 +17,8 @@ import { buildMannequinHead } from '../../src/geometry/head/mannequin';
 import { densityAt } from '../../src/model/density';
 import { emptyStyle, type HairStyle, type Vec3 } from '../../src/model/HairStyle';
 import { createWisp } from '../../src/model/ops';
+import { keyStrandLength } from '../../src/model/ops/combWisps';
+import { runs, scaledTimeout } from '../fuzzSettings';
 
 /**
  * The brushes (Comb, Scalp selection, Density, scalp paint) share one life
@@ -163,6 +166,32 @@ describe('a comb stroke', () => {
     tool.cancel();
     expect(h.store.current.wisps[0]!.keyStrand).toEqual(after);
   });
+
+  it('keeps every key strand\'s length over a hundred random strokes, each combing on every pointer move', () => {
+    // Four wisps around the crown, a 3 cm brush: most strokes touch several of them.
+    let style = emptyStyle(head, 'comb');
+    for (const [x, y] of [[170, 170], [230, 170], [170, 230], [230, 230]] as const) {
+      const hit = picker.pickScalp(screen.camera, (x - 200) / 200, (200 - y) / 200, { width: 400, height: 400 })!;
+      const taken = new Set(style.wisps.flatMap((w) => w.triangles));
+      const triangles = picker.brush(hit.triangle, hit.point, 0.012).filter((t) => !taken.has(t));
+      style = createWisp(style, { head, triangles });
+    }
+    const h = harness(style);
+    h.c.state.brushRadius = 0.03;
+    const lengths = () => h.store.current.wisps.map((w) => keyStrandLength(w.keyStrand));
+    const before = lengths();
+    const point = fc.tuple(fc.integer({ min: 120, max: 280 }), fc.integer({ min: 120, max: 280 }));
+    fc.assert(
+      fc.property(fc.array(fc.tuple(point, point), { minLength: 100, maxLength: 100 }), (strokes) => {
+        for (const [[x0, y0], [x1, y1]] of strokes) {
+          drag(combTool(h.c), Array.from({ length: 9 }, (_, i) => at(x0 + ((x1 - x0) * i) / 8, y0 + ((y1 - y0) * i) / 8)));
+        }
+        lengths().forEach((l, i) => expect(Math.abs(l / before[i]! - 1)).toBeLessThan(0.01));
+      }),
+      { numRuns: runs(1) },
+    );
+    expect(h.c.session.history.snapshot().undo.length).toBeGreaterThan(50);
+  }, scaledTimeout(120_000));
 });
 
 describe('a scalp paint stroke', () => {

@@ -1,9 +1,12 @@
+import fc from 'fast-check';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { distanceAt } from '../../../src/geometry/head/DistanceGrid';
 import type { HeadMesh } from '../../../src/geometry/head/HeadMesh';
 import { buildMannequinHead } from '../../../src/geometry/head/mannequin';
 import { emptyStyle, type HairStyle, type Vec3 } from '../../../src/model/HairStyle';
 import { combWisps, createWisp, OpError } from '../../../src/model/ops';
+import { keyStrandLength } from '../../../src/model/ops/combWisps';
+import { runs, scaledTimeout } from '../../fuzzSettings';
 import { validateStyle } from '../../../src/model/validateStyle';
 import { extremeScalpTriangle, id, isFrozenAll } from '../styleFixtures';
 
@@ -49,6 +52,20 @@ describe('combWisps', () => {
     expect(() => combWisps(style, { head, wispIds: [style.wisps[0]!.id], direction: [0, 0, 0] })).toThrow(OpError);
     expect(() => combWisps(style, { head, wispIds: [id('nope')], direction: [0, -1, 0] })).toThrow(/no wisp nope/);
   });
+
+  it('keeps every key strand\'s length, along its spline, within 1 % over a hundred random strokes', () => {
+    const direction = fc.tuple(fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true })).filter(([x, y, z]) => Math.hypot(x, y, z) > 0.1);
+    const stroke = fc.record({ direction, wisps: fc.subarray([0, 1], { minLength: 1 }) });
+    const before = style.wisps.map((w) => keyStrandLength(w.keyStrand));
+    fc.assert(
+      fc.property(fc.array(stroke, { minLength: 100, maxLength: 100 }), (strokes) => {
+        let doc = style;
+        for (const { direction: [x, y, z], wisps } of strokes) doc = combWisps(doc, { head, wispIds: wisps.map((i) => doc.wisps[i]!.id), direction: [x, y, z] });
+        doc.wisps.forEach((w, i) => expect(Math.abs(keyStrandLength(w.keyStrand) / before[i]! - 1)).toBeLessThan(0.01));
+      }),
+      { numRuns: runs(3) },
+    );
+  }, scaledTimeout(60_000));
 
   it('no wisps named: the same document', () => {
     expect(combWisps(style, { head, wispIds: [], direction: [0, -1, 0] })).toBe(style);
