@@ -52,6 +52,9 @@ test('save, change, then open the saved file: the same document comes back', asy
   await edit(page, '#202020');
   expect(await page.evaluate(() => window.__hair!.documents.unsaved())).toBe(true);
   await page.getByRole('button', { name: 'Open' }).click();
+  // A file picker dismissed without a choice fires "cancel" at its input (bubbling), as Chromium does: the dialog stays.
+  await page.getByTestId('open').getByLabel('Style file').dispatchEvent('cancel', { bubbles: true });
+  await expect(page.getByTestId('open')).toBeVisible();
   await page.getByTestId('open').getByLabel('Style file').setInputFiles(path);
   // The change since saving would be lost: the studio asks first.
   const confirm = page.getByTestId('confirm');
@@ -93,6 +96,11 @@ test('pasted style text opens; pasted junk says what is wrong and keeps the styl
   await page.getByTestId('open').getByRole('button', { name: 'Open the text' }).click();
   expect(await problemText(page)).toMatch(/pasted text is not a style the studio can open: .*Your current style is unchanged/);
   expect(await styleJson(page)).toBe(before);
+  // Each sentence ends with its full stop, the reason's too.
+  await page.getByRole('button', { name: 'Open' }).click();
+  await page.getByTestId('open').getByLabel('Style text').fill('{"name": "no version"}');
+  await page.getByTestId('open').getByRole('button', { name: 'Open the text' }).click();
+  expect(await problemText(page)).toMatch(/this does not look like a hair style\. Your current style is unchanged\.$/);
 
   // Pasted straight onto the studio (Ctrl+V with no key strand shape copied): it opens as well.
   await page.evaluate((t) => {

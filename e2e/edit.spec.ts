@@ -201,6 +201,8 @@ test.describe('copying and mirroring wisps', () => {
     await click(page, await toPage(page, shaped[3] as V3));
     expect((await editorState(page)).wisps).toEqual([a]);
     await press(page, 'Control+c');
+    // Copying says so (and what to do next), rather than nothing.
+    expect((await editorState(page)).notice).toMatch(/^Copied the shape of this wisp's key strand .*Ctrl\+V/);
     await click(page, await toPage(page, unshaped[3] as V3));
     expect((await editorState(page)).wisps).toEqual([b]);
     await press(page, 'Control+v');
@@ -416,6 +418,23 @@ test.describe('panels, brushes and help', () => {
     expect(await page.evaluate(() => window.__hair!.state()!.hair.strands)).toBeGreaterThan(strandsBefore * 1.5);
     await press(page, 'Control+z');
     expect((await doc(page)).density.overrides).toEqual([]);
+  });
+
+  test('a panel menu left focused after a change still lets every shortcut through, and its letters never change it', async ({ page }) => {
+    await openStudio(page, '/?style=empty');
+    const menu = page.locator('.lil-gui .controller', { hasText: 'Anti-aliasing' }).locator('select');
+    await menu.focus();
+    await menu.selectOption({ label: 'Box filter' });
+    await idle(page);
+    await expect(menu).toBeFocused();
+    for (const [key, tool] of [['s', 'scalp'], ['d', 'density'], ['c', 'comb'], ['v', 'style']] as const) {
+      await press(page, key);
+      expect((await editorState(page)).tool).toBe(tool);
+    }
+    // M (Mirror) does nothing with no wisp, and is not the menu's "MSAA 4×" either.
+    await menu.focus();
+    await press(page, 'm');
+    expect(await menu.evaluate((m: HTMLSelectElement) => m.selectedOptions[0]?.textContent)).toBe('Box filter');
   });
 
   test('? shows every shortcut; the tools say what they do', async ({ page }) => {

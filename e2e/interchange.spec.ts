@@ -72,6 +72,9 @@ test('a broken strand file says what is wrong and leaves the studio as it was', 
   new DataView(bytes.buffer).setUint32(8, 1165, true);
   new DataView(bytes.buffer).setUint32(12, 3, true);
   await dropFile(page, bytes, 'cut.hair');
+  await expect(page.getByTestId('problem')).toBeVisible();
+  // The import's progress message ends with it, rather than saying "reading 0 %" beside the reason.
+  await expect(page.locator('#notice')).toBeHidden();
   expect(await problemText(page)).toMatch(/bytes.*Your style is unchanged\.$/s);
   await idle(page);
   expect(await groom(page)).toBeNull();

@@ -1,3 +1,4 @@
+import { sentence } from '../model/sentence';
 import type { HeadMesh } from '../geometry/head/HeadMesh';
 import { emptyStyle, type HairStyle } from '../model/HairStyle';
 import { LocalStore } from '../io/localStore';
@@ -187,7 +188,7 @@ export class Documents {
 
   private async openResult(result: ReadResult, source: Source): Promise<boolean> {
     if (!result.ok) {
-      await showProblem(PROBLEM_TITLE[source], `${result.error.message} Your current style is unchanged.`);
+      await showProblem(PROBLEM_TITLE[source], `${sentence(result.error.message)} Your current style is unchanged.`);
       return false;
     }
     return this.open(result.style, source);

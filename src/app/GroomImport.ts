@@ -19,6 +19,8 @@ export interface GroomImportHost {
   readonly hair: ExtraStrands;
   readonly idle: IdleTracker;
   readonly notify: (message: string) => void;
+  /** Takes down the last message (a progress message that a failure ends). */
+  readonly clearNotice: () => void;
 }
 
 /** What is imported now, for the test handle and the panel. */
@@ -144,6 +146,7 @@ export class GroomImport {
   }
 
   private async refuse(message: string): Promise<false> {
+    this.host.clearNotice();
     await showProblem('The groom could not be imported', `${message} Your style is unchanged.`);
     return false;
   }

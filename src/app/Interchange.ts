@@ -90,6 +90,7 @@ export class Interchange {
         imported = await importHeadFile(file);
       } catch (error) {
         const message = error instanceof HeadFileError ? error.message : `It could not be read (${error instanceof Error ? error.message : String(error)}).`;
+        this.host.clearNotice();
         await showProblem('The head could not be imported', `${message} Your style is unchanged.`);
         return false;
       }

@@ -30,7 +30,7 @@ import { HeadSwitch } from './HeadSwitch';
 import { IdleTracker } from './IdleTracker';
 import { showImportedHead } from './ImportedHeadPanel';
 import { Interchange } from './Interchange';
-import { statusText } from './statusText';
+import { gpuMemoryText, statusText } from './statusText';
 import { StyleStore } from './StyleStore';
 import { viewCommands } from './viewCommands';
 import { modifierPanelActions, modifierPanelSource } from './modifierPanelWiring';
@@ -169,6 +169,7 @@ export class Studio {
       hair: this.hair,
       idle: this.idle,
       notify,
+      clearNotice: () => this.notice.clear(),
       canvasSize: () => ({ width: canvas.width, height: canvas.height }),
       renderPng: async (request) => (await import('../render/exportPng')).renderViewToPng(this.viewport, request),
       switchHead: (imported) => this.heads.moveTo(imported.head, imported.record, imported.record.name),
@@ -282,8 +283,9 @@ export class Studio {
       strands: counts.strands.toLocaleString('en'),
       segments: (counts.points - counts.strands).toLocaleString('en'),
       drawnAs: this.scene.hair.primitive === 'lines' ? 'lines (under a pixel wide)' : 'ribbons',
-      gpuMemory: `${(memory.bytes / 1048576).toFixed(1)} MB, ${memory.perPoint.toFixed(1)} B/point`,
+      gpuMemory: gpuMemoryText(memory),
       timing: `${timing}${this.viewport.timer.onGpu ? ' (GPU)' : ' (CPU)'}`,
     };
   }
 }
+

@@ -19,7 +19,7 @@ import {
   setWispTriangles,
   type KeyStrandShape,
 } from '../model/ops';
-import type { ToolbarItem } from '../ui/Toolbar';
+import { shortcutLabel, type ToolbarItem } from '../ui/Toolbar';
 import { fillCommands } from './fillCommands';
 
 /**
@@ -149,13 +149,17 @@ export function editCommands(editor: Editor, showHelp: () => void, report: (mess
             } catch (error) {
               // With one wisp the reason is the message; with many, the others still mirror.
               if (ids.length === 1 || !(error instanceof OpError)) throw error;
-              refused.push(error.message);
+              refused.push(error.says);
             }
           }
           return d;
         });
         if (made.length) state.selectWisps(made);
-        if (refused.length) report(`Mirrored ${made.length} of ${ids.length} wisps; ${refused.length} could not be: ${refused[0]}${refused.length > 1 ? ' …' : ''}`);
+        if (refused.length) {
+          const left = refused.length === 1 ? 'One was not' : `${refused.length} were not`;
+          const why = refused[0]!.charAt(0).toLowerCase() + refused[0]!.slice(1);
+          report(`Mirrored ${made.length} of ${ids.length} wisps. ${left}: ${why}${refused.length > 1 && refused.some((r) => r !== refused[0]) ? ' (and others for other reasons)' : ''}`);
+        }
       },
     },
     {
@@ -236,6 +240,7 @@ export function editCommands(editor: Editor, showHelp: () => void, report: (mess
         const wisp = selectedWisp();
         if (!wisp) return report('Select the wisp whose shape to copy.');
         clipboard = copyKeyStrand(doc(), head, wisp.id);
+        report(`Copied the shape of this wisp's key strand (${wisp.keyStrand.length} control points): select wisps and press ${shortcutLabel('mod+v')} to give it to them.`);
       },
     },
     {
@@ -323,7 +328,18 @@ export function placeCutPlane(editor: CutPlaneHost, report: (message: string) =>
   return true;
 }
 
+/** Brush radius steps a metre: 0.5 mm (the Wisp panel's slider step), so it reads 12.5 mm, never 30.5175… */
+const BRUSH_STEPS_PER_METRE = 2000;
+
+/** `[` and `]`: the brush a quarter smaller or larger, on the slider's 0.5 mm steps (at least one step each press). */
+export function nextBrushRadius(radius: number, factor: number): number {
+  const steps = Math.round(radius * factor * BRUSH_STEPS_PER_METRE);
+  const now = Math.round(radius * BRUSH_STEPS_PER_METRE);
+  const moved = steps === now ? now + Math.sign(factor - 1) : steps;
+  return Math.min(100, Math.max(1, moved)) / BRUSH_STEPS_PER_METRE;
+}
+
 function setBrush(state: Editor['state'], factor: number): void {
-  state.brushRadius = Math.min(0.05, Math.max(0.0005, state.brushRadius * factor));
+  state.brushRadius = nextBrushRadius(state.brushRadius, factor);
   state.changed();
 }

@@ -21,3 +21,16 @@ export function statusText(state: EditorState, style: HairStyle, counts: { stran
     `${segments.toLocaleString('en')} segments · ${head.id}, ${(head.indices.length / 3).toLocaleString('en')} triangles`
   );
 }
+
+/**
+ * "12.3 MB for 380,000 points (34 B each)": the buffers keep the room a
+ * bigger style needed, so a small style after a big one says what is held
+ * for how many points, not a per-point figure of thousands of bytes.
+ */
+export function gpuMemoryText(memory: { bytes: number; points: number; capacity: number }): string {
+  const mb = `${(memory.bytes / 1048576).toFixed(1)} MB`;
+  if (memory.capacity <= 0) return mb;
+  const each = `${Math.round(memory.bytes / memory.capacity)} B each`;
+  const room = `room for ${memory.capacity.toLocaleString('en')} points (${each})`;
+  return memory.points >= memory.capacity * 0.5 ? `${mb} for ${memory.points.toLocaleString('en')} points (${Math.round(memory.bytes / Math.max(1, memory.points))} B each)` : `${mb}: ${room}, ${memory.points.toLocaleString('en')} drawn`;
+}

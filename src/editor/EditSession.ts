@@ -143,7 +143,7 @@ export class EditSession {
       return snapChangedWisps(from, next);
     } catch (error) {
       if (error instanceof OpError) {
-        this.report(error.message);
+        this.report(error.says);
         return null;
       }
       throw error;

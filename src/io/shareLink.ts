@@ -29,9 +29,16 @@ function toBase64Url(bytes: Uint8Array): string {
   return btoa(binary).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
 }
 
+/*
+ * A link cut short and made-up text after "#s=1." look alike to the decoder
+ * (both run out of data), so what it says names both.
+ */
+const CUT_SHORT = 'it is cut short, or it is not a link to a style';
+const DATA_CUT_SHORT = 'its data ends too soon: the link was cut short, or it is not a link to a style';
+
 function fromBase64Url(text: string): Uint8Array {
   if (!/^[A-Za-z0-9_-]*$/.test(text)) throw new DecodeError('it holds characters that are not part of a link');
-  if (text.length % 4 === 1) throw new DecodeError('it is cut short');
+  if (text.length % 4 === 1) throw new DecodeError(CUT_SHORT);
   const binary = atob(text.replace(/-/g, '+').replace(/_/g, '/') + '==='.slice((text.length + 3) % 4));
   const bytes = new Uint8Array(binary.length);
   for (let i = 0; i < binary.length; i++) bytes[i] = binary.charCodeAt(i);
@@ -57,10 +64,10 @@ export function boundedInflate(data: Uint8Array, limit: number): Uint8Array {
   } catch (error) {
     if (error instanceof DecodeError) throw error;
     // fflate's code 0 is "unexpected EOF": the usual end of a link cut short when pasted.
-    if ((error as { code?: unknown } | null)?.code === 0) throw new DecodeError('its data is cut short');
+    if ((error as { code?: unknown } | null)?.code === 0) throw new DecodeError(DATA_CUT_SHORT);
     throw new DecodeError('its data is damaged (it does not unpack)');
   }
-  if (!ended) throw new DecodeError('its data is cut short');
+  if (!ended) throw new DecodeError(DATA_CUT_SHORT);
   const out = new Uint8Array(total);
   let at = 0;
   for (const chunk of chunks) {
@@ -79,7 +86,7 @@ function withCheck(packed: Uint8Array): Uint8Array {
 }
 
 function verified(data: Uint8Array): Uint8Array {
-  if (data.length < 4) throw new DecodeError('its data is cut short');
+  if (data.length < 4) throw new DecodeError(DATA_CUT_SHORT);
   const packed = data.subarray(0, data.length - 4);
   const expected = new DataView(data.buffer, data.byteOffset + data.length - 4, 4).getUint32(0, true);
   if (crc32(packed) !== expected) throw new DecodeError('it has been changed or damaged on the way (its check does not match)');

@@ -123,11 +123,11 @@ export class StudioScene {
     this.viewport.frames.request();
   }
 
-  /** GPU bytes held for the hair, and per point drawn. */
-  hairMemory(): { bytes: number; perPoint: number } {
+  /** GPU bytes held for the hair, per point drawn, and the points its buffers have room for. */
+  hairMemory(): { bytes: number; perPoint: number; points: number; capacity: number } {
     const points = this.hair.counts().points;
     const bytes = this.hair.gpuBytes;
-    return { bytes, perPoint: points > 0 ? bytes / points : 0 };
+    return { bytes, perPoint: points > 0 ? bytes / points : 0, points, capacity: this.hair.pointCapacity };
   }
 
   /** Builds the shadow maps now, whatever the cache says (tests compare builds), and lights the strand points from them. */

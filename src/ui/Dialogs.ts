@@ -32,6 +32,8 @@ export function modal<T>(title: string, build: (close: (value: T) => void, dialo
       resolve(value);
     };
     dialog.addEventListener('cancel', (event) => {
+      // A file picker dismissed inside the dialog fires its own "cancel", which bubbles here: only Escape on the dialog closes it.
+      if (event.target !== dialog) return;
       event.preventDefault();
       close(cancelValue);
     });

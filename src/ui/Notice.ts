@@ -19,6 +19,13 @@ export class Notice {
     this.timer = setTimeout(() => (this.element.hidden = true), 6000);
   }
 
+  /** Takes the message down now (a progress message, say, once the work it followed has failed). */
+  clear(): void {
+    if (this.timer) clearTimeout(this.timer);
+    this.timer = null;
+    this.element.hidden = true;
+  }
+
   get text(): string | null {
     return this.element.hidden ? null : this.element.textContent;
   }

@@ -102,7 +102,7 @@ export class WispPanel {
     m.name = values.name;
     m.width = Math.round(values.hair.strandWidth * 1e6);
     m.points = values.hair.pointsPerStrand;
-    m.brushRadius = values.brush.radius * 1000;
+    m.brushRadius = Math.round(values.brush.radius * 10_000) / 10; // mm, to 0.1 (a radius in metres × 1000 is not always a short decimal)
     m.brushDensity = values.brush.density;
     for (const c of this.gui.controllersRecursive()) c.updateDisplay();
   }

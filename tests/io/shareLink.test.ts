@@ -165,8 +165,8 @@ describe('share links', () => {
       reasons.add(message.replace(/\d+/g, 'N'));
     }
     // Cut within a base64 quantum, or within the deflate stream.
-    expect(reasons).toContain('it is cut short.');
-    expect(reasons).toContain('its data is cut short.');
+    expect(reasons).toContain('it is cut short, or it is not a link to a style.');
+    expect(reasons).toContain('its data ends too soon: the link was cut short, or it is not a link to a style.');
   });
 
   it('refuse a link whose data changed on the way, rather than open another style', () => {
@@ -187,7 +187,11 @@ describe('share links', () => {
     expect(sealed.subarray(0, -4)).toEqual(Buffer.from(packed));
     sealed[sealed.length - 1]! ^= 1;
     expect(refusal(linkOfDeflated(deflateSync(sealed)))).toBe('it has been changed or damaged on the way (its check does not match).');
-    expect(refusal(linkOfDeflated(deflateSync(new Uint8Array(3))))).toBe('its data is cut short.');
+    expect(refusal(linkOfDeflated(deflateSync(new Uint8Array(3))))).toBe('its data ends too soon: the link was cut short, or it is not a link to a style.');
+  });
+
+  it('refuse made-up text after the version without calling it a link cut short, and without throwing', () => {
+    for (const junk of ['hello-world', 'abc', 'A', 'x'.repeat(40)]) expect(refusal(`#s=1.${junk}`)).toMatch(/not a link to a style|damaged|changed or damaged/);
   });
 
   it('refuse damaged deflate data', () => {
@@ -195,7 +199,7 @@ describe('share links', () => {
     expect(refusal(linkOfDeflated(new Uint8Array([0x07, 0x12, 0x34])))).toBe('its data is damaged (it does not unpack).');
     expect(refusal(linkOfDeflated(new Uint8Array([0x07, 0x12, 0x34, 0x56]).subarray(0, 1)))).toBe('its data is damaged (it does not unpack).');
     expect(() => boundedInflate(new Uint8Array([0x07]), 100)).toThrow(/damaged/);
-    expect(() => boundedInflate(deflateSync(new Uint8Array(5000).fill(7)).subarray(0, 5), 1e6)).toThrow(/^its data is cut short$/);
+    expect(() => boundedInflate(deflateSync(new Uint8Array(5000).fill(7)).subarray(0, 5), 1e6)).toThrow(/^its data ends too soon: the link was cut short/);
   });
 
   it('refuse a deflate bomb that unpacks past the limit', () => {

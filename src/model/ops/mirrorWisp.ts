@@ -42,11 +42,17 @@ function mirrorTriangles(op: string, style: HairStyle, head: HeadMesh, source: W
   });
   const mirrored = source.triangles.map((t) => {
     const m = head.mirror[t]!;
-    if (m < 0) throw new OpError(op, `triangle ${t} of wisp "${source.id}" has no mirror image on this head`);
+    if (m < 0) throw new OpError(op, `triangle ${t} of wisp "${source.id}" has no mirror image on this head`, 'Part of its scalp has no mirror image on this head.');
     if (own.has(m)) {
-      throw new OpError(op, `wisp "${source.id}" straddles the symmetry plane (x = 0): its triangle ${t} mirrors onto its own triangle ${m}`);
+      throw new OpError(
+        op,
+        `wisp "${source.id}" straddles the symmetry plane (x = 0): its triangle ${t} mirrors onto its own triangle ${m}`,
+        'It lies across the middle of the head, so it is its own mirror image.',
+      );
     }
-    if (owner[m]! > 0) throw new OpError(op, `the mirror image of wisp "${source.id}" would overlap wisp "${style.wisps[owner[m]! - 1]!.id}" (triangle ${m})`);
+    if (owner[m]! > 0) {
+      throw new OpError(op, `the mirror image of wisp "${source.id}" would overlap wisp "${style.wisps[owner[m]! - 1]!.id}" (triangle ${m})`, 'Its mirror image would cover scalp another wisp grows on.');
+    }
     return m;
   });
   // The rest (scalp, range) holds on a symmetric head; checked all the same, as for any new wisp.

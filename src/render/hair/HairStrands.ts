@@ -271,6 +271,11 @@ export class HairStrands {
     return this.texture.bytes + this.frames.bytes + this.tapers.bytes + this.objects.reduce((sum, object) => sum + object.geometry.bytes, 0);
   }
 
+  /** Points the strand texture has room for (it grows with the hair and keeps its size when less is drawn, to grow back without a reallocation). */
+  get pointCapacity(): number {
+    return this.texture.capacity;
+  }
+
   /** Bytes uploaded to the strand texture and the taper table since the last call (tests check that an edit stays local). */
   takeUploadedBytes(): number {
     return this.texture.takeUploadedBytes() + this.tapers.takeUploadedBytes();

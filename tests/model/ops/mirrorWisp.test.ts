@@ -53,12 +53,15 @@ describe('mirrorWisp', () => {
     const call = (): HairStyle => mirrorWisp(straddling, { head, wispId: id('w5') });
     expect(call).toThrow(OpError);
     expect(call).toThrow(`mirrorWisp: wisp "w5" straddles the symmetry plane (x = 0): its triangle ${t} mirrors onto its own triangle ${head.mirror[t]}`);
+    // What the person is told: in their words, with no op name, id or triangle number.
+    expect(refusal(call)).toBe('It lies across the middle of the head, so it is its own mirror image.');
   });
 
   it('refuses a mirror image that would overlap another wisp, naming it', () => {
     const m = head.mirror[style.wisps[1]!.triangles[3]!]!;
     const crowded = createWisp(style, { head, triangles: [m], id: id('other') });
     expect(() => mirrorWisp(crowded, { head, wispId: w2 })).toThrow(`mirrorWisp: the mirror image of wisp "w2" would overlap wisp "other" (triangle ${m})`);
+    expect(refusal(() => mirrorWisp(crowded, { head, wispId: w2 }))).toBe('Its mirror image would cover scalp another wisp grows on.');
   });
 
   it('refuses a triangle with no mirror on the head', () => {
@@ -67,6 +70,7 @@ describe('mirrorWisp', () => {
     mirror[t] = -1;
     const lopsided: HeadMesh = { ...head, mirror };
     expect(() => mirrorWisp(style, { head: lopsided, wispId: w2 })).toThrow(`mirrorWisp: triangle ${t} of wisp "w2" has no mirror image on this head`);
+    expect(refusal(() => mirrorWisp(style, { head: lopsided, wispId: w2 }))).toBe('Part of its scalp has no mirror image on this head.');
   });
 
   it.each<[string, () => Parameters<typeof mirrorWisp>[1], RegExp]>([
@@ -79,3 +83,14 @@ describe('mirrorWisp', () => {
     expect(call).toThrow(message);
   });
 });
+
+/** What an op's refusal tells the person (OpError.says). */
+function refusal(call: () => unknown): string {
+  try {
+    call();
+  } catch (error) {
+    if (error instanceof OpError) return error.says;
+    throw error;
+  }
+  throw new Error('the op did not refuse');
+}
