@@ -38,6 +38,8 @@ test.describe('styling tools', () => {
     state = await editorState(page);
     expect(state.wisps).toEqual([style.wisps[0]!.id]);
     expect(state.triangles).toEqual([]);
+    // The Scalp tool stays ready for the next patch.
+    expect(state.tool).toBe('scalp');
     await idle(page);
     const after = await canvasPixels(page);
     expect((await page.evaluate(() => window.__hair!.state()!.hair.strands))).toBeGreaterThan(50);
@@ -161,11 +163,12 @@ async function longestOnScreen(page: Page, g: { at: readonly number[]; tips: Arr
   return best;
 }
 
-/** Grows a wisp at a page position with the Scalp tool; returns its id. */
+/** Grows a wisp at a page position with the Scalp tool, then takes the Style tool to shape it; returns its id. */
 async function wispAt(page: Page, x: number, y: number): Promise<string> {
   await press(page, 's');
   await click(page, { x, y });
   await press(page, 'g');
+  await press(page, 'v');
   return (await editorState(page)).wisps[0]!;
 }
 
@@ -443,6 +446,8 @@ test.describe('panels, brushes and help', () => {
     await press(page, '?');
     const help = page.getByRole('dialog', { name: 'Shortcuts' });
     await expect(help).toBeVisible();
+    // It starts with three first steps (grow, shape, fill), before the keys.
+    await expect(help.locator('ol.first-steps li')).toHaveText([/^Grow: /, /^Shape: /, /^Fill: /]);
     for (const text of ['Ctrl+Z', 'Ctrl+Shift+Z', 'Ctrl+C', 'Ctrl+V', 'R + drag', 'Del']) await expect(help).toContainText(text);
     await press(page, 'Escape');
     await expect(help).toBeHidden();

@@ -30,11 +30,12 @@ export async function click(page: Page, at: { x: number; y: number }, modifiers:
   await idle(page);
 }
 
-/** Selects scalp triangles with the Scalp tool by clicking at `at`, then grows a wisp there; returns its id. */
+/** Selects scalp triangles with the Scalp tool by clicking at `at`, grows a wisp there, and takes the Style tool to shape it; returns its id. */
 export async function growWispAt(page: Page, at: { x: number; y: number }): Promise<string> {
   await press(page, 's');
   await click(page, at);
   await press(page, 'g');
+  await press(page, 'v');
   const state = await editorState(page);
   return state.wisps[0]!;
 }

@@ -64,10 +64,6 @@ async function selectPoint(page: Page, index: number): Promise<void> {
   const strand = (await doc(page)).wisps.find((w) => w.id === id)!.keyStrand;
   const at = await toPage(page, strand[index] as V3);
   await click(page, at);
-  if ((await editorState(page)).point !== index) {
-    await page.screenshot({ path: '/tmp/selpoint.png' });
-    console.log('at', JSON.stringify(at), JSON.stringify(await Promise.all(strand.map((q) => toPage(page, q as V3)))), JSON.stringify(await editorState(page)));
-  }
   expect((await editorState(page)).point).toBe(index);
 }
 

@@ -23,6 +23,8 @@ async function twoWisps(page: Page): Promise<[string, string]> {
     await press(page, 'g');
     ids.push((await editorState(page)).wisps[0]!);
   }
+  // New wisp leaves the Scalp tool on: the Style tool picks wisps.
+  await press(page, 'v');
   expect(new Set(ids).size).toBe(2);
   return ids as [string, string];
 }

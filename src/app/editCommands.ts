@@ -50,7 +50,11 @@ export function editCommands(editor: Editor, showHelp: () => void, report: (mess
     run: () => editor.setTool(name),
     pressed: () => state.tool === name,
   });
-  /** An edit that appends one wisp: on success the new wisp is selected, ready to shape. */
+  /**
+   * An edit that appends one wisp: on success the new wisp is selected (its
+   * key strand shown, the Wisp panel on it) and the tool stays as it was, so
+   * the Scalp tool is ready for the next patch; V shapes it.
+   */
   const addWisp = (label: string, edit: (d: typeof session.current) => typeof session.current): void => {
     let id: WispId | undefined;
     session.apply(label, (d) => {
@@ -61,7 +65,6 @@ export function editCommands(editor: Editor, showHelp: () => void, report: (mess
     if (!id) return;
     state.setTriangles([]);
     state.selectWisps([id]);
-    editor.setTool('style');
   };
 
   return [

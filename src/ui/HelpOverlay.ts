@@ -1,4 +1,8 @@
-/** The shortcuts overlay (`?`): every command with its keys, plus the pointer gestures. */
+/**
+ * The help overlay (`?`): three first steps for someone who has never
+ * groomed here (grow, shape, fill), then every command with its keys, and
+ * the pointer gestures.
+ */
 export class HelpOverlay {
   private readonly element: HTMLElement;
 
@@ -27,6 +31,15 @@ export class HelpOverlay {
   }
 
   show(): void {
+    const start = document.createElement('h1');
+    start.textContent = 'First steps';
+    const steps = document.createElement('ol');
+    steps.className = 'first-steps';
+    for (const step of FIRST_STEPS) {
+      const li = document.createElement('li');
+      li.textContent = step;
+      steps.appendChild(li);
+    }
     const heading = document.createElement('h1');
     heading.textContent = 'Shortcuts';
     const table = document.createElement('table');
@@ -51,7 +64,7 @@ export class HelpOverlay {
     close.type = 'button';
     close.textContent = 'Close';
     close.dataset.close = '';
-    this.element.replaceChildren(heading, table, close);
+    this.element.replaceChildren(start, steps, heading, table, close);
     this.element.hidden = false;
   }
 
@@ -59,3 +72,10 @@ export class HelpOverlay {
     this.element.hidden = true;
   }
 }
+
+/** A style in three steps: the studio's way of working, not a list of keys. */
+const FIRST_STEPS = [
+  'Grow: press S, click a spot of scalp (or paint a small patch), then G. A wisp grows there, shaped like the wisps around it; the Scalp tool stays on for the next one.',
+  'Shape: press V, click the wisp, and drag the dots of its key strand along the arrows, or press C and comb over the hair. The Wisp panel adds curl, clump and frizz.',
+  'Fill: press F. The rest of the scalp is covered with wisps that lie like yours. Ctrl+Z undoes any step.',
+];
