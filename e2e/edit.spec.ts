@@ -53,6 +53,28 @@ test.describe('styling tools', () => {
   });
 });
 
+test.describe('growing wisps, with hints', () => {
+  test('G with nothing selected says what to do; a patch too big for one key strand says so when it grows', async ({ page }) => {
+    await openStudio(page, '/?style=empty');
+    await page.evaluate(() => window.__hair!.setView('top'));
+    await idle(page);
+    await press(page, 'g');
+    expect((await editorState(page)).notice).toMatch(/^Select some scalp first/);
+    const box = (await page.locator('#viewport canvas').boundingBox())!;
+    // The largest brush, painted across the crown.
+    await press(page, 's');
+    for (let i = 0; i < 12; i++) await press(page, ']');
+    await drag(page, { x: box.x + box.width * 0.4, y: box.y + box.height * 0.4 }, { x: box.x + box.width * 0.6, y: box.y + box.height * 0.55 });
+    await press(page, 'g');
+    expect((await doc(page)).wisps).toHaveLength(1);
+    expect((await editorState(page)).notice).toMatch(/^This wisp covers \d+ cm² with one key strand.*Fill \(F\)/);
+    // The same scalp again: every triangle has its wisp.
+    await drag(page, { x: box.x + box.width * 0.45, y: box.y + box.height * 0.45 }, { x: box.x + box.width * 0.5, y: box.y + box.height * 0.5 });
+    await press(page, 'g');
+    expect((await editorState(page)).notice).toMatch(/^Every selected triangle already grows a wisp/);
+  });
+});
+
 test.describe('shaping a key strand', () => {
   test('drag a control point along the red arrow, then along another arrow', async ({ page }) => {
     await openStudio(page, '/?style=empty');

@@ -79,10 +79,14 @@ export function editCommands(editor: Editor, showHelp: () => void, report: (mess
       key: 'g',
       title: 'Grow a new wisp on the selected free scalp triangles (its key strand starts at the first one picked, shaped like the wisps nearest it)',
       enabled: () => state.triangles.size > 0,
+      whenDisabled: () => report('Select some scalp first: the Scalp tool (S), then click or paint where the wisp should grow.'),
       run: () => {
         const triangles = freeSelection();
-        if (triangles.length === 0) return report('Select free scalp triangles first (the Scalp tool, S): every selected triangle already has a wisp.');
+        if (triangles.length === 0) return report('Every selected triangle already grows a wisp: select free scalp (the Scalp tool, S), or press F to fill what is bald.');
         addWisp('New wisp', (d) => createWisp(d, { head, triangles, shape: 'neighbours' }));
+        const area = triangles.reduce((sum, t) => sum + head.topology.areas[t]!, 0) * 1e4;
+        // One key strand shapes the whole wisp: over a big patch it cannot follow the head.
+        if (area > BIG_WISP_CM2) report(`This wisp covers ${Math.round(area)} cm² with one key strand, which cannot follow the head across all of it. Smaller patches (a few cm²), or Fill (F), lie better.`);
       },
     },
     ...fillCommands(editor, freeSelection, report),
@@ -330,6 +334,9 @@ export function placeCutPlane(editor: CutPlaneHost, report: (message: string) =>
   state.changed();
   return true;
 }
+
+/** cm²: a new wisp larger than this gets a hint (the built-in styles' wisps cover about 4). */
+const BIG_WISP_CM2 = 16;
 
 /** Brush radius steps a metre: 0.5 mm (the Wisp panel's slider step), so it reads 12.5 mm, never 30.5175… */
 const BRUSH_STEPS_PER_METRE = 2000;

@@ -18,6 +18,8 @@ export interface ToolbarCommand {
   readonly pressed?: () => boolean;
   /** When it cannot run, its key keeps the browser's meaning (Ctrl+V then pastes text, e.g. a style). */
   readonly passKeyWhenDisabled?: boolean;
+  /** What its key does while it cannot run: say why, rather than nothing (a disabled button at least looks it). */
+  readonly whenDisabled?: () => void;
 }
 
 /** A drop-down choice, e.g. which built-in style to open. */
@@ -153,7 +155,10 @@ export class Toolbar {
       event.preventDefault();
       // Held keys repeat: fine for undo, not for toggles and new wisps.
       if (event.repeat && !specs.some((spec) => spec.startsWith('mod+'))) return;
-      if (command.enabled && !command.enabled()) return;
+      if (command.enabled && !command.enabled()) {
+        command.whenDisabled?.();
+        return;
+      }
       command.run();
       this.refresh();
       return;
