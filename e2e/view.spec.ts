@@ -33,6 +33,27 @@ test('an orbit drag turns the view', async ({ page }) => {
   expect(differingFraction(pixelsBefore, await canvasPixels(page))).toBeGreaterThan(0.05);
 });
 
+test('the wheel zooms toward the point under the pointer, not the middle of the view', async ({ page }) => {
+  await openStudio(page, '/?style=empty');
+  const box = (await page.locator('#viewport canvas').boundingBox())!;
+  // A point on the forehead, off the middle of the view: it stays under the pointer as the view closes in.
+  const point: [number, number, number] = [0.05, 0.09, 0.08];
+  const before = await page.evaluate((p) => window.__hair!.editor.toPage(p), point);
+  expect(Math.hypot(before.x - (box.x + box.width / 2), before.y - (box.y + box.height / 2))).toBeGreaterThan(40);
+  const distance = async () => {
+    const { camera } = await studioState(page);
+    return Math.hypot(...camera.position.map((c, i) => c - camera.target[i]!));
+  };
+  const far = await distance();
+  await page.mouse.move(before.x, before.y);
+  for (let i = 0; i < 3; i++) await page.mouse.wheel(0, -200);
+  await idle(page);
+  expect(await distance()).toBeLessThan(far * 0.9);
+  const after = await page.evaluate((p) => window.__hair!.editor.toPage(p), point);
+  // Zoomed toward the middle, it would have moved outward by about as much as the view closed in.
+  expect(Math.hypot(after.x - before.x, after.y - before.y)).toBeLessThan(12);
+});
+
 test('the orbit cannot lose the head', async ({ page }) => {
   await openStudio(page, '/?style=empty');
   const canvas = page.locator('#viewport canvas');

@@ -57,6 +57,8 @@ export class Viewport {
     this.controls.maxPolarAngle = Math.PI * 0.8;
     this.controls.maxTargetRadius = 0.12;
     this.controls.enableDamping = false; // damping needs a frame loop; we draw on demand
+    // The wheel zooms toward what is under the pointer (the part being groomed), not the middle of the view.
+    this.controls.zoomToCursor = true;
     this.controls.addEventListener('change', () => this.frames.request());
     this.setView('front');
 
