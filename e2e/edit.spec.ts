@@ -59,7 +59,7 @@ test.describe('growing wisps, with hints', () => {
     await page.evaluate(() => window.__hair!.setView('top'));
     await idle(page);
     await press(page, 'g');
-    expect((await editorState(page)).notice).toMatch(/^Select some scalp first/);
+    expect((await editorState(page)).lastNotice).toMatch(/^Select some scalp first/);
     const box = (await page.locator('#viewport canvas').boundingBox())!;
     // The largest brush, painted across the crown.
     await press(page, 's');
@@ -67,11 +67,13 @@ test.describe('growing wisps, with hints', () => {
     await drag(page, { x: box.x + box.width * 0.4, y: box.y + box.height * 0.4 }, { x: box.x + box.width * 0.6, y: box.y + box.height * 0.55 });
     await press(page, 'g');
     expect((await doc(page)).wisps).toHaveLength(1);
-    expect((await editorState(page)).notice).toMatch(/^This wisp covers \d+ cm² with one key strand.*Fill \(F\)/);
-    // The same scalp again: every triangle has its wisp.
-    await drag(page, { x: box.x + box.width * 0.45, y: box.y + box.height * 0.45 }, { x: box.x + box.width * 0.5, y: box.y + box.height * 0.5 });
+    expect((await editorState(page)).lastNotice).toMatch(/^This wisp covers \d+ cm² with one key strand.*Fill \(F\)/);
+    // Some of the same scalp again, with a small brush: every triangle has its wisp.
+    for (let i = 0; i < 12; i++) await press(page, '[');
+    await click(page, { x: box.x + box.width * 0.5, y: box.y + box.height * 0.47 });
+    expect((await editorState(page)).triangles.length).toBeGreaterThan(0);
     await press(page, 'g');
-    expect((await editorState(page)).notice).toMatch(/^Every selected triangle already grows a wisp/);
+    expect((await editorState(page)).lastNotice).toMatch(/^Every selected triangle already grows a wisp/);
   });
 });
 
@@ -227,7 +229,7 @@ test.describe('copying and mirroring wisps', () => {
     expect((await editorState(page)).wisps).toEqual([a]);
     await press(page, 'Control+c');
     // Copying says so (and what to do next), rather than nothing.
-    expect((await editorState(page)).notice).toMatch(/^Copied the shape of this wisp's key strand .*Ctrl\+V/);
+    expect((await editorState(page)).lastNotice).toMatch(/^Copied the shape of this wisp's key strand .*Ctrl\+V/);
     await click(page, await toPage(page, unshaped[3] as V3));
     expect((await editorState(page)).wisps).toEqual([b]);
     await press(page, 'Control+v');
@@ -447,7 +449,8 @@ test.describe('panels, brushes and help', () => {
 
   test('a panel menu left focused after a change still lets every shortcut through, and its letters never change it', async ({ page }) => {
     await openStudio(page, '/?style=empty');
-    const menu = page.locator('.lil-gui .controller', { hasText: 'Anti-aliasing' }).locator('select');
+    await page.locator('.lil-title', { hasText: 'Render' }).first().click();
+    const menu = page.getByRole('combobox', { name: 'Anti-aliasing' });
     await menu.focus();
     await menu.selectOption({ label: 'Box filter' });
     await idle(page);

@@ -34,10 +34,12 @@ test('an orbit drag turns the view', async ({ page }) => {
 });
 
 test('the wheel zooms toward the point under the pointer, not the middle of the view', async ({ page }) => {
+  // Room beside the head, clear of the bars and panels.
+  await page.setViewportSize({ width: 760, height: 560 });
   await openStudio(page, '/?style=empty');
   const box = (await page.locator('#viewport canvas').boundingBox())!;
-  // A point on the forehead, off the middle of the view: it stays under the pointer as the view closes in.
-  const point: [number, number, number] = [0.05, 0.09, 0.08];
+  // A point on the cheek, off the middle of the view: it stays under the pointer as the view closes in.
+  const point: [number, number, number] = [0.06, -0.03, 0.08];
   const before = await page.evaluate((p) => window.__hair!.editor.toPage(p), point);
   expect(Math.hypot(before.x - (box.x + box.width / 2), before.y - (box.y + box.height / 2))).toBeGreaterThan(40);
   const distance = async () => {

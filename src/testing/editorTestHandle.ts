@@ -15,6 +15,8 @@ export interface EditorTestHandle {
     canUndo: boolean;
     canRedo: boolean;
     notice: string | null;
+    /** The last notice shown, even if it has gone since (software frames can outlast its few seconds). */
+    lastNotice: string | null;
     summary: string;
   };
   /** Page coordinates (for page.mouse) of a head-space point, and whether it faces the camera. */
@@ -63,6 +65,7 @@ export function editorTestHandle(need: () => Studio): EditorTestHandle {
         canUndo: s.session.history.canUndo,
         canRedo: s.session.history.canRedo,
         notice: s.notice.text,
+        lastNotice: s.notice.last,
         summary: selectionSummary(s.editorState),
       };
     },

@@ -2,6 +2,8 @@
 export class Notice {
   private readonly element: HTMLElement;
   private timer: ReturnType<typeof setTimeout> | null = null;
+  /** The last message shown, kept after it goes away (until clear()). */
+  private latest: string | null = null;
 
   constructor(parent: HTMLElement) {
     this.element = document.createElement('div');
@@ -13,6 +15,7 @@ export class Notice {
   }
 
   show(text: string): void {
+    this.latest = text;
     this.element.textContent = text;
     this.element.hidden = false;
     if (this.timer) clearTimeout(this.timer);
@@ -23,7 +26,13 @@ export class Notice {
   clear(): void {
     if (this.timer) clearTimeout(this.timer);
     this.timer = null;
+    this.latest = null;
     this.element.hidden = true;
+  }
+
+  /** The last message shown, whether or not it is still up (it goes after a few seconds, which a slow frame can outlast). */
+  get last(): string | null {
+    return this.latest;
   }
 
   get text(): string | null {
