@@ -1,3 +1,4 @@
+import { Vector3 } from 'three';
 import { KEY_STRAND_CLEARANCE } from '../../model/defaultKeyStrand';
 import type { HairStyle, Vec3, WispId } from '../../model/HairStyle';
 import { moveControlPoint } from '../../model/ops';
@@ -10,6 +11,8 @@ import { beginEdit, endEdit, type Tool, type ToolContext } from './Tool';
 
 /** Pixels around a handle that still hit it (the paper's hit region). */
 const HIT_PX = 9;
+/** m: how far behind the skin a point may be and still count as seen (a strand resting on the skin, a grazing view). */
+const SEEN_SLACK = 0.002;
 /** Radians the frame turns per pixel of a rotate drag. */
 const TURN_PER_PX = 0.01;
 
@@ -152,14 +155,17 @@ export class StyleTool implements Tool {
     return best;
   }
 
-  /** The control point under the pointer: the nearest on screen within the hit region, the front-most where two coincide. */
+  /**
+   * The control point under the pointer: the nearest on screen within the
+   * hit region, the front-most where two coincide; never one the head hides.
+   */
   private controlPointAt(p: PointerInfo, strand: readonly Vec3[]): number | null {
     let best: number | null = null;
     let bestScore = Infinity;
     strand.forEach((q, i) => {
       const s = this.c.screen.project(q);
       const d = Math.hypot(s.x - p.x, s.y - p.y);
-      if (!s.inFront || d > HIT_PX) return;
+      if (!s.inFront || d > HIT_PX || !this.seen(q)) return;
       // Whole pixels first, so points drawn on top of each other go to the nearer one.
       const score = Math.round(d) * 1000 + s.depth;
       if (score < bestScore) {
@@ -170,29 +176,42 @@ export class StyleTool implements Tool {
     return best;
   }
 
-  /** A wisp whose key strand passes under the pointer, else the wisp whose triangle is there. */
+  /**
+   * A wisp whose key strand passes under the pointer where the head does not
+   * hide it, else the wisp whose triangle is there: a click on the hair one
+   * sees never picks a strand behind the head.
+   */
   private wispAt(p: PointerInfo, doc: HairStyle): WispId | null {
     const { screen } = this.c;
-    let best: WispId | null = null;
-    let bestScore = Infinity;
+    const near: Array<{ score: number; wisp: WispId; a: Vec3; b: Vec3 }> = [];
     for (const wisp of doc.wisps) {
-      const points = keyStrandSamples(wisp).map((q) => screen.project(q));
+      const samples = keyStrandSamples(wisp);
+      const points = samples.map((q) => screen.project(q));
       for (let i = 1; i < points.length; i++) {
         const d = distanceToSegment(p.x, p.y, points[i - 1]!, points[i]!);
         if (d > HIT_PX) continue;
         // Nearest on screen first, then nearest to the camera.
-        const score = d * 1000 + points[i]!.depth;
-        if (score < bestScore) {
-          bestScore = score;
-          best = wisp.id;
-        }
+        near.push({ score: d * 1000 + points[i]!.depth, wisp: wisp.id, a: samples[i - 1]!, b: samples[i]! });
       }
     }
-    if (best) return best;
+    // Only the few segments near the pointer are looked along for the head in front of them.
+    near.sort((x, y) => x.score - y.score);
+    const seen = near.find((n) => this.seen(n.a) || this.seen(n.b));
+    if (seen) return seen.wisp;
     const { origin, direction } = screen.ray(p.x, p.y);
     const hit = this.c.picker.pick(origin, direction);
     if (!hit) return null;
     const owner = triangleOwners(doc, this.c.head)[hit.triangle]!;
     return owner >= 0 ? doc.wisps[owner]!.id : null;
+  }
+
+  /** Whether head-space point q is in sight: no skin between it and the camera (2 mm of slack, for strands resting on the skin). */
+  private seen(q: Vec3): boolean {
+    const eye = this.c.screen.camera.position;
+    const direction = new Vector3(q[0] - eye.x, q[1] - eye.y, q[2] - eye.z);
+    const distance = direction.length();
+    if (distance === 0) return true;
+    const hit = this.c.picker.pick(eye.clone(), direction.divideScalar(distance));
+    return !hit || hit.distance >= distance - SEEN_SLACK;
   }
 }
