@@ -1,7 +1,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import { arrowPoint, click, doc, docText, drag, dragAlongArrow, dot3, editorState, GRID_STRAY, length3, offAxis, press, strayFrom, sub, toPage, wispWithSelectedPoint, type V3 } from './editing';
 import type { PNG } from 'pngjs';
-import { canvasPixels, differingAround, idle, openPreset, openStudio } from './studio';
+import { canvasPixels, differingAround, differingFraction, idle, openPreset, openStudio } from './studio';
 
 // The tools need room beside the head: a small laptop window, not the 400-pixel square the pictures use.
 test.use({ viewport: { width: 760, height: 560 } });
@@ -74,6 +74,31 @@ test.describe('growing wisps, with hints', () => {
     expect((await editorState(page)).triangles.length).toBeGreaterThan(0);
     await press(page, 'g');
     expect((await editorState(page)).lastNotice).toMatch(/^Every selected triangle already grows a wisp/);
+  });
+});
+
+test.describe('handles in sight', () => {
+  test('a selected key strand behind the head is drawn faint, not across the face', async ({ page }) => {
+    await openStudio(page, '/?style=empty');
+    await page.evaluate(() => window.__hair!.setHair({ densityScale: 0.2 }));
+    await page.evaluate(() => window.__hair!.setView('back'));
+    await idle(page);
+    const box = (await page.locator('#viewport canvas').boundingBox())!;
+    await press(page, 's');
+    await click(page, { x: box.x + box.width * 0.5, y: box.y + box.height * 0.4 });
+    await press(page, 'g');
+    expect((await editorState(page)).wisps).toHaveLength(1);
+    await page.evaluate(() => window.__hair!.setView('front'));
+    await idle(page);
+    const selected = await canvasPixels(page);
+    await press(page, 'Escape');
+    expect((await editorState(page)).wisps).toHaveLength(0);
+    const bare = await canvasPixels(page);
+    // Drawn over everything, its line and control points would change a few hundred pixels of the face by 100 and more;
+    // faint, by a few tens at most (and it still shows).
+    const pixels = selected.width * selected.height;
+    expect(differingFraction(selected, bare, 40) * pixels).toBeLessThan(30);
+    expect(differingFraction(selected, bare, 4) * pixels).toBeGreaterThan(50);
   });
 });
 

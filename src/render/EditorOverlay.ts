@@ -16,7 +16,7 @@ import { centripetalCatmullRom, curveEnd, evaluateCurve } from '../geometry/spli
 import type { CutPlanePatch } from '../model/cutPlane';
 import type { Vec3 } from '../model/HairStyle';
 import { CutPlaneOverlay } from './CutPlaneOverlay';
-import { OVERLAY_ORDER, overlayArrow, overlayMaterial } from './overlayParts';
+import { behindHeadMaterial, inSightMaterial, OVERLAY_ORDER, overlayArrow, overlayMaterial } from './overlayParts';
 import { SCREEN_ONLY } from './Viewport';
 
 const scratch = new Vector3();
@@ -31,6 +31,13 @@ const CURVE = new Color('#e8f1ff');
 const CURVE_OTHER = new Color('#8aa0b8');
 
 const arrow = (): Group => overlayArrow(INACTIVE);
+
+/** A handle's faint twin: drawn first, under the bright part where both show. */
+function behindHead<T extends Line | Mesh>(twin: T): T {
+  twin.renderOrder = ORDER - 1;
+  twin.frustumCulled = false;
+  return twin;
+}
 
 /**
  * What the editor shows over the head: the selected wisps' key strands, the
@@ -77,12 +84,19 @@ export class EditorOverlay {
     this.cutPlane.show(patch);
   }
 
-  /** Key strands to draw; the first with its control points, `selected` highlighted. */
+  /**
+   * Key strands to draw; the first with its control points, `selected`
+   * highlighted. Each is drawn bright where it is in sight and faint where
+   * the head hides it (a twin sharing its geometry), so strands behind the
+   * head never lie across the face.
+   */
   showKeyStrands(strands: readonly (readonly Vec3[])[], selected: number | null): void {
     while (this.curves.length < strands.length) {
-      const line = new Line(new BufferGeometry(), overlayMaterial(new LineBasicMaterial({ color: CURVE })));
+      const geometry = new BufferGeometry();
+      const line = new Line(geometry, inSightMaterial(new LineBasicMaterial({ color: CURVE })));
       line.renderOrder = ORDER;
       line.frustumCulled = false;
+      line.add(behindHead(new Line(geometry, behindHeadMaterial(new LineBasicMaterial({ color: CURVE })))));
       this.curves.push(line);
       this.group.add(line);
     }
@@ -95,13 +109,14 @@ export class EditorOverlay {
         line.geometry.setAttribute('position', new BufferAttribute(sampleCurve(strand), 3));
         line.userData.strand = strand;
       }
-      (line.material as LineBasicMaterial).color.copy(i === 0 ? CURVE : CURVE_OTHER);
+      for (const part of [line, line.children[0] as Line]) (part.material as LineBasicMaterial).color.copy(i === 0 ? CURVE : CURVE_OTHER);
     });
     const first = strands[0] ?? [];
     while (this.points.length < first.length) {
-      const m = new Mesh(this.pointGeometry, overlayMaterial(new MeshBasicMaterial({ color: POINT })));
+      const m = new Mesh(this.pointGeometry, inSightMaterial(new MeshBasicMaterial({ color: POINT })));
       m.renderOrder = ORDER + 1;
       m.frustumCulled = false;
+      m.add(behindHead(new Mesh(this.pointGeometry, behindHeadMaterial(new MeshBasicMaterial({ color: POINT })))));
       this.points.push(m);
       this.group.add(m);
     }
@@ -110,7 +125,7 @@ export class EditorOverlay {
       m.visible = !!p;
       if (!p) return;
       m.position.set(p[0], p[1], p[2]);
-      (m.material as MeshBasicMaterial).color.copy(i === selected ? POINT_SELECTED : POINT);
+      for (const part of [m, m.children[0] as Mesh]) (part.material as MeshBasicMaterial).color.copy(i === selected ? POINT_SELECTED : POINT);
     });
   }
 

@@ -12,6 +12,27 @@ export function overlayMaterial<T extends MeshBasicMaterial | LineBasicMaterial>
   return material;
 }
 
+/**
+ * A key strand's or control point's material where the head does not hide
+ * it: tested against the head's depth (the hair writes none, so handles stay
+ * in sight behind hair, as before).
+ */
+export function inSightMaterial<T extends MeshBasicMaterial | LineBasicMaterial>(material: T): T {
+  overlayMaterial(material);
+  material.depthTest = true;
+  return material;
+}
+
+/** How much of a hidden handle shows through the head: enough to find it, too little to read as over the face. */
+export const BEHIND_HEAD_OPACITY = 0.22;
+
+/** Its faint twin, drawn whatever is in front: where the head hides the handle, this is what shows. */
+export function behindHeadMaterial<T extends MeshBasicMaterial | LineBasicMaterial>(material: T): T {
+  overlayMaterial(material);
+  material.opacity = BEHIND_HEAD_OPACITY;
+  return material;
+}
+
 /** An arrow along +y of unit length: a shaft and a cone, scaled and turned into place. */
 export function overlayArrow(colour: ColorRepresentation): Group {
   const group = new Group();

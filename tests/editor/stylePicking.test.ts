@@ -65,7 +65,7 @@ function tool(): { tool: StyleTool; state: EditorState } {
 }
 
 const click = (t: StyleTool, p: PointerInfo): void => {
-  if (t.down(p)) t.up(p);
+  if (t.down(p)) t.up();
 };
 const onScreen = (p: Vec3): PointerInfo => {
   const s = screen.project(p);
