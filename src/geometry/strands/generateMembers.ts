@@ -278,7 +278,7 @@ function generatePaperMembers(
 /**
  * Members a modifier stack works on: each is placed as the paper's, read
  * shorter by a cut by length, worked on by the stack (modifyMember) and
- * then written, the head kept out after every modifier.
+ * then written, the head kept out after the whole stack.
  */
 function generateModifiedMembers(
   key: KeyStrandSampling,
