@@ -10,6 +10,13 @@ if (!existsSync(HEAD)) console.log(`head import tests with the scanned head skip
 
 
 /** Waits for the studio to start again (a new head restarts it) and go quiet. */
+/** A call that reloads the page: its evaluation may end with the page it ran in (the reload is what is waited for). */
+async function navigating(call: Promise<unknown>): Promise<void> {
+  await call.catch((error: unknown) => {
+    if (!/Execution context was destroyed|navigation/i.test(String(error))) throw error;
+  });
+}
+
 async function restarted(page: Page, reload: Promise<unknown>): Promise<void> {
   await reload;
   await page.waitForFunction(() => window.__hair !== undefined);
@@ -39,7 +46,7 @@ test.describe('your own head', () => {
     // Erase a patch of scalp on the upper left side and keep it: the head comes back with that scalp.
     const left = await page.evaluate(() => window.__hair!.scalp.paint([0.06, 0.09, -0.02], 20, true));
     expect(left).toBeLessThan(state.head.scalpTriangles);
-    await restarted(page, Promise.all([page.waitForEvent('load'), page.evaluate(() => window.__hair!.scalp.apply())]));
+    await restarted(page, Promise.all([page.waitForEvent('load'), navigating(page.evaluate(() => window.__hair!.scalp.apply()))]));
     expect((await studioState(page)).head.scalpTriangles).toBe(left);
 
     // A wisp grown on the side of the head, as on the mannequin.
