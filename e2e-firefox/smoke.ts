@@ -174,7 +174,7 @@ export const tests: SmokeTest[] = [
       await openStudio(ff, `${env.base}?style=empty`);
       await page.evaluate(() => window.__hair!.setView('side'));
       await idle(ff);
-      // Grow a wisp at the crown: the Scalp tool, a click, G.
+      // Grow a wisp at the crown: the Scalp tool, a click, G (the Scalp tool stays on for the next one).
       const box = await canvasBox(ff);
       await press(ff, 's');
       await click(ff, { x: box.x + box.width * 0.5, y: box.y + box.height * 0.3 });
@@ -182,6 +182,9 @@ export const tests: SmokeTest[] = [
       await press(ff, 'g');
       const grown = await page.evaluate(() => window.__hair!.editor.state());
       assert.equal(grown.wisps.length, 1, 'G grew no wisp');
+      assert.equal(grown.tool, 'scalp', 'New wisp left the Scalp tool');
+      // The Style tool, to shape it.
+      await press(ff, 'v');
       const id = grown.wisps[0]!;
       const strand = async (): Promise<V3[]> => (await page.evaluate(() => window.__hair!.style())).wisps.find((w) => w.id === id)!.keyStrand as V3[];
       const start = (await strand())[3]!;
