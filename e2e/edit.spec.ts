@@ -94,10 +94,10 @@ test.describe('handles in sight', () => {
     await press(page, 'Escape');
     expect((await editorState(page)).wisps).toHaveLength(0);
     const bare = await canvasPixels(page);
-    // Drawn over everything, its line and control points would change a few hundred pixels of the face by 100 and more;
-    // faint, by a few tens at most (and it still shows).
+    // Drawn over everything, its line and control points would change a few hundred pixels of the face by 85 levels
+    // of blue and more; faint, by 20 (up to about 55 where the root's points overlap), and it still shows.
     const pixels = selected.width * selected.height;
-    expect(differingFraction(selected, bare, 40) * pixels).toBeLessThan(30);
+    expect(differingFraction(selected, bare, 65) * pixels).toBeLessThan(30);
     expect(differingFraction(selected, bare, 4) * pixels).toBeGreaterThan(50);
   });
 });
