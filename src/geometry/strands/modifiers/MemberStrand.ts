@@ -1,5 +1,3 @@
-import type { KeyStrandSampling } from '../sampleKeyStrand';
-
 /**
  * One member strand while its wisp's modifiers work on it, held as what
  * they change rather than as points: per point, where along the key strand
@@ -26,6 +24,8 @@ export class MemberStrand {
   readonly normal: Float64Array;
   /** Per point: metres along the frame's binormal. */
   readonly binormal: Float64Array;
+  /** The four per-point fields, in that order (what a cut relays together). */
+  readonly fields: readonly Float64Array[];
   /** Whether `along` steps evenly (j × along[1]): lets the periodic modifiers step their angle instead of calling sin and cos per point. */
   uniform = true;
 
@@ -34,6 +34,7 @@ export class MemberStrand {
     this.spread = new Float64Array(count);
     this.normal = new Float64Array(count);
     this.binormal = new Float64Array(count);
+    this.fields = [this.along, this.spread, this.normal, this.binormal];
   }
 
   /** Starts a new member whose points read the key strand `step` fine samples apart, unmoved. */
@@ -46,11 +47,6 @@ export class MemberStrand {
       binormal[j] = 0;
     }
     this.uniform = true;
-  }
-
-  /** Metres along the key strand where point j reads. */
-  arc(key: KeyStrandSampling, j: number): number {
-    return (this.along[j]! / (key.fine - 1)) * key.length;
   }
 
   /** The points were spread again (a cut): `along` no longer steps evenly. */

@@ -27,7 +27,7 @@ function polylineLengths(points: Float32Array, count: number, lengths: Float64Ar
  */
 function keepLength(member: MemberStrand, keep: number, lengths: Float64Array, scratch: Float64Array): void {
   const count = member.count;
-  const fields = [member.along, member.spread, member.normal, member.binormal];
+  const fields = member.fields;
   // scratch: the fields as they were, one after another.
   fields.forEach((field, q) => scratch.set(field, q * count));
   let segment = 1;
