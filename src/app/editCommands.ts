@@ -19,7 +19,7 @@ import {
   setWispTriangles,
   type KeyStrandShape,
 } from '../model/ops';
-import { shortcutLabel, type ToolbarItem } from '../ui/Toolbar';
+import { shortcutLabel, type ToolbarCommand, type ToolbarItem } from '../ui/Toolbar';
 import { fillCommands } from './fillCommands';
 
 /**
@@ -42,7 +42,7 @@ export function editCommands(editor: Editor, showHelp: () => void, report: (mess
     const owner = triangleOwners(doc(), head);
     return [...state.triangles].filter((t) => owner[t]! < 0);
   };
-  const tool = (name: ToolName, label: string, key: string, title: string): ToolbarItem => ({
+  const tool = (name: ToolName, label: string, key: string, title: string): ToolbarCommand => ({
     id: `tool-${name}`,
     label,
     key,
@@ -68,10 +68,44 @@ export function editCommands(editor: Editor, showHelp: () => void, report: (mess
   };
 
   return [
-    tool('style', 'Style', 'v', 'Style tool: click a wisp or its triangles to select it (Shift adds), click a control point, drag it along the red arrow; click an arrow to make it active; hold R and drag to turn the arrows'),
-    tool('comb', 'Comb', 'c', 'Comb tool: drag over the hair and the wisps under the brush lie down the way you comb, then hang; [ and ] change the brush'),
-    tool('scalp', 'Scalp', 's', 'Scalp tool: click or paint scalp triangles to select them (Shift adds, Alt removes); [ and ] change the brush'),
-    tool('density', 'Density', 'd', 'Density brush: paint the hair density set in the Wisp panel onto the scalp'),
+    {
+      kind: 'group',
+      label: 'Select',
+      items: [
+        tool('style', 'Style', 'v', 'Style tool: click a wisp or its triangles to select it (Shift adds), click a control point, drag it along the red arrow; click an arrow to make it active; hold R and drag to turn the arrows'),
+        tool('scalp', 'Scalp', 's', 'Scalp tool: click or paint scalp triangles to select them (Shift adds, Alt removes), then G grows a wisp there; [ and ] change the brush'),
+        tool('select', 'Select', 'q', 'Select brush: paint over hair to add its wisps to the selection; Alt takes them out'),
+      ],
+    },
+    {
+      kind: 'group',
+      label: 'Shape',
+      items: [
+        tool('comb', 'Comb', 'c', 'Comb brush: drag over the hair and the wisps under the ring lie down the way you comb, then hang; roots hold, tips follow (the Brush panel sets strength and falloff)'),
+        tool('smooth', 'Smooth', 'b', 'Smooth brush: brush over hair to relax the bends of its key strands, keeping their length'),
+        tool('puff', 'Puff', 'u', 'Puff brush: brush over hair to lift it from the root along the scalp, for volume; the tips move least'),
+        tool('pinch', 'Pinch', 'n', 'Pinch brush: brush over hair to draw the wisps under the ring toward its centre'),
+        tool('snake-hook', 'Snake hook', 'k', 'Snake hook brush: drag from the hair and its tips follow the stroke, the strands bending after them'),
+        tool('slide', 'Slide', 'j', 'Slide brush: drag over the scalp to move the wisps rooted under the ring along it'),
+      ],
+    },
+    {
+      kind: 'group',
+      label: 'Length',
+      items: [
+        tool('grow', 'Grow', 'w', 'Grow / Shrink brush: brush over hair to lengthen it, keeping its shape; hold Shift as you start to shorten it'),
+        tool('cut', 'Cut', 'y', 'Cut brush: stroke across hair like scissors: each strand ends where the stroke crosses it'),
+      ],
+    },
+    {
+      kind: 'group',
+      label: 'Add & remove',
+      items: [
+        tool('add', 'Add', 'a', 'Add brush: paint bald scalp and wisps of the Fill size grow there, shaped like their neighbours'),
+        tool('erase', 'Delete', 'e', 'Delete brush: brush over hair to delete the wisps under the ring'),
+        tool('density', 'Density', 'd', 'Density brush: paint the hair density set in the Brush panel onto the scalp'),
+      ],
+    },
     'separator',
     {
       id: 'wisp-new',
@@ -92,7 +126,7 @@ export function editCommands(editor: Editor, showHelp: () => void, report: (mess
     ...fillCommands(editor, freeSelection, report),
     {
       id: 'wisp-grow',
-      label: 'Grow',
+      label: 'Widen',
       key: '+',
       keys: ['='],
       title: "Add the selected free triangles to the selected wisp's root region",
@@ -107,7 +141,7 @@ export function editCommands(editor: Editor, showHelp: () => void, report: (mess
     },
     {
       id: 'wisp-shrink',
-      label: 'Shrink',
+      label: 'Narrow',
       key: '-',
       title: "Take the selected triangles out of the selected wisp's root region",
       enabled: () => !!state.wisp && state.triangles.size > 0,
@@ -192,7 +226,7 @@ export function editCommands(editor: Editor, showHelp: () => void, report: (mess
     },
     {
       id: 'wisp-delete',
-      label: 'Delete',
+      label: 'Delete wisp',
       key: 'Delete',
       keys: ['Backspace'],
       title: 'Delete the selected wisps',

@@ -13,8 +13,6 @@ const FILL_SIZES: readonly number[] = [1, 2, 4, 8, 16];
  */
 export function fillCommands(editor: Editor, freeSelection: () => number[], report: (message: string) => void): ToolbarItem[] {
   const { state, session, head } = editor;
-  /** cm²: how much scalp each wisp Fill grows covers. */
-  let fillArea = FILL_SIZES[2]!;
   const owned = (): number => session.current.wisps.reduce((n, w) => n + w.triangles.length, 0);
   return [
     {
@@ -29,7 +27,7 @@ export function fillCommands(editor: Editor, freeSelection: () => number[], repo
         const wispsBefore = session.current.wisps.length;
         const ownedBefore = owned();
         if (!triangles && ownedBefore >= head.scalpTriangles.length) return report('Every scalp triangle has a wisp already: nothing to fill.');
-        const args = triangles ? { head, wispArea: fillArea, triangles } : { head, wispArea: fillArea };
+        const args = triangles ? { head, wispArea: state.fillArea, triangles } : { head, wispArea: state.fillArea };
         // A refusal (too many wisps, too many strands) is reported by the session.
         if (!session.apply('Fill', (d) => fillScalp(d, args))) return;
         const made = session.current.wisps.length - wispsBefore;
@@ -42,12 +40,12 @@ export function fillCommands(editor: Editor, freeSelection: () => number[], repo
       kind: 'choice',
       id: 'fill-size',
       label: 'Fill size',
-      title: 'How much scalp each wisp that Fill grows covers',
+      title: 'How much scalp each wisp that Fill or the Add brush grows covers',
       options: () => FILL_SIZES.map((a) => ({ value: String(a), label: `${a} cm²` })),
-      value: () => String(fillArea),
+      value: () => String(state.fillArea),
       choose: (value) => {
         const area = Number(value);
-        if (FILL_SIZES.includes(area)) fillArea = area;
+        if (FILL_SIZES.includes(area)) state.fillArea = area;
       },
     },
   ];

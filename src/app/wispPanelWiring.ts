@@ -15,7 +15,7 @@ export function wispPanelSource(session: EditSession, state: EditorState): WispP
         wisp: first ? { ...first.params, density: densityAt(style.density, first.triangles[0]!) } : null,
         hair: style.hair,
         name: style.name,
-        brush: { radius: state.brushRadius, density: state.brushDensity },
+        brush: { radius: state.brushRadius, density: state.brushDensity, strength: state.brushStrength, falloff: state.brushFalloff },
       };
     },
     subscribe: (listener) => {
@@ -47,9 +47,11 @@ export function wispPanelActions(session: EditSession, state: EditorState, head:
     },
     setHair: (params) => session.update((d) => setHairParams(d, { params })),
     rename: (name) => session.update((d) => renameStyle(d, { name })),
-    setBrush: ({ radius, density }) => {
+    setBrush: ({ radius, density, strength, falloff }) => {
       if (radius !== undefined) state.brushRadius = radius;
       if (density !== undefined) state.brushDensity = density;
+      if (strength !== undefined) state.brushStrength = strength;
+      if (falloff !== undefined) state.brushFalloff = falloff;
       state.changed();
     },
   };

@@ -16,6 +16,9 @@ export interface DocumentStore {
 /** An edit: an op (or several) applied to the current document. */
 export type Edit = (style: HairStyle) => HairStyle;
 
+/** The wisps an edit shapes, for symmetry mode to mirror: named, or 'changed' — every wisp the edit replaced (a brush finds its own). */
+export type Shaped = readonly WispId[] | 'changed';
+
 /**
  * Where edits meet the document: each goes through the undo history (one
  * step per gesture) into the style store, mirrored onto the wisp's twin in
@@ -44,7 +47,7 @@ export class EditSession {
   }
 
   /** A whole edit outside a gesture: one undo step. `wisps` are the wisps it shapes (mirrored in symmetry mode). */
-  apply(label: string, edit: Edit, wisps: readonly WispId[] = []): boolean {
+  apply(label: string, edit: Edit, wisps: Shaped = []): boolean {
     const next = this.run(edit, wisps);
     if (!next) return false;
     this.history.push(next, label);
@@ -59,7 +62,7 @@ export class EditSession {
   }
 
   /** During a gesture: `edit` applied to the document as it was when the gesture began (start + delta, never accumulated). */
-  update(edit: Edit, wisps: readonly WispId[] = []): boolean {
+  update(edit: Edit, wisps: Shaped = []): boolean {
     const next = this.run(edit, wisps, this.base ?? this.store.current);
     if (!next) return false;
     if (this.base) this.history.update(next);
@@ -69,7 +72,7 @@ export class EditSession {
   }
 
   /** During a gesture that builds up (a comb stroke): `edit` applied to the document as the gesture has left it so far. */
-  accumulate(edit: Edit, wisps: readonly WispId[] = []): boolean {
+  accumulate(edit: Edit, wisps: Shaped = []): boolean {
     if (!this.base) return this.update(edit, wisps);
     const next = this.run(edit, wisps, this.store.current);
     if (!next) return false;
@@ -130,11 +133,11 @@ export class EditSession {
 
   private base: HairStyle | null = null;
 
-  private run(edit: Edit, wisps: readonly WispId[], from = this.store.current): HairStyle | null {
+  private run(edit: Edit, wisps: Shaped, from = this.store.current): HairStyle | null {
     try {
       let next = edit(from);
       if (this.state.symmetry) {
-        for (const wispId of wisps) {
+        for (const wispId of wisps === 'changed' ? changedWisps(from, next) : wisps) {
           // A wisp on the parting is its own mirror: it has no twin to follow it.
           if (next.wisps.some((w) => w.id === wispId) && !onSymmetryPlane(next, this.head, wispId)) next = reflectOntoTwin(next, { head: this.head, wispId });
         }
@@ -158,4 +161,11 @@ export class EditSession {
     if (this.state.point !== null && (!first || this.state.point >= first.keyStrand.length)) this.state.selectPoint(null);
     this.state.changed();
   }
+}
+
+/** Wisps of `next` that are new or replaced since `from` (ops share every wisp they leave alone). */
+function changedWisps(from: HairStyle, next: HairStyle): WispId[] {
+  if (from === next) return [];
+  const before = new Set(from.wisps);
+  return next.wisps.filter((w) => !before.has(w)).map((w) => w.id);
 }

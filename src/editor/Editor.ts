@@ -10,8 +10,8 @@ import { ScalpMask } from './ScalpMask';
 import { ScalpPicker } from './ScalpPicker';
 import { ScreenSpace, type PointerInfo } from './ScreenSpace';
 import { curveTangentAt, stylingFrame } from './stylingFrame';
-import { combTool } from './tools/CombTool';
 import { densityTool } from './tools/DensityTool';
+import { groomBrushes } from './tools/groomBrushes';
 import { scalpPaintTool } from './tools/ScalpPaintTool';
 import { scalpTool } from './tools/ScalpTool';
 import { StyleTool } from './tools/StyleTool';
@@ -98,7 +98,7 @@ export class Editor {
     };
     this.tools = {
       style: new StyleTool(context),
-      comb: combTool(context),
+      ...groomBrushes(context),
       scalp: scalpTool(context),
       density: densityTool(context),
       'paint-scalp': scalpPaintTool(context, this.scalpMask),
@@ -207,10 +207,41 @@ export class Editor {
 
   private info(e: PointerEvent): PointerInfo {
     const rect = this.view.canvas.getBoundingClientRect();
-    return { x: e.clientX - rect.left, y: e.clientY - rect.top, shift: e.shiftKey, alt: e.altKey, mod: e.ctrlKey || e.metaKey };
+    // A mouse reports 0.5 while a button is down and a finger often 0 or 1: only a pen's pressure means anything.
+    const pressure = e.pointerType === 'pen' && e.pressure > 0 ? e.pressure : 1;
+    return { x: e.clientX - rect.left, y: e.clientY - rect.top, shift: e.shiftKey, alt: e.altKey, mod: e.ctrlKey || e.metaKey, pressure };
+  }
+
+  /** Fingers on the screen now, with where each was last (a second one turns a styling touch into an orbit). */
+  private readonly touches = new Map<number, { x: number; y: number }>();
+  /** A pointer-down the editor sends the orbit controls itself, handing them a finger: not a gesture of ours. */
+  private handingOver = false;
+
+  /**
+   * A second finger lands: whatever the first one was doing with the tool
+   * is undone, and both go to the camera (two fingers orbit and pinch-zoom).
+   * The orbit controls never saw the first finger's press, so it is sent
+   * to them again where that finger is now.
+   */
+  private secondFinger(e: PointerEvent): void {
+    const first = [...this.touches].find(([id]) => id !== e.pointerId);
+    if (!first || !this.active || first[0] !== this.pointerId) return;
+    this.cancelGesture();
+    const [pointerId, { x, y }] = first;
+    this.handingOver = true;
+    try {
+      this.view.canvas.dispatchEvent(new PointerEvent('pointerdown', { pointerId, pointerType: 'touch', isPrimary: true, clientX: x, clientY: y, button: 0, buttons: 1, bubbles: true }));
+    } finally {
+      this.handingOver = false;
+    }
   }
 
   private readonly onDown = (e: PointerEvent): void => {
+    if (this.handingOver) return;
+    if (e.pointerType === 'touch') {
+      this.touches.set(e.pointerId, { x: e.clientX, y: e.clientY });
+      if (this.touches.size > 1) return this.secondFinger(e);
+    }
     if (e.button !== 0 || this.active || e.target !== this.view.canvas) return;
     const tool = this.tools[this.state.tool];
     if (!tool.down(this.info(e))) return;
@@ -227,6 +258,7 @@ export class Editor {
   };
 
   private readonly onMove = (e: PointerEvent): void => {
+    if (this.touches.has(e.pointerId)) this.touches.set(e.pointerId, { x: e.clientX, y: e.clientY });
     if (this.active && e.pointerId === this.pointerId) {
       e.stopPropagation();
       this.active.move(this.info(e));
@@ -236,6 +268,7 @@ export class Editor {
   };
 
   private readonly onUp = (e: PointerEvent): void => {
+    this.touches.delete(e.pointerId);
     if (!this.active || e.pointerId !== this.pointerId) return;
     e.stopPropagation();
     const tool = this.active;
@@ -245,6 +278,7 @@ export class Editor {
   };
 
   private readonly onCancel = (e: PointerEvent): void => {
+    this.touches.delete(e.pointerId);
     if (this.active && e.pointerId === this.pointerId) this.cancelGesture();
   };
 

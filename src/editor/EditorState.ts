@@ -1,16 +1,33 @@
 import type { WispId } from '../model/HairStyle';
+import type { RootFalloff } from '../model/ops/brushes/BrushDab';
 import { IDENTITY_ROTATION, type FrameRotation } from './stylingFrame';
 
-/** What the pointer does on the head: shape wisps, comb them, select scalp triangles, paint density, or paint where the scalp is (an imported head). */
-export type ToolName = 'style' | 'comb' | 'scalp' | 'density' | 'paint-scalp';
+/** The groom brushes: they shape, lengthen, add and remove wisps under a ring that follows the pointer. */
+export type BrushName = 'comb' | 'smooth' | 'puff' | 'pinch' | 'snake-hook' | 'slide' | 'grow' | 'cut' | 'add' | 'erase' | 'density' | 'select';
+
+/**
+ * What the pointer does on the head: shape wisps by their control points,
+ * select scalp triangles, brush, or paint where the scalp is (an imported head).
+ */
+export type ToolName = 'style' | 'scalp' | 'paint-scalp' | BrushName;
 
 /** How each tool is called in the status bar. */
 export const TOOL_NAMES: Record<ToolName, string> = {
   style: 'Style',
-  comb: 'Comb',
   scalp: 'Scalp',
-  density: 'Density brush',
   'paint-scalp': 'Scalp paint',
+  comb: 'Comb',
+  smooth: 'Smooth',
+  puff: 'Puff',
+  pinch: 'Pinch',
+  'snake-hook': 'Snake hook',
+  slide: 'Slide',
+  grow: 'Grow / Shrink',
+  cut: 'Cut',
+  add: 'Add',
+  erase: 'Delete brush',
+  density: 'Density brush',
+  select: 'Select brush',
 };
 
 /** The styling directions at a control point: curve tangent, scalp normal, their perpendicular. */
@@ -39,8 +56,14 @@ export class EditorState {
   cutIndex: number | null = null;
   /** Per key strand: how the user turned its styling frame. */
   readonly rotations = new Map<WispId, FrameRotation>();
-  /** m: radius of the scalp and density brushes. */
+  /** m: radius of the brushes (scalp selection, density, the groom brushes). */
   brushRadius = 0.008;
+  /** 0..1: how much a groom brush's dab does (pen pressure scales it). */
+  brushStrength = 0.5;
+  /** How a groom brush's effect is shared from root to tip. */
+  brushFalloff: RootFalloff = 'smooth';
+  /** cm²: about how much scalp each wisp that Fill or the Add brush grows covers. */
+  fillArea = 4;
   /** Strands per cm² the density brush paints. */
   brushDensity = 150;
   /** Every edit to a wisp is applied to its mirror twin too. */

@@ -8,6 +8,8 @@ export interface PointerInfo {
   readonly shift: boolean;
   readonly alt: boolean;
   readonly mod: boolean;
+  /** 0..1: how hard a pen presses (1 for a mouse or a finger, which report no pressure worth reading). */
+  readonly pressure?: number;
 }
 
 /** Between the head's space and the canvas's CSS pixels. */

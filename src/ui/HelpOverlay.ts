@@ -1,3 +1,5 @@
+import type { Shortcut } from './Toolbar';
+
 /**
  * The help overlay (`?`): three first steps for someone who has never
  * groomed here (grow, shape, fill), then every command with its keys, and
@@ -8,7 +10,7 @@ export class HelpOverlay {
 
   constructor(
     parent: HTMLElement,
-    private readonly shortcuts: () => Array<{ keys: string[]; label: string; title: string }>,
+    private readonly shortcuts: () => Shortcut[],
   ) {
     this.element = document.createElement('div');
     this.element.id = 'help';
@@ -43,16 +45,28 @@ export class HelpOverlay {
     const heading = document.createElement('h1');
     heading.textContent = 'Shortcuts';
     const table = document.createElement('table');
-    const rows: Array<[string, string]> = [
-      ...this.shortcuts().map(({ keys, title }): [string, string] => [keys.join(' or '), title]),
+    let group: string | undefined;
+    const rows: Array<[string, string]> = [];
+    for (const { keys, label, title, group: g } of this.shortcuts()) {
+      // A group's heading row once, before its first command (select, shape, length, add and remove).
+      if (g && g !== group) rows.push(['', g]);
+      group = g;
+      rows.push([keys.join(' or '), g ? `${label}: ${title}` : title]);
+    }
+    rows.push(
       ['Drag on the background', 'Orbit the camera (right drag pans, wheel zooms)'],
       ['R + drag', 'Turn the styling arrows about the active (red) arrow'],
       ['Shift + click', 'Add a wisp to the selection, or triangles to the scalp selection'],
-      ['Alt + drag', 'Remove triangles from the scalp selection'],
+      ['Alt + drag', 'Remove triangles from the scalp selection, or wisps with the Select brush'],
+      ['Shift + drag', 'Shrink with the Grow / Shrink brush'],
+      ['Pen', 'Pressing harder makes a brush stronger'],
+      ['One finger', 'Styles with the tool on, as the mouse does (a touch screen)'],
+      ['Two fingers', 'Orbit the camera, pinch to zoom (a touch screen)'],
       ['Esc', 'Cancel a drag, or clear the selection'],
-    ];
+    );
     for (const [keys, what] of rows) {
       const tr = document.createElement('tr');
+      if (keys === '') tr.className = 'group';
       const k = document.createElement('th');
       k.textContent = keys;
       const d = document.createElement('td');

@@ -33,14 +33,29 @@ export interface ToolbarChoice {
   readonly choose: (value: string) => void;
 }
 
-export type ToolbarItem = ToolbarCommand | ToolbarChoice | 'separator';
+/** Commands shown together under a heading (the brushes that shape hair, those that cut it…), laid out compactly. */
+export interface ToolbarGroup {
+  readonly kind: 'group';
+  readonly label: string;
+  readonly items: readonly ToolbarCommand[];
+}
+
+/** A command's keys as the help lists them, under its group's heading where it has one. */
+export interface Shortcut {
+  readonly keys: string[];
+  readonly label: string;
+  readonly title: string;
+  readonly group?: string;
+}
+
+export type ToolbarItem = ToolbarCommand | ToolbarChoice | ToolbarGroup | 'separator';
 
 /**
  * Buttons along the top of the studio and their keyboard shortcuts. Holds no
  * logic of its own: each command calls back into the app.
  */
 export class Toolbar {
-  private readonly buttons = new Map<string, { button: HTMLButtonElement; command: ToolbarCommand }>();
+  private readonly buttons = new Map<string, { button: HTMLButtonElement; command: ToolbarCommand; group?: string }>();
   private readonly choices = new Map<string, { select: HTMLSelectElement; choice: ToolbarChoice }>();
 
   /** `changes`: told of every change that may press, free or grey out a command (the style, the selection); the bar refreshes itself. */
@@ -61,31 +76,48 @@ export class Toolbar {
         root.appendChild(separator);
         continue;
       }
+      if ('kind' in item && item.kind === 'group') {
+        const group = document.createElement('div');
+        group.className = 'group';
+        group.setAttribute('role', 'group');
+        group.setAttribute('aria-label', item.label);
+        const label = document.createElement('span');
+        label.className = 'group-label';
+        label.textContent = item.label;
+        group.appendChild(label);
+        for (const command of item.items) this.addButton(command, group, item.label);
+        root.appendChild(group);
+        continue;
+      }
       if ('kind' in item) {
         this.addChoice(item);
         continue;
       }
-      const button = document.createElement('button');
-      button.type = 'button';
-      button.dataset.command = item.id;
-      button.title = item.key ? `${item.title} (${shortcutLabel(item.key)})` : item.title;
-      button.textContent = item.label;
-      if (item.key) {
-        const kbd = document.createElement('kbd');
-        kbd.textContent = shortcutLabel(item.key);
-        button.appendChild(kbd);
-      }
-      button.addEventListener('click', () => {
-        item.run();
-        this.refresh();
-      });
-      root.appendChild(button);
-      this.buttons.set(item.id, { button, command: item });
+      this.addButton(item, root);
     }
     // Capture: the panels (lil-gui) stop keys from bubbling out of them, and a shortcut must work wherever the focus was left.
     window.addEventListener('keydown', this.onKey, { capture: true });
     changes?.(() => this.refresh());
     this.refresh();
+  }
+
+  private addButton(item: ToolbarCommand, parent: HTMLElement, group?: string): void {
+    const button = document.createElement('button');
+    button.type = 'button';
+    button.dataset.command = item.id;
+    button.title = item.key ? `${item.title} (${shortcutLabel(item.key)})` : item.title;
+    button.textContent = item.label;
+    if (item.key) {
+      const kbd = document.createElement('kbd');
+      kbd.textContent = shortcutLabel(item.key);
+      button.appendChild(kbd);
+    }
+    button.addEventListener('click', () => {
+      item.run();
+      this.refresh();
+    });
+    parent.appendChild(button);
+    this.buttons.set(item.id, { button, command: item, ...(group ? { group } : {}) });
   }
 
   /** Brings toggle states and choices up to date with the app. */
@@ -137,10 +169,10 @@ export class Toolbar {
   }
 
   /** Every command with a shortcut: what the help overlay lists. */
-  shortcuts(): Array<{ keys: string[]; label: string; title: string }> {
+  shortcuts(): Shortcut[] {
     return [...this.buttons.values()]
       .filter(({ command }) => command.key)
-      .map(({ command }) => ({ keys: [command.key!, ...(command.keys ?? [])].map(shortcutLabel), label: command.label, title: command.title }));
+      .map(({ command, group }) => ({ keys: [command.key!, ...(command.keys ?? [])].map(shortcutLabel), label: command.label, title: command.title, ...(group ? { group } : {}) }));
   }
 
   private readonly onKey = (event: KeyboardEvent): void => {

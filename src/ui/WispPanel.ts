@@ -1,5 +1,6 @@
 import GUI, { type Controller } from 'lil-gui';
 import type { Distribution, HairParams, WispParams } from '../model/HairStyle';
+import type { RootFalloff } from '../model/ops/brushes/BrushDab';
 
 /** What the panel shows: the first selected wisp's settings, the style's hair, the brushes. */
 export interface WispPanelValues {
@@ -7,7 +8,15 @@ export interface WispPanelValues {
   readonly hair: HairParams;
   /** The style's name. */
   readonly name: string;
-  readonly brush: { radius: number; density: number };
+  readonly brush: BrushSettings;
+}
+
+/** The brushes' settings: radius m, density /cm², strength 0..1, how the effect is shared from root to tip. */
+export interface BrushSettings {
+  readonly radius: number;
+  readonly density: number;
+  readonly strength: number;
+  readonly falloff: RootFalloff;
 }
 
 /** Where the panel's values come from: read again whenever they may have changed (a selection, an edit, an undo). */
@@ -24,7 +33,7 @@ export interface WispPanelActions {
   setWispDensity(density: number): void;
   setHair(params: Partial<HairParams>): void;
   rename(name: string): void;
-  setBrush(brush: { radius?: number; density?: number }): void;
+  setBrush(brush: Partial<BrushSettings>): void;
 }
 
 /**
@@ -48,6 +57,8 @@ export class WispPanel {
     points: 24,
     brushRadius: 8,
     brushDensity: 150,
+    brushStrength: 50,
+    brushFalloff: 'smooth' as RootFalloff,
   };
   private readonly controllers: Controller[] = [];
   private dragging = false;
@@ -79,6 +90,11 @@ export class WispPanel {
     const brush = this.gui.addFolder('Brush');
     this.controllers.push(
       brush.add(m, 'brushRadius', 0.5, 50, 0.5).name('Radius (mm)').onChange((v: number) => actions.setBrush({ radius: v / 1000 })),
+      brush.add(m, 'brushStrength', 1, 100, 1).name('Strength (%)').onChange((v: number) => actions.setBrush({ strength: v / 100 })),
+      brush
+        .add(m, 'brushFalloff', { 'Roots hold, tips follow': 'smooth', 'Even from root to tip': 'linear', 'Whole strand alike': 'none' })
+        .name('Root to tip')
+        .onChange((v: RootFalloff) => actions.setBrush({ falloff: v })),
       brush.add(m, 'brushDensity', 0, 400, 1).name('Paint density (/cm²)').onChange((v: number) => actions.setBrush({ density: v })),
     );
     source.subscribe(() => this.show(source.values()));
@@ -104,6 +120,8 @@ export class WispPanel {
     m.points = values.hair.pointsPerStrand;
     m.brushRadius = Math.round(values.brush.radius * 10_000) / 10; // mm, to 0.1 (a radius in metres × 1000 is not always a short decimal)
     m.brushDensity = values.brush.density;
+    m.brushStrength = Math.round(values.brush.strength * 100);
+    m.brushFalloff = values.brush.falloff;
     for (const c of this.gui.controllersRecursive()) c.updateDisplay();
   }
 

@@ -1,24 +1,22 @@
 import fc from 'fast-check';
 import { PerspectiveCamera } from 'three';
 import { beforeAll, beforeEach, describe, expect, it } from 'vitest';
-import { StyleStore } from '../../src/app/StyleStore';
-import { EditorState } from '../../src/editor/EditorState';
-import { EditSession } from '../../src/editor/EditSession';
 import { ScalpMask } from '../../src/editor/ScalpMask';
 import { ScalpPicker } from '../../src/editor/ScalpPicker';
-import { ScreenSpace, type PointerInfo } from '../../src/editor/ScreenSpace';
-import { combTool } from '../../src/editor/tools/CombTool';
+import { ScreenSpace } from '../../src/editor/ScreenSpace';
+import { groomBrushes } from '../../src/editor/tools/groomBrushes';
 import { densityTool } from '../../src/editor/tools/DensityTool';
 import { scalpPaintTool } from '../../src/editor/tools/ScalpPaintTool';
 import { scalpTool } from '../../src/editor/tools/ScalpTool';
-import type { Tool, ToolContext } from '../../src/editor/tools/Tool';
+import type { ToolContext } from '../../src/editor/tools/Tool';
 import type { HeadMesh } from '../../src/geometry/head/HeadMesh';
 import { buildMannequinHead } from '../../src/geometry/head/mannequin';
 import { densityAt } from '../../src/model/density';
-import { emptyStyle, type HairStyle, type Vec3 } from '../../src/model/HairStyle';
+import { emptyStyle, type HairStyle } from '../../src/model/HairStyle';
 import { createWisp } from '../../src/model/ops';
 import { keyStrandLength } from '../../src/model/ops/combWisps';
 import { runs, scaledTimeout } from '../fuzzSettings';
+import { drag, pointerAt, toolHarness, type ToolHarness } from './toolHarness';
 
 /**
  * The brushes (Comb, Scalp selection, Density, scalp paint) share one life
@@ -38,49 +36,19 @@ beforeAll(() => {
   screen = new ScreenSpace(camera, { clientWidth: 400, clientHeight: 400 } as HTMLElement);
 });
 
-interface Harness {
-  readonly c: ToolContext;
-  readonly store: StyleStore;
-  readonly rings: Array<{ at: Vec3 | null; radius: number }>;
-  readonly interacting: boolean[];
-}
+type Harness = ToolHarness;
 
-function harness(style: HairStyle = emptyStyle(head, 'brush')): Harness {
-  const store = new StyleStore(style);
-  const state = new EditorState();
-  const session = new EditSession(store, head, state, (m) => {
-    throw new Error(m);
-  });
-  const rings: Harness['rings'] = [];
-  const interacting: boolean[] = [];
-  const c: ToolContext = {
-    head,
-    state,
-    session,
-    picker,
-    screen,
-    rotating: () => false,
-    gizmo: () => null,
-    cutPlane: () => null,
-    setInteracting: (on) => interacting.push(on),
-    showBrush: (at, _normal, radius) => rings.push({ at, radius }),
-    report: (m) => {
-      throw new Error(m);
-    },
-  };
-  return { c, store, rings, interacting };
-}
+const harness = (style: HairStyle = emptyStyle(head, 'brush')): Harness => toolHarness(head, picker, screen, style);
+const at = pointerAt;
+const combTool = (c: ToolContext) => {
+  // The comb at full strength on the whole strand: each dab lays the wisps fully, as the tests below expect.
+  c.state.brushStrength = 1;
+  c.state.brushFalloff = 'none';
+  return groomBrushes(c).comb;
+};
 
-const at = (x: number, y: number, keys: Partial<PointerInfo> = {}): PointerInfo => ({ x, y, shift: false, alt: false, mod: false, ...keys });
 /** A stroke from the middle of the view (the crown) 60 px toward the forehead, in steps of 6 px. */
 const STROKE = Array.from({ length: 11 }, (_, i) => at(200, 200 + 6 * i));
-
-function drag(tool: Tool, points: readonly PointerInfo[]): boolean {
-  const taken = tool.down(points[0]!);
-  for (const p of points.slice(1)) tool.move(p);
-  if (taken) tool.up(points[points.length - 1]!);
-  return taken;
-}
 
 /** Triangles whose density differs from the map's default. */
 function painted(style: HairStyle): number[] {

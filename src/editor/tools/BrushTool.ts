@@ -1,18 +1,24 @@
 import { anchorNormal } from '../../model/scalpAnchor';
 import type { Vec3 } from '../../model/HairStyle';
+import { hairDepthUnder } from '../hairUnderPointer';
 import type { HeadHit } from '../ScalpPicker';
 import type { PointerInfo } from '../ScreenSpace';
 import { beginEdit, endEdit, type Tool, type ToolContext } from './Tool';
 
-/** Where a brush is on the head: the point under the pointer, its triangle and normal, and the scalp triangles it covers. */
+/** Where a brush is: the point under the pointer, its triangle and normal, and the scalp triangles it covers. */
 export interface BrushHit {
-  /** Head space, m. */
+  /** Head space, m: on the skin, or (a hair brush) on the hair in front of it. */
   readonly at: Vec3;
-  /** Unit normal of the skin there (the ring lies flat on it). */
+  /** Unit normal of the skin there (the ring lies flat on it); facing the camera where the brush is on hair in the air. */
   readonly normal: Vec3;
+  /** The head triangle under the brush, or −1 where it is on hair off the skin. */
   readonly triangle: number;
   /** Scalp triangles within the radius, walked across the surface from `triangle` (empty for a head brush off the scalp). */
   readonly triangles: readonly number[];
+  /** Unit view direction through `at` (camera → scene): the brush's axis. */
+  readonly axis: Vec3;
+  /** 0..1: the pen's pressure (1 for a mouse or a finger). */
+  readonly pressure: number;
 }
 
 /**
@@ -23,8 +29,13 @@ export interface BrushHit {
 export interface BrushAction<S> {
   /** The undo step a stroke makes, or null for a brush that does not edit the document (selection, scalp paint). */
   readonly label: string | null;
-  /** Where it lands: the scalp (hair brushes), or anywhere on the head (painting where the scalp is). */
-  readonly target: 'scalp' | 'head';
+  /**
+   * Where it lands: the scalp (brushes on roots), anywhere on the head
+   * (painting where the scalp is), or the hair the user sees — the nearest
+   * key strand under the ring where it is in front of the skin, else the
+   * skin (brushes on strands).
+   */
+  readonly target: 'scalp' | 'head' | 'hair';
   /** Metres the pointer travels on the head between dabs (0: every move dabs). */
   readonly spacing: number;
   /** The radius now, m. */
@@ -34,6 +45,9 @@ export interface BrushAction<S> {
   /** One dab; `previous` is the dab before it in this stroke (null for the first, right after start). */
   dab(stroke: S, hit: BrushHit, previous: BrushHit | null): void;
 }
+
+/** m: hair this much nearer the camera than the skin under it is what a hair brush lands on (combed hair rests 4 mm up). */
+const HAIR_IN_FRONT = 0.008;
 
 /** A stroke tool made of a brush action: Comb, Scalp selection, Density, scalp paint and the brushes to come. */
 export class BrushTool<S> implements Tool {
@@ -93,13 +107,23 @@ export class BrushTool<S> implements Tool {
   /** The brush under the pointer, or null off its target. */
   private locate(p: PointerInfo): BrushHit | null {
     const { c } = this;
+    const ray = c.screen.ray(p.x, p.y);
+    const axis: Vec3 = [ray.direction.x, ray.direction.y, ray.direction.z];
+    const pressure = p.pressure ?? 1;
     let hit: HeadHit | null;
-    if (this.action.target === 'head') {
-      const ray = c.screen.ray(p.x, p.y);
-      hit = c.picker.pick(ray.origin, ray.direction);
-    } else {
+    if (this.action.target === 'scalp') {
       const ndc = c.screen.ndc(p.x, p.y);
       hit = c.picker.pickScalp(c.screen.camera, ndc.x, ndc.y, { width: c.screen.width, height: c.screen.height });
+    } else {
+      hit = c.picker.pick(ray.origin, ray.direction);
+    }
+    if (this.action.target === 'hair') {
+      const depth = hairDepthUnder(c.screen.camera, c.screen.width, c.screen.height, c.session.current.wisps, p.x, p.y, this.action.radius());
+      // Hair in front of the skin by more than it rests on it (a fringe, strands off the outline): the brush is on the hair.
+      if (depth !== null && (!hit || depth < hit.distance - HAIR_IN_FRONT)) {
+        const at: Vec3 = [ray.origin.x + axis[0] * depth, ray.origin.y + axis[1] * depth, ray.origin.z + axis[2] * depth];
+        return { at, normal: [-axis[0], -axis[1], -axis[2]], triangle: -1, triangles: [], axis, pressure };
+      }
     }
     if (!hit) return null;
     return {
@@ -107,6 +131,8 @@ export class BrushTool<S> implements Tool {
       normal: anchorNormal(c.head, hit.triangle),
       triangle: hit.triangle,
       triangles: c.picker.brush(hit.triangle, hit.point, this.action.radius()),
+      axis,
+      pressure,
     };
   }
 }

@@ -18,3 +18,4 @@ export { setHairParams } from './setHairParams';
 export { setWispParams } from './setWispParams';
 export { setWispTriangles, type SetWispTrianglesArgs } from './setWispTriangles';
 export { addModifier, editModifier, moveModifier, removeModifier, requireModifier, setDefaultModifiers } from './modifierStack';
+export * from './brushes';

@@ -1,0 +1,148 @@
+import type { HairStyle, WispId } from '../../model/HairStyle';
+import {
+  combStrands,
+  cutStrands,
+  deleteWisp,
+  fillScalp,
+  growStrands,
+  mirrorTwin,
+  onSymmetryPlane,
+  pinchStrands,
+  puffStrands,
+  slideRoots,
+  smoothStrands,
+  snakeHookStrands,
+  strandsUnderBrush,
+} from '../../model/ops';
+import type { StrokeDab } from '../../model/ops/brushes/BrushDab';
+import type { BrushName } from '../EditorState';
+import { BrushTool, withMirrorTwins, type BrushHit } from './BrushTool';
+import type { ToolContext } from './Tool';
+
+/** m the brush travels between dabs: finer steps only repeat the dab (and cost a regrow each). */
+const STEP = 0.002;
+/** m a moving brush (Comb, Snake hook, Slide) must travel before its direction counts: a shorter step is mostly noise. */
+const MOVE_STEP = 0.003;
+
+/** One dab in the head's space: where the brush is and was, its size, strength (times the pen's pressure) and root falloff. */
+export function dabAt(c: ToolContext, hit: BrushHit, previous: BrushHit | null): StrokeDab {
+  return {
+    head: c.head,
+    center: hit.at,
+    axis: hit.axis,
+    radius: c.state.brushRadius,
+    strength: c.state.brushStrength * hit.pressure,
+    falloff: c.state.brushFalloff,
+    previous: previous?.at ?? hit.at,
+  };
+}
+
+/** An op a key-strand brush runs at each dab; `shift`: Shift was held as the stroke began. */
+type StrandOp = (style: HairStyle, dab: StrokeDab, shift: boolean) => HairStyle;
+
+/**
+ * A brush on key strands: each dab runs its op on the document as the
+ * stroke has left it so far, on the strands under the ring (the hair the
+ * user sees, in front of the skin or off the head's outline). Symmetry
+ * mode mirrors every wisp the dab changed; the stroke is one undo step.
+ */
+function strandBrush(c: ToolContext, label: string, op: StrandOp, moves = false, target: 'hair' | 'scalp' = 'hair'): BrushTool<{ shift: boolean }> {
+  return new BrushTool<{ shift: boolean }>(c, {
+    label,
+    target,
+    spacing: moves ? MOVE_STEP : STEP,
+    radius: () => c.state.brushRadius,
+    start: (_hit, p) => ({ shift: p.shift }),
+    dab(stroke, hit, previous) {
+      // A brush that moves hair along the stroke has no direction before its second dab.
+      if (moves && !previous) return;
+      c.session.accumulate((doc) => op(doc, dabAt(c, hit, previous), stroke.shift), 'changed');
+    },
+  });
+}
+
+/** Add: paints bald scalp, which grows wisps of the Fill size shaped from their neighbours as the stroke goes (one undo step). */
+function addBrush(c: ToolContext): BrushTool<Set<number>> {
+  return new BrushTool<Set<number>>(c, {
+    label: 'Add wisps',
+    target: 'scalp',
+    spacing: STEP,
+    radius: () => c.state.brushRadius,
+    start: () => new Set<number>(),
+    dab(painted, hit) {
+      const before = painted.size;
+      for (const t of withMirrorTwins(c, hit.triangles)) painted.add(t);
+      if (painted.size === before) return;
+      const triangles = [...painted];
+      // The whole painted region from the document as the stroke found it: one partition, wisps of the Fill size, not slivers per dab.
+      c.session.update((doc) => fillScalp(doc, { head: c.head, triangles, wispArea: c.state.fillArea }));
+    },
+  });
+}
+
+/** The wisps under the brush (the hair seen there), with their mirror twins in symmetry mode. */
+function wispsUnder(c: ToolContext, doc: HairStyle, hit: BrushHit): WispId[] {
+  const ids = new Set(strandsUnderBrush(doc, dabAt(c, hit, null)).map((t) => doc.wisps[t.index]!.id));
+  if (c.state.symmetry) {
+    for (const id of [...ids]) {
+      if (onSymmetryPlane(doc, c.head, id)) continue;
+      const twin = mirrorTwin(doc, c.head, id);
+      if (twin) ids.add(twin);
+    }
+  }
+  return [...ids];
+}
+
+/** Delete: the wisps under the brush go, as the stroke passes over them (one undo step). */
+function eraseBrush(c: ToolContext): BrushTool<object> {
+  return new BrushTool<object>(c, {
+    label: 'Delete wisps',
+    target: 'hair',
+    spacing: STEP,
+    radius: () => c.state.brushRadius,
+    start: () => ({}),
+    dab(_stroke, hit) {
+      const doc = c.session.current;
+      const ids = wispsUnder(c, doc, hit);
+      if (ids.length === 0) return;
+      c.session.accumulate((d) => ids.reduce((s, wispId) => deleteWisp(s, { wispId }), d));
+      const gone = new Set(ids);
+      if (c.state.wisps.some((w) => gone.has(w))) c.state.selectWisps(c.state.wisps.filter((w) => !gone.has(w)));
+    },
+  });
+}
+
+/** Select: paints the wisps under the brush into the selection (Shift or a plain stroke adds; Alt takes them out). Not an edit: no undo step. */
+function selectBrush(c: ToolContext): BrushTool<{ remove: boolean; selected: Set<WispId> }> {
+  return new BrushTool<{ remove: boolean; selected: Set<WispId> }>(c, {
+    label: null,
+    target: 'hair',
+    spacing: STEP,
+    radius: () => c.state.brushRadius,
+    start: (_hit, p) => ({ remove: p.alt, selected: new Set(c.state.wisps) }),
+    dab(stroke, hit) {
+      for (const id of wispsUnder(c, c.session.current, hit)) {
+        if (stroke.remove) stroke.selected.delete(id);
+        else stroke.selected.add(id);
+      }
+      c.state.selectWisps([...stroke.selected]);
+    },
+  });
+}
+
+/** Every groom brush but Density (its own file), by name. */
+export function groomBrushes(c: ToolContext): Record<Exclude<BrushName, 'density'>, BrushTool<unknown>> {
+  return {
+    comb: strandBrush(c, 'Comb', (doc, dab) => combStrands(doc, dab), true),
+    smooth: strandBrush(c, 'Smooth', (doc, dab) => smoothStrands(doc, dab)),
+    puff: strandBrush(c, 'Puff', (doc, dab) => puffStrands(doc, dab)),
+    pinch: strandBrush(c, 'Pinch', (doc, dab) => pinchStrands(doc, dab)),
+    'snake-hook': strandBrush(c, 'Snake hook', (doc, dab) => snakeHookStrands(doc, dab), true),
+    slide: strandBrush(c, 'Slide roots', (doc, dab) => slideRoots(doc, dab), true, 'scalp'),
+    grow: strandBrush(c, 'Grow / shrink', (doc, dab, shift) => growStrands(doc, { ...dab, shrink: shift })),
+    cut: strandBrush(c, 'Cut', (doc, dab) => cutStrands(doc, dab)),
+    add: addBrush(c),
+    erase: eraseBrush(c),
+    select: selectBrush(c),
+  } as Record<Exclude<BrushName, 'density'>, BrushTool<unknown>>;
+}

@@ -1,0 +1,191 @@
+import { PerspectiveCamera } from 'three';
+import { beforeAll, describe, expect, it } from 'vitest';
+import type { BrushName } from '../../src/editor/EditorState';
+import { ScalpPicker } from '../../src/editor/ScalpPicker';
+import { ScreenSpace } from '../../src/editor/ScreenSpace';
+import { groomBrushes } from '../../src/editor/tools/groomBrushes';
+import type { HeadMesh } from '../../src/geometry/head/HeadMesh';
+import { buildMannequinHead } from '../../src/geometry/head/mannequin';
+import { deepFreeze } from '../../src/model/deepFreeze';
+import { emptyStyle, type HairStyle, type Vec3, type Wisp } from '../../src/model/HairStyle';
+import { keyStrandLength } from '../../src/model/ops/combWisps';
+import { mirrorTwin } from '../../src/model/ops';
+import { reflectKeyStrand } from '../../src/model/ops/mirrorWisp';
+import { PRESETS } from '../../src/model/presets/presetStyles';
+import { drag, line, pointerAt, toolHarness, type ToolHarness } from './toolHarness';
+
+/**
+ * The groom brushes driven by pointer events in Node, over the smooth
+ * medium preset seen from the head's left side (+x), 400 × 400 CSS pixels:
+ * each stroke is one undo step, changes the wisps under it the way the
+ * brush says, and leaves the rest alone.
+ */
+let head: HeadMesh;
+let picker: ScalpPicker;
+let screen: ScreenSpace;
+let preset: HairStyle;
+beforeAll(() => {
+  head = buildMannequinHead();
+  picker = new ScalpPicker(head);
+  const camera = new PerspectiveCamera(30, 1, 0.01, 10);
+  camera.position.set(0.75, 0.05, 0);
+  camera.lookAt(0, 0.05, 0);
+  camera.updateMatrixWorld();
+  screen = new ScreenSpace(camera, { clientWidth: 400, clientHeight: 400 } as HTMLElement);
+  preset = deepFreeze(PRESETS['smooth-medium'].build(head));
+});
+
+function harness(style: HairStyle = preset): ToolHarness {
+  const h = toolHarness(head, picker, screen, style);
+  h.c.state.brushRadius = 0.015;
+  h.c.state.brushStrength = 0.8;
+  return h;
+}
+
+/** Over the side of the head, above the ear, from the back toward the face. */
+const ACROSS_SIDE = line(230, 150, 170, 150, 12);
+
+function brush(h: ToolHarness, name: Exclude<BrushName, 'density'>) {
+  return groomBrushes(h.c)[name];
+}
+
+/** Wisps the stroke replaced, as [before, after] pairs. */
+function changed(before: HairStyle, after: HairStyle): Array<[Wisp, Wisp]> {
+  const was = new Map(before.wisps.map((w) => [w.id, w]));
+  return after.wisps.filter((w) => was.get(w.id) !== undefined && was.get(w.id) !== w).map((w) => [was.get(w.id)!, w]);
+}
+
+const tip = (w: Wisp): Vec3 => w.keyStrand[w.keyStrand.length - 1]!;
+
+describe('a key-strand brush stroke', () => {
+  for (const name of ['comb', 'smooth', 'puff', 'pinch', 'snake-hook', 'grow', 'cut'] as const) {
+    it(`${name}: changes some wisps under it, not all, keeps their roots, and is one undo step that Escape takes back`, () => {
+      const h = harness();
+      expect(drag(brush(h, name), ACROSS_SIDE)).toBe(true);
+      const pairs = changed(preset, h.store.current);
+      expect(pairs.length).toBeGreaterThan(0);
+      expect(pairs.length).toBeLessThan(preset.wisps.length / 3);
+      for (const [a, b] of pairs) expect(b.keyStrand[0]).toEqual(a.keyStrand[0]);
+      expect(h.c.session.history.snapshot().undo).toHaveLength(1);
+      expect(h.interacting).toEqual([true, false]);
+      h.c.session.undo();
+      expect(h.store.current.wisps).toEqual(preset.wisps);
+
+      const again = harness();
+      const tool = brush(again, name);
+      tool.down(ACROSS_SIDE[0]!);
+      for (const p of ACROSS_SIDE.slice(1)) tool.move(p);
+      tool.cancel();
+      expect(again.store.current).toBe(preset);
+      expect(again.c.session.history.canUndo).toBe(false);
+    });
+  }
+
+  it('comb: the tips go the way the stroke went (toward the face, +z)', () => {
+    const h = harness();
+    drag(brush(h, 'comb'), ACROSS_SIDE);
+    const pairs = changed(preset, h.store.current);
+    const moved = pairs.reduce((sum, [a, b]) => sum + tip(b)[2] - tip(a)[2], 0) / pairs.length;
+    expect(moved).toBeGreaterThan(0.005);
+  });
+
+  it('grow lengthens, and with Shift held as the stroke starts, shrinks', () => {
+    const grown = harness();
+    drag(brush(grown, 'grow'), ACROSS_SIDE);
+    for (const [a, b] of changed(preset, grown.store.current)) expect(keyStrandLength(b.keyStrand)).toBeGreaterThan(keyStrandLength(a.keyStrand));
+    const shrunk = harness();
+    drag(brush(shrunk, 'grow'), line(230, 150, 170, 150, 12, { shift: true }));
+    const pairs = changed(preset, shrunk.store.current);
+    expect(pairs.length).toBeGreaterThan(0);
+    for (const [a, b] of pairs) expect(keyStrandLength(b.keyStrand)).toBeLessThan(keyStrandLength(a.keyStrand));
+  });
+
+  it('cut shortens every strand it crosses', () => {
+    const h = harness();
+    // Across the hair hanging below the ear.
+    drag(brush(h, 'cut'), line(240, 250, 160, 250, 16));
+    const pairs = changed(preset, h.store.current);
+    expect(pairs.length).toBeGreaterThan(0);
+    for (const [a, b] of pairs) expect(keyStrandLength(b.keyStrand)).toBeLessThan(keyStrandLength(a.keyStrand) - 0.005);
+  });
+
+  it('a pen pressing lightly moves hair less than one pressing hard', () => {
+    const travel = (pressure: number): number => {
+      const h = harness();
+      drag(brush(h, 'snake-hook'), line(230, 250, 170, 250, 12, { pressure }));
+      return changed(preset, h.store.current).reduce((sum, [a, b]) => sum + Math.hypot(tip(b)[0] - tip(a)[0], tip(b)[1] - tip(a)[1], tip(b)[2] - tip(a)[2]), 0);
+    };
+    const light = travel(0.2);
+    const hard = travel(1);
+    expect(hard).toBeGreaterThan(0);
+    expect(light).toBeLessThan(hard * 0.6);
+  });
+
+  it('in symmetry mode the twins of what it changed become their reflections', () => {
+    const h = harness();
+    h.c.state.symmetry = true;
+    drag(brush(h, 'puff'), ACROSS_SIDE);
+    const doc = h.store.current;
+    const pairs = changed(preset, doc);
+    expect(pairs.length).toBeGreaterThan(1);
+    const left = pairs.filter(([, b]) => b.keyStrand[0]![0] > 0.01);
+    expect(left.length).toBeGreaterThan(0);
+    for (const [, b] of left) {
+      const twin = doc.wisps.find((w) => w.id === mirrorTwin(doc, head, b.id))!;
+      expect(twin.keyStrand).toEqual(reflectKeyStrand(b.keyStrand));
+    }
+  });
+});
+
+describe('brushes that add, delete and select wisps', () => {
+  it('add: a stroke over bald scalp grows wisps there in one undo step', () => {
+    const h = harness(emptyStyle(head, 'bald'));
+    expect(drag(brush(h, 'add'), ACROSS_SIDE)).toBe(true);
+    const made = h.store.current.wisps;
+    expect(made.length).toBeGreaterThan(0);
+    // On the left side of the head, where the stroke went.
+    for (const w of made) expect(w.keyStrand[0]![0]).toBeGreaterThan(0);
+    expect(h.c.session.history.snapshot().undo).toHaveLength(1);
+  });
+
+  it('delete: the wisps under the stroke go, the rest stay', () => {
+    const h = harness();
+    drag(brush(h, 'erase'), ACROSS_SIDE);
+    const left = h.store.current.wisps;
+    expect(left.length).toBeLessThan(preset.wisps.length);
+    expect(left.length).toBeGreaterThan(preset.wisps.length * 0.7);
+    expect(h.c.session.history.snapshot().undo).toHaveLength(1);
+  });
+
+  it('select: paints wisps into the selection with no undo step; Alt takes them out', () => {
+    const h = harness();
+    drag(brush(h, 'select'), ACROSS_SIDE);
+    const selected = h.c.state.wisps.length;
+    expect(selected).toBeGreaterThan(0);
+    expect(h.c.session.history.canUndo).toBe(false);
+    drag(brush(h, 'select'), line(230, 150, 200, 150, 6, { alt: true }));
+    expect(h.c.state.wisps.length).toBeLessThan(selected);
+  });
+
+  it('slide: a stroke over the scalp moves the roots under it along the stroke', () => {
+    const h = harness();
+    drag(brush(h, 'slide'), ACROSS_SIDE);
+    const pairs = changed(preset, h.store.current);
+    expect(pairs.length).toBeGreaterThan(0);
+    const moved = pairs.reduce((sum, [a, b]) => sum + b.keyStrand[0]![2] - a.keyStrand[0]![2], 0) / pairs.length;
+    expect(moved).toBeGreaterThan(0.001);
+  });
+});
+
+describe('where a hair brush lands', () => {
+  it('on hair hanging off the outline of the head, where no skin is under the pointer', () => {
+    const h = harness();
+    // Behind the nape, hair hangs with nothing behind it.
+    const off = [pointerAt(300, 300), pointerAt(310, 280), pointerAt(290, 320), pointerAt(320, 260)].find((p) => {
+      const ray = screen.ray(p.x, p.y);
+      return picker.pick(ray.origin, ray.direction) === null;
+    });
+    expect(off).toBeDefined();
+    expect(brush(h, 'cut').down(off!)).toBe(true);
+  });
+});
