@@ -300,14 +300,14 @@ test.describe('copying and mirroring wisps', () => {
     await press(page, 'l');
     expect((await editorState(page)).symmetry).toBe(true);
     const source = (await doc(page)).wisps.find((w) => w.id === a)!;
-    // The first click selects the wisp, the second its control point.
-    await click(page, await toPage(page, source.keyStrand[3] as V3));
+    // The first click selects the wisp, the second its control point (the third: the fourth lies under the styling bar, which holds two tools a row).
+    await click(page, await toPage(page, source.keyStrand[2] as V3));
     expect((await editorState(page)).wisps).toEqual([a]);
-    await click(page, await toPage(page, source.keyStrand[3] as V3));
-    expect((await editorState(page)).point).toBe(3);
-    await dragAlongArrow(page, await toPage(page, source.keyStrand[3] as V3), 0, 25);
+    await click(page, await toPage(page, source.keyStrand[2] as V3));
+    expect((await editorState(page)).point).toBe(2);
+    await dragAlongArrow(page, await toPage(page, source.keyStrand[2] as V3), 0, 25);
     const [s, m] = (await doc(page)).wisps;
-    expect(s!.keyStrand[3]).not.toEqual(source.keyStrand[3]);
+    expect(s!.keyStrand[2]).not.toEqual(source.keyStrand[2]);
     expect(m!.keyStrand).toEqual(s!.keyStrand.map(([x, y, z]) => [0 - x, y, z]));
   });
 });
