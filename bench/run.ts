@@ -6,10 +6,15 @@
  * It runs as a Vite SSR bundle (see package.json), not through tsx: tsx's
  * loader makes this numeric code run about 2.5 times slower than the same
  * code bundled, which is what the browser and the worker run.
+ *
+ * `--node-only` leaves the browser out; `--browser-only` the Node rows;
+ * `--only=edit,render` runs just those browser groups (see BROWSER_GROUPS;
+ * implies --browser-only). A partial run updates its own keys in
+ * bench-results.json and keeps the others.
  */
-import { writeFileSync } from 'node:fs';
+import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { cpus } from 'node:os';
-import { benchInBrowser } from './browser/studioBench';
+import { benchInBrowser, browserGroups } from './browser/studioBench';
 import { buildMannequinHead } from '../src/geometry/head/mannequin';
 import { benchHairGeneration } from './model/hairGeneration';
 import { benchHeadBuild } from './model/headBuild';
@@ -45,6 +50,13 @@ const notes: Record<string, string> = {
   'edit.density_strands': 'strands of the smooth medium style at full density, where the density dabs land (count)',
   'edit.density_dab_ms': 'one 8 mm density-brush dab by pointer events to the regrown wisps uploaded, median of 20; goal <= 0.1 x full_regen',
   'edit.full_regen_ms': 'the same style regrown whole (a density change over the whole scalp) through the same path, median of 7',
+  'edit.select_triangles': 'scalp triangles a Scalp-tool click selects (count)',
+  'edit.select_hair_draws': 'times the hair was drawn in all the timed clicks\' frames (0: they drew the head and the handles alone)',
+  'edit.select_frame_ms': 'a Scalp-tool click by pointer events on the smooth medium style at full density, pointer-down to its frame done on the GPU, median of 7; goal <= 0.2 x full_frame',
+  'edit.full_frame_ms': 'a full redraw of the same view (hair, head, handles; shadow maps cached), request to frame done on the GPU, median of 5',
+  'edit.brush_dab_wisps': 'wisps one Comb dab changes (count)',
+  'edit.brush_dab_radius_mm': 'the brush radius that touches them (the smallest of a few reaching ten wisps), mm',
+  'edit.brush_dab_ms': 'one Comb dab by pointer events on the same style, pointer-down to every changed wisp\'s strands uploaded, drawing excluded, median of 20; goal <= 3 x update',
   'build.bundle_bytes': 'all JavaScript of a production build (app chunks and workers), bytes',
   'build.bundle_gzip_bytes': 'the same, gzipped at level 9, bytes',
   'build.first_paint_bytes': 'the JavaScript the page loads before its first frame (the entry chunk and the hair worker), bytes',
@@ -68,12 +80,19 @@ const notes: Record<string, string> = {
   'render.full100k_ms': 'full frame (shadows cached, FXAA) at 100,000 strands x 32 points',
 };
 
-const head = buildMannequinHead();
-const bundle = await benchBundle();
-const share = benchShareLinks(head);
-Object.assign(notes, share.notes);
-const results: BenchResults = { ...benchHeadBuild(), ...(await benchHeadImport()), ...benchHairGeneration(head), ...share.results, ...bundle };
-if (!process.argv.includes('--node-only')) Object.assign(results, await benchInBrowser());
+const only = process.argv.find((arg) => arg.startsWith('--only='));
+const groups = only ? browserGroups(only.slice('--only='.length).split(',')) : undefined;
+const withNode = !only && !process.argv.includes('--browser-only');
+const withBrowser = !process.argv.includes('--node-only');
+const results: BenchResults = {};
+if (withNode) {
+  const head = buildMannequinHead();
+  const bundle = await benchBundle();
+  const share = benchShareLinks(head);
+  Object.assign(notes, share.notes);
+  Object.assign(results, benchHeadBuild(), await benchHeadImport(), benchHairGeneration(head), share.results, bundle);
+}
+if (withBrowser) Object.assign(results, await benchInBrowser(groups));
 printTable(results, notes);
 const ratio = (a: string, b: string): string => (results[a] && results[b] ? (results[a]! / results[b]!).toFixed(2) : 'n/a');
 console.log('\nratios (targets in brackets):');
@@ -84,9 +103,15 @@ if (results['render.ribbons_ms'] !== undefined) {
   console.log(`  fxaa / none                ${ratio('render.aa_fxaa_ms', 'render.aa_none_ms')}  [<= 1.10]`);
   console.log(`  gauss / none               ${ratio('render.aa_gauss_ms', 'render.aa_none_ms')}  [<= 1.15]`);
 }
-console.log(`  full100k / floor100k       ${ratio('model.full100k_ms', 'model.floor100k_ms')}`);
-console.log(`  modifiers / full100k       ${ratio('model.full100k_modifiers_ms', 'model.full100k_ms')}  [<= 1.5]`);
-console.log(`  modifiers / plain          ${ratio('model.full100k_modifiers_ms', 'model.full100k_plain_ms')}  (no modifier at all)`);
+if (results['model.full100k_ms'] !== undefined) {
+  console.log(`  full100k / floor100k       ${ratio('model.full100k_ms', 'model.floor100k_ms')}`);
+  console.log(`  modifiers / full100k       ${ratio('model.full100k_modifiers_ms', 'model.full100k_ms')}  [<= 1.5]`);
+  console.log(`  modifiers / plain          ${ratio('model.full100k_modifiers_ms', 'model.full100k_plain_ms')}  (no modifier at all)`);
+}
 if (results['edit.density_dab_ms'] !== undefined) console.log(`  density_dab / full_regen   ${ratio('edit.density_dab_ms', 'edit.full_regen_ms')}  [<= 0.1]`);
-writeFileSync('bench-results.json', `${JSON.stringify(results, null, 2)}\n`);
+if (results['edit.select_frame_ms'] !== undefined) console.log(`  select_frame / full_frame  ${ratio('edit.select_frame_ms', 'edit.full_frame_ms')}  [<= 0.2]`);
+if (results['edit.brush_dab_ms'] !== undefined && results['edit.update_ms'] !== undefined) console.log(`  brush_dab / update         ${ratio('edit.brush_dab_ms', 'edit.update_ms')}  [<= 3]`);
+// A partial run keeps the other keys of the last whole one.
+const kept: BenchResults = withNode && withBrowser && !groups ? {} : existsSync('bench-results.json') ? (JSON.parse(readFileSync('bench-results.json', 'utf8')) as BenchResults) : {};
+writeFileSync('bench-results.json', `${JSON.stringify({ ...kept, ...results }, null, 2)}\n`);
 console.log(`\nwritten to bench-results.json (${new Date().toISOString().slice(0, 10)}, ${cpus()[0]?.model ?? 'unknown CPU'} x${cpus().length})`);

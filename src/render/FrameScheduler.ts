@@ -6,24 +6,35 @@ export interface WorkTracker {
 
 /**
  * Renders on demand: a request schedules one animation frame, however many
- * requests arrive before it; nothing runs while nothing changes.
+ * requests arrive before it; nothing runs while nothing changes. A plain
+ * request lets the frame draw only what changed (see FrameChanges: the
+ * brush ring following the pointer draws the handles alone over the kept
+ * hair); `requestFull` makes it draw everything again.
  */
 export class FrameScheduler {
   private endPending: (() => void) | null = null;
+  private fullPending = false;
   private framesDrawn = 0;
   private firstFrameEnd: number | null = null;
   private suspended = false;
 
+  /** `draw(full)`: `full` when a frame must draw everything again, whatever it sees changed. */
   constructor(
-    private readonly draw: () => void,
+    private readonly draw: (full: boolean) => void,
     private readonly idle: WorkTracker,
   ) {}
 
-  /** Asks for a frame; cheap to call from every event handler. */
+  /** Asks for a frame that draws what changed; cheap to call from every event handler. */
   request(): void {
     if (this.endPending || this.suspended) return;
     this.endPending = this.idle.begin();
     requestAnimationFrame(this.tick);
+  }
+
+  /** Asks for a frame that draws everything again (what it would keep is gone or cannot be trusted). */
+  requestFull(): void {
+    this.fullPending = true;
+    this.request();
   }
 
   /** Draws nothing until resume() (the GL context is lost: drawing would only advance our bookkeeping, not the picture). */
@@ -31,10 +42,10 @@ export class FrameScheduler {
     this.suspended = true;
   }
 
-  /** Draws again, starting with a frame now. */
+  /** Draws again, starting with a full frame now. */
   resume(): void {
     this.suspended = false;
-    this.request();
+    this.requestFull();
   }
 
   /** Frames drawn since start: lets tests see that an idle studio draws nothing. */
@@ -49,10 +60,12 @@ export class FrameScheduler {
 
   private readonly tick = (): void => {
     const end = this.endPending;
+    const full = this.fullPending;
     this.endPending = null;
     try {
       if (this.suspended) return;
-      this.draw();
+      this.fullPending = false;
+      this.draw(full);
       this.framesDrawn++;
       this.firstFrameEnd ??= performance.now();
     } finally {

@@ -21,6 +21,7 @@ export class HeadModel {
   private readonly colors: BufferAttribute;
   private scalpTinted = false;
   private marks: Uint8Array | null = null;
+  private paints = 0;
 
   constructor(
     private readonly head: HeadMesh,
@@ -48,6 +49,11 @@ export class HeadModel {
     this.mesh = new Mesh(geometry, new SkinMaterial(shared));
     this.mesh.name = 'head';
     this.paint();
+  }
+
+  /** Bumped whenever the triangles' colours are painted anew (marks, tint, a scalp preview): the frame draws the head's layer again. */
+  get version(): number {
+    return this.paints;
   }
 
   get showsScalp(): boolean {
@@ -93,5 +99,6 @@ export class HeadModel {
       for (let corner = 0; corner < 3; corner++) rgb.set(color, t * 9 + corner * 3);
     }
     this.colors.needsUpdate = true;
+    this.paints++;
   }
 }

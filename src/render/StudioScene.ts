@@ -52,6 +52,8 @@ export class StudioScene {
   private builtFor = '';
   /** The points' light was worked out without the maps (shadows were off): look it up again. */
   private relightPending = false;
+  /** Bumped by every change of settings or quality: with the hair's and the light's counters, what the frame's hair and head are drawn from. */
+  private revision = 0;
   private readonly headBounds: Box3;
   private readonly sceneBounds = new Box3();
   private readonly size = new Vector2();
@@ -67,7 +69,13 @@ export class StudioScene {
     Object.assign(this.headModel.mesh.material.uniforms, this.shadows.uniforms);
     Object.assign(this.hair.frames.material.uniforms, this.shadows.uniforms);
     this.headBounds = this.headModel.mesh.geometry.boundingBox!.clone();
-    viewport.scene.add(this.headModel.mesh, ...this.hair.objects);
+    viewport.scene.add(this.headModel.mesh);
+    viewport.hair.add(...this.hair.objects);
+    // Counters that only grow: their sum changes whenever one of them does.
+    viewport.revisions = {
+      scene: () => this.revision + this.hair.version + this.hair.looks + this.lighting.version,
+      head: () => this.headModel.version,
+    };
     // While the camera moves, a quarter of the strands stand in for all; a
     // full-quality frame follows when it stops.
     viewport.controls.addEventListener('start', () => this.setInteracting(true));
@@ -89,6 +97,7 @@ export class StudioScene {
   /** Changes how the hair is drawn; redraws. */
   apply(changes: Partial<RenderSettings>): void {
     const next = { ...this.current, ...changes };
+    this.revision++;
     const shadowsChanged = next.shadows !== this.current.shadows || next.placement !== this.current.placement || this.builtFor === '';
     const shadingChanged = next.shading !== this.current.shading || this.builtFor === '';
     this.current = next;
@@ -120,6 +129,7 @@ export class StudioScene {
   setInteracting(on: boolean): void {
     if (this.hair.previewing === on) return;
     this.hair.setPreview(on);
+    this.revision++;
     this.viewport.frames.request();
   }
 
@@ -151,6 +161,7 @@ export class StudioScene {
   private restore(): void {
     this.hair.restore();
     this.builtFor = '';
+    this.revision++;
   }
 
   /**

@@ -1,9 +1,10 @@
-import { Color, PerspectiveCamera, Scene, Vector2, WebGLRenderer } from 'three';
+import { Color, Group, PerspectiveCamera, Scene, TOUCH, Vector2, WebGLRenderer, type Object3D } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { CAMERA_VIEWS, ORBIT_TARGET, type CameraViewName } from './cameraViews';
+import { FrameChanges, type FrameRevisions } from './FrameChanges';
 import { FrameScheduler, type WorkTracker } from './FrameScheduler';
 import { PassTimer } from './PassTimer';
-import { FramePipeline, type PixelRect } from './post/FramePipeline';
+import { FramePipeline, type FrameParts, type PixelRect } from './post/FramePipeline';
 
 const MAX_PIXEL_RATIO = 2;
 const BACKGROUND = new Color('#2a2c31');
@@ -20,11 +21,15 @@ export interface OffscreenFrame {
 
 /**
  * The canvas, its renderer, camera and orbit controls. It draws only when
- * asked: after a camera move, a resize or a scene change.
+ * asked: after a camera move, a resize or a scene change; and of the scene
+ * only what changed since the last frame (FrameChanges): a change to the
+ * editor's handles alone draws them over the kept head and hair.
  */
 export class Viewport {
   readonly renderer: WebGLRenderer;
   readonly scene = new Scene();
+  /** Where the hair's objects go: the layer drawn apart from the head's (FrameLayers). */
+  readonly hair = new Group();
   readonly camera = new PerspectiveCamera(30, 1, 0.01, 10);
   readonly controls: OrbitControls;
   readonly frames: FrameScheduler;
@@ -43,8 +48,10 @@ export class Viewport {
     container.appendChild(this.renderer.domElement);
     this.timer = new PassTimer(this.renderer.getContext() as WebGL2RenderingContext);
     this.scene.background = BACKGROUND;
+    this.hair.name = 'hair layer';
+    this.scene.add(this.hair);
 
-    this.frames = new FrameScheduler(() => this.draw(), idle);
+    this.frames = new FrameScheduler((full) => this.draw(full), idle);
 
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
     this.controls.target.set(...ORBIT_TARGET);
@@ -59,6 +66,8 @@ export class Viewport {
     this.controls.enableDamping = false; // damping needs a frame loop; we draw on demand
     // The wheel zooms toward what is under the pointer (the part being groomed), not the middle of the view.
     this.controls.zoomToCursor = true;
+    // On a touch screen one finger styles (or orbits off the hair); two orbit and pinch to zoom.
+    this.controls.touches.TWO = TOUCH.DOLLY_ROTATE;
     this.controls.addEventListener('change', () => this.frames.request());
     this.setView('front');
 
@@ -93,11 +102,21 @@ export class Viewport {
   readonly contextRestored: Array<() => void> = [];
   /** Where the hair is on screen this frame, for the filters that work only there. */
   hairRect: () => PixelRect | null = () => null;
+  /** What the picture under the handles is drawn from (the scene's counters); a frame whose revisions, camera and size are the last one's draws the handles alone. */
+  revisions: FrameRevisions = { scene: () => 0, head: () => 0 };
+  private readonly changes = new FrameChanges();
+  private readonly overlay: Object3D[] = [];
+  private readonly parts: FrameParts = { scene: this.scene, hair: this.hair, overlay: this.overlay };
 
-  /** Draws a frame now, outside the scheduler (benchmarks). */
+  /** Draws a whole frame now, outside the scheduler (benchmarks). */
   drawNow(): void {
     if (this.lost) return;
-    this.draw();
+    this.draw(true);
+  }
+
+  /** How often the head, the hair and the handles were drawn since start (tests: a brush ring's move draws no hair). */
+  get layerDraws(): { head: number; hair: number; overlay: number } {
+    return this.pipeline.draws;
   }
 
   /**
@@ -137,14 +156,22 @@ export class Viewport {
     this.lostContext = false;
     this.restoreCount++;
     this.timer.restore();
+    // Render targets come back empty: nothing kept can be laid under the next frame's handles.
+    this.pipeline.forgetLayers();
+    this.changes.forget();
     for (const hook of this.contextRestored) hook();
     this.frames.resume();
   };
 
-  private draw(): void {
+  private draw(full: boolean): void {
     for (const hook of this.beforeDraw) hook(this.renderer);
     this.camera.updateMatrixWorld();
-    this.pipeline.render(this.renderer, this.scene, this.camera, this.hairRect(), this.timer);
+    // The handles: children of the scene drawn on screen only.
+    this.overlay.length = 0;
+    for (const child of this.scene.children) if (child.userData[SCREEN_ONLY] === true) this.overlay.push(child);
+    const size = this.renderer.getDrawingBufferSize(scratchSize);
+    const redraw = this.changes.settle(full, this.camera, size.x, size.y, this.revisions);
+    this.pipeline.render(this.renderer, this.parts, this.camera, this.hairRect(), redraw, this.timer);
     for (const hook of this.afterDraw) hook();
   }
 

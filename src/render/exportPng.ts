@@ -101,8 +101,8 @@ export function renderViewPixels(viewport: Viewport, options: PngExportOptions):
     raster.dispose();
     resolved.dispose();
     // The hair's pixel sizes and strand primitive were the export's: a
-    // screen frame sets them back.
-    viewport.frames.request();
+    // screen frame sets them back, drawn whole.
+    viewport.frames.requestFull();
   }
   return { width, height, rgba };
 }

@@ -5,6 +5,8 @@ import type { RenderSettings } from '../render/StudioScene';
 import { encodePng, renderViewPixels } from '../render/exportPng';
 import type { PngBackground } from '../io/pngExport';
 import type { Studio } from '../app/Studio';
+import type { CameraViewName } from '../render/cameraViews';
+import { hairSilhouette, strandRise } from './hairMeasures';
 
 /** The wisp id synthetic test strands are shown under. */
 const TEST_WISP = '__test' as WispId;
@@ -44,6 +46,10 @@ export interface RenderTestHandle {
   sceneMean(rect: { x: number; y: number; width: number; height: number }): [number, number, number, number];
   /** Whether the GL context is lost now, and how many times it was restored. */
   context(): { lost: boolean; restores: number };
+  /** How often the head, the hair and the handles were drawn since start (a frame that changes only handles draws no hair). */
+  layerDraws(): { head: number; hair: number; overlay: number };
+  /** Draws the next frame whole, whatever it would keep. */
+  redrawFull(): void;
   /**
    * Exports the view as a PNG (renderViewToPng's two steps) and decodes it
    * again: its size from the IHDR chunk, its length, alpha at the top-left
@@ -52,6 +58,13 @@ export interface RenderTestHandle {
    * `extra.tileLimit` draws it in tiles of at most that many scene pixels a side.
    */
   exportPng(width: number, height: number, background: PngBackground, extra?: { withData?: boolean; tileLimit?: number }): Promise<PngExportProbe>;
+  /**
+   * Read-only: the silhouette of the strands the renderer holds from a named view's fixed camera (not the
+   * view shown), `size`² pixels, rows from the top, 1 where hair is in front of the head, closed by `close` px.
+   */
+  hairSilhouette(view: CameraViewName, size: number, close: number): { mask: number[]; pixels: number };
+  /** Read-only: strands the renderer holds, and how many rise more than `rise` m above their root. */
+  strandRise(rise: number): { strands: number; rising: number };
 }
 
 export interface PngExportProbe {
@@ -228,6 +241,14 @@ export function renderTestHandle(need: () => Studio): RenderTestHandle {
       const v = need().viewport;
       return { lost: v.lost, restores: v.restores };
     },
+    layerDraws() {
+      return need().viewport.layerDraws;
+    },
+    redrawFull() {
+      need().viewport.frames.requestFull();
+    },
+    hairSilhouette: (view, size, close) => hairSilhouette(need(), view, size, close),
+    strandRise: (rise) => strandRise(need(), rise),
     async exportPng(width, height, background, extra = {}) {
       const { withData = false, tileLimit } = extra;
       const s = need();

@@ -4,10 +4,12 @@ import type { HairParams, HairStyle, WispId, WispParams } from '../model/HairSty
 import { setHairParams, setWispParams } from '../model/ops';
 import { validateStyle } from '../model/validateStyle';
 import { benchHeadBuild, benchWispRoundtrip } from './bench/benchInPage';
+import { benchBrushDab, type BrushDabRun } from './bench/brushBench';
 import { benchDensityDab } from './bench/densityBench';
 import { benchEditUpdate } from './bench/editBench';
 import { benchModifierDrag } from './bench/modifierBench';
 import { renderBench as benchRender } from './bench/renderBench';
+import { benchSelectFrame, type SelectFrameRun } from './bench/selectBench';
 import { editorTestHandle, type EditorTestHandle } from './editorTestHandle';
 import type { GroomUp } from '../io/groom/groomPlacement';
 import { GROOM_KEY } from '../app/groomFiles';
@@ -109,6 +111,10 @@ export interface StudioTestHandle {
     modifierDrag(moves: number): Promise<{ times: number[]; strands: number }>;
     /** Density dabs by pointer events on the style shown, and whole-scalp density changes, through the worker to the GPU: times in ms. */
     densityDab(dabs: number, regens: number): Promise<{ dab: number[]; full: number[]; strands: number }>;
+    /** Scalp-tool clicks on the style shown, pointer event to frame done, against full redraws of the same view: times in ms. */
+    selectFrame(clicks: number, fulls: number): Promise<SelectFrameRun>;
+    /** Comb dabs touching about ten wisps of the style shown, pointer event to strands on the GPU: times in ms. */
+    brushDab(dabs: number): Promise<BrushDabRun>;
     /** Frame and pass times of the hair shown now (see renderBench). */
     render(frames: number, withBaselines: boolean, fullOnly?: boolean): Record<string, number>;
   };
@@ -232,6 +238,8 @@ export function installTestHandle(ready: Promise<void>, studio: () => Studio | n
       editUpdate: (moves) => benchEditUpdate(need(), moves),
       modifierDrag: (moves) => benchModifierDrag(need(), moves),
       densityDab: (dabs, regens) => benchDensityDab(need(), dabs, regens),
+      selectFrame: (clicks, fulls) => benchSelectFrame(need(), clicks, fulls),
+      brushDab: (dabs) => benchBrushDab(need(), dabs),
       render: (frames, withBaselines, fullOnly) => benchRender(need(), frames, withBaselines, fullOnly),
     },
   };

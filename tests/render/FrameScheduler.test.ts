@@ -37,3 +37,28 @@ describe('the frame scheduler while the GL context is lost', () => {
     expect(scheduler.frames).toBe(1);
   });
 });
+
+describe('the frame scheduler asked for frames', () => {
+  it('draws one frame for many requests; a full one when any of them asked for it; resuming draws a full one', async () => {
+    const raf = frames();
+    const idle = new IdleTracker();
+    const drawn: boolean[] = [];
+    const scheduler = new FrameScheduler((full) => drawn.push(full), idle);
+    scheduler.request();
+    scheduler.request();
+    raf.run();
+    scheduler.request();
+    scheduler.requestFull();
+    scheduler.request();
+    raf.run();
+    expect(drawn).toEqual([false, true]);
+    scheduler.request();
+    raf.run();
+    expect(drawn, 'a full request is used up by its frame').toEqual([false, true, false]);
+    scheduler.suspend();
+    scheduler.resume();
+    raf.run();
+    await idle.whenIdle();
+    expect(drawn).toEqual([false, true, false, true]);
+  });
+});

@@ -56,8 +56,12 @@ export class HairMaterial extends RawShaderMaterial {
     this.uniforms.uRootWidth!.value = metres;
   }
 
-  setColour(colour: string): void {
-    (this.uniforms.uHairColour!.value as Color).set(colour);
+  /** Whether the colour changed. */
+  setColour(colour: string): boolean {
+    const value = this.uniforms.uHairColour!.value as Color;
+    const before = value.getHex();
+    value.set(colour);
+    return value.getHex() !== before;
   }
 
   /** Multiplies every strand's coverage: a preview of a quarter of the strands draws each four times as dense. */

@@ -86,12 +86,14 @@ export class HairStrands {
   }
 
   set primitive(primitive: StrandPrimitive) {
+    if (primitive !== this.primitiveShown) this.lookChanges++;
     this.primitiveShown = primitive;
     this.visible = this.shown;
   }
 
   /** Draws PREVIEW_FRACTION of the strands (their coverage raised to keep the look), or all of them. */
   setPreview(on: boolean): void {
+    if (on === this.drawFull) this.lookChanges++;
     this.drawFull = !on;
     this.mesh.material.setCoverageScale(on ? 1 / PREVIEW_FRACTION : 1);
     this.visible = this.shown;
@@ -109,6 +111,7 @@ export class HairStrands {
   }
 
   set visible(on: boolean) {
+    if (on !== this.shown) this.lookChanges++;
     this.shown = on;
     const ribbons = this.primitiveShown === 'ribbons';
     this.mesh.visible = on && this.drawFull && ribbons;
@@ -120,12 +123,25 @@ export class HairStrands {
   private shown = true;
 
   setColour(colour: string): void {
-    this.mesh.material.setColour(colour);
+    if (this.mesh.material.setColour(colour)) this.lookChanges++;
   }
 
   setStrandWidth(metres: number): void {
+    if (this.mesh.material.uniforms.uRootWidth!.value === metres) return;
     this.mesh.material.setStrandWidth(metres);
+    this.lookChanges++;
   }
+
+  /**
+   * Bumped whenever how the strands are drawn changes without their
+   * geometry changing (colour, width, shown or hidden, preview, lines or
+   * ribbons): with `version`, what a frame's hair layer is drawn from.
+   */
+  get looks(): number {
+    return this.lookChanges;
+  }
+
+  private lookChanges = 0;
 
   /** Width at the tip as a share of the root's. */
   get tipFraction(): number {
@@ -215,7 +231,7 @@ export class HairStrands {
     this.ribbonUniforms.uFrames!.value = this.frames.texture;
     // The light of new points comes from the maps as they are; the maps
     // themselves are rebuilt when the studio is next idle.
-    for (const rows of sent) this.frames.update(renderer, rows.from, rows.to);
+    if (sent.length > 0) this.frames.update(renderer, sent);
     if (this.slotListDirty) this.rebuildSlotList();
     else if (this.retagged.size > 0) this.retag();
   }

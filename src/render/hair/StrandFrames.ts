@@ -9,7 +9,6 @@ import {
   RedIntegerFormat,
   Scene,
   UnsignedIntType,
-  Vector4,
   WebGLRenderTarget,
   type IUniform,
   type WebGLRenderer,
@@ -17,6 +16,7 @@ import {
 import fullscreenVertex from '../../../shaders/post/fullscreen.vert?raw';
 import framesFragment from '../../../shaders/strand_frames.frag?raw';
 import { registerShaderChunks } from '../shaderChunks';
+import type { RowRange } from './RowRanges';
 import { STRAND_TEXTURE_WIDTH } from './StrandTexture';
 
 /** Bytes a point: one 32-bit word (hair_frame.glsl packs it). */
@@ -27,14 +27,20 @@ const BYTES_PER_POINT = 4;
  * uses it: the unit tangent and the light reaching the point through the
  * hair (strand_frames.frag), in a half-float texture laid out like the
  * strand texture. Rows are recomputed where points were uploaded, and all
- * of them when the shadow maps change.
+ * of them when the shadow maps change: every range of rows in one pass, as
+ * a band of two triangles each (a pass over a render target costs about as
+ * much in software as some ten rows of frames, and a scissored full-screen
+ * triangle pays for all the target's rows: a dab's eight wisps, eight
+ * ranges apart, took 50 ms so, 20 this way).
  */
 export class StrandFrames {
   readonly material: RawShaderMaterial;
   private target: WebGLRenderTarget;
   private readonly scene = new Scene();
   private readonly camera = new OrthographicCamera(-1, 1, 1, -1, 0, 1);
-  private readonly scissor = new Vector4();
+  private readonly bands: BufferGeometry;
+  /** Room for this many ranges' bands (grown when a pass needs more). */
+  private bandCorners = new Float32Array(64 * 18);
 
   constructor(ribbonUniforms: Record<string, IUniform>) {
     registerShaderChunks();
@@ -48,11 +54,11 @@ export class StrandFrames {
       depthTest: false,
       depthWrite: false,
     });
-    const triangle = new BufferGeometry();
-    triangle.setAttribute('position', new BufferAttribute(new Float32Array([-1, -1, 0, 3, -1, 0, -1, 3, 0]), 3));
-    const quad = new Mesh(triangle, this.material);
-    quad.frustumCulled = false;
-    this.scene.add(quad);
+    this.bands = new BufferGeometry();
+    this.bands.setAttribute('position', new BufferAttribute(this.bandCorners, 3));
+    const bands = new Mesh(this.bands, this.material);
+    bands.frustumCulled = false;
+    this.scene.add(bands);
   }
 
   /** The texture the ribbons read (replaced when the strand texture grows). */
@@ -71,25 +77,59 @@ export class StrandFrames {
     this.target = this.makeTarget(rows);
   }
 
-  /** Recomputes the rows [from, to) (all rows by default). */
-  update(renderer: WebGLRenderer, from = 0, to = this.target.height): void {
-    if (to <= from) return;
+  /** Recomputes the rows of `ranges` (all rows by default), in one pass. */
+  update(renderer: WebGLRenderer, ranges: readonly RowRange[] = [{ from: 0, to: this.target.height }]): void {
+    const vertices = this.setBands(ranges);
+    if (vertices === 0) return;
     const previous = renderer.getRenderTarget();
     const autoClear = renderer.autoClear;
     renderer.autoClear = false;
     renderer.setRenderTarget(this.target);
-    this.scissor.set(0, from, STRAND_TEXTURE_WIDTH, to - from);
-    renderer.setScissor(this.scissor);
-    renderer.setScissorTest(true);
     renderer.render(this.scene, this.camera);
-    renderer.setScissorTest(false);
     renderer.setRenderTarget(previous);
     renderer.autoClear = autoClear;
   }
 
   dispose(): void {
     this.target.dispose();
+    this.bands.dispose();
     this.material.dispose();
+  }
+
+  /** Writes a band of two triangles over each range's rows (clip space); returns the vertices to draw. */
+  private setBands(ranges: readonly RowRange[]): number {
+    const rows = this.target.height;
+    if (this.bandCorners.length < ranges.length * 18) {
+      this.bandCorners = new Float32Array(ranges.length * 18 * 2);
+      this.bands.setAttribute('position', new BufferAttribute(this.bandCorners, 3));
+    }
+    const corners = this.bandCorners;
+    let v = 0;
+    for (const { from, to } of ranges) {
+      const lo = Math.max(0, from);
+      const hi = Math.min(rows, to);
+      if (hi <= lo) continue;
+      const y0 = (lo / rows) * 2 - 1;
+      const y1 = (hi / rows) * 2 - 1;
+      // Two triangles, (-1,y0) (1,y0) (1,y1) and (-1,y0) (1,y1) (-1,y1); z stays 0.
+      const o = v * 3;
+      corners[o] = -1;
+      corners[o + 1] = y0;
+      corners[o + 3] = 1;
+      corners[o + 4] = y0;
+      corners[o + 6] = 1;
+      corners[o + 7] = y1;
+      corners[o + 9] = -1;
+      corners[o + 10] = y0;
+      corners[o + 12] = 1;
+      corners[o + 13] = y1;
+      corners[o + 15] = -1;
+      corners[o + 16] = y1;
+      v += 6;
+    }
+    this.bands.setDrawRange(0, v);
+    this.bands.attributes.position!.needsUpdate = true;
+    return v;
   }
 
   private makeTarget(rows: number): WebGLRenderTarget {

@@ -1,15 +1,9 @@
 import {
-  BufferAttribute,
-  BufferGeometry,
   GLSL3,
   HalfFloatType,
   LinearFilter,
-  Mesh,
-  OrthographicCamera,
   RawShaderMaterial,
-  Scene,
   Vector2,
-  Vector4,
   WebGLRenderTarget,
   type Camera,
   type Texture,
@@ -17,7 +11,12 @@ import {
 } from 'three';
 import fullscreenVertex from '../../../shaders/post/fullscreen.vert?raw';
 import outputFragment from '../../../shaders/post/output.frag?raw';
+import type { FrameRedraw } from '../FrameChanges';
 import type { PassTimer } from '../PassTimer';
+import { FrameLayers, type FrameParts, type LayerDraws } from './FrameLayers';
+import { FullscreenQuad } from './FullscreenQuad';
+
+export type { FrameParts, LayerDraws };
 
 /** The anti-aliasing the studio offers (the paper's post filters and supersampling, and today's). */
 export type AntiAliasing = 'none' | 'box' | 'gaussian' | 'fxaa' | 'ssaa2' | 'ssaa2-gaussian' | 'msaa4';
@@ -49,62 +48,78 @@ export function bandsAround(rect: PixelRect, frame: { width: number; height: num
   return bands.filter((band) => band.width > 0 && band.height > 0);
 }
 
-function fullscreenTriangle(): BufferGeometry {
-  const geometry = new BufferGeometry();
-  geometry.setAttribute('position', new BufferAttribute(new Float32Array([-1, -1, 0, 3, -1, 0, -1, 3, 0]), 3));
-  return geometry;
-}
-
 /**
  * Renders a frame: the scene in linear light into a half-float target (twice
  * the size for supersampling, multisampled for MSAA), then tone mapping and
  * sRGB encoding to the canvas through the chosen filter. The paper's post
  * filters and FXAA run only inside the rectangle around the hair (a scissor),
  * since skin and background have no hair-fine detail to smooth.
+ * The scene is drawn in layers that are kept (FrameLayers): a frame that
+ * changes only the editor's handles draws only those again, one that changes
+ * the head's colours the head too. MSAA frames are one multisampled pass,
+ * drawn whole every time (multisampled targets cannot share the head's depth).
  */
 export class FramePipeline {
   mode: AntiAliasing = 'gaussian';
-  private scene: WebGLRenderTarget | null = null;
-  private sceneKey = '';
-  private readonly quadScene = new Scene();
-  private readonly quad: Mesh;
-  private readonly quadCamera = new OrthographicCamera(-1, 1, 1, -1, 0, 1);
+  /** The one multisampled target MSAA frames are drawn into whole. */
+  private multisampled: WebGLRenderTarget | null = null;
+  private multisampledKey = '';
+  private readonly layers = new FrameLayers();
+  private shown: WebGLRenderTarget | null = null;
+  private readonly quad = new FullscreenQuad();
   private readonly outputs = new Map<string, RawShaderMaterial>();
   private readonly size = new Vector2();
-  private readonly scissor = new Vector4();
+  private readonly wholeFrames: LayerDraws = { head: 0, hair: 0, overlay: 0 };
 
-  constructor() {
-    this.quad = new Mesh(fullscreenTriangle());
-    this.quad.frustumCulled = false;
-    this.quadScene.add(this.quad);
-  }
-
-  /** The frame's scene texture (linear, before output): tests read it back. */
+  /** The frame's scene texture (linear, before output, handles included): tests read it back. */
   get sceneTarget(): WebGLRenderTarget | null {
-    return this.scene;
+    return this.shown;
   }
 
-  /** Draws `scene` from `camera` to the canvas; `hairRect` bounds the hair on screen (null: no hair). */
-  render(renderer: WebGLRenderer, scene: Scene, camera: Camera, hairRect: PixelRect | null, timer?: PassTimer): void {
+  /** How often the head, the hair and the handles were drawn since start. */
+  get draws(): LayerDraws {
+    const kept = this.layers.drawn;
+    const whole = this.wholeFrames;
+    return { head: kept.head + whole.head, hair: kept.hair + whole.hair, overlay: kept.overlay + whole.overlay };
+  }
+
+  /**
+   * Draws the frame from `camera` to the canvas: of the scene, what `redraw`
+   * says changed (more where the kept layers cannot serve: new targets,
+   * MSAA), then the output pass. `hairRect` bounds the hair on screen (null: no hair).
+   */
+  render(renderer: WebGLRenderer, parts: FrameParts, camera: Camera, hairRect: PixelRect | null, redraw: FrameRedraw = 'all', timer?: PassTimer): void {
     const run = (name: string, pass: () => void): void => (timer ? timer.time(name, pass) : pass());
-    let source: Texture | null = null;
-    run('scene', () => {
-      source = this.renderScene(renderer, scene, camera);
-    });
-    run('output', () => this.renderOutput(renderer, source!, hairRect));
-  }
-
-  private renderScene(renderer: WebGLRenderer, scene: Scene, camera: Camera): Texture {
     renderer.getDrawingBufferSize(this.size);
     const width = Math.max(1, this.size.x);
     const height = Math.max(1, this.size.y);
-    const factor = this.mode === 'ssaa2' || this.mode === 'ssaa2-gaussian' ? 2 : 1;
-    const target = this.sceneTargetFor(width * factor, height * factor, this.mode === 'msaa4' ? 4 : 0);
+    let source: Texture;
+    if (this.mode === 'msaa4') {
+      this.layers.dispose();
+      const target = this.multisampledTargetFor(width, height);
+      run('scene', () => {
+        renderer.setRenderTarget(target);
+        renderer.render(parts.scene, camera);
+        renderer.setRenderTarget(null);
+      });
+      this.wholeFrames.head++;
+      this.wholeFrames.hair++;
+      this.wholeFrames.overlay++;
+      this.shown = target;
+      source = target.texture;
+    } else {
+      this.multisampled?.dispose();
+      this.multisampled = null;
+      const factor = this.mode === 'ssaa2' || this.mode === 'ssaa2-gaussian' ? 2 : 1;
+      source = this.layers.render(renderer, parts, camera, width * factor, height * factor, redraw, run);
+      this.shown = this.layers.target;
+    }
+    run('output', () => this.renderOutput(renderer, source, hairRect));
+  }
 
-    renderer.setRenderTarget(target);
-    renderer.render(scene, camera);
-    renderer.setRenderTarget(null);
-    return target.texture;
+  /** The kept layers are gone (the GL context was lost and is back): made and drawn anew on the next frame. */
+  forgetLayers(): void {
+    this.layers.dispose();
   }
 
   private renderOutput(renderer: WebGLRenderer, source: Texture, hairRect: PixelRect | null): void {
@@ -146,9 +161,10 @@ export class FramePipeline {
   }
 
   dispose(): void {
-    this.scene?.dispose();
+    this.multisampled?.dispose();
+    this.layers.destroy();
     for (const material of this.outputs.values()) material.dispose();
-    this.quad.geometry.dispose();
+    this.quad.dispose();
   }
 
   private output(renderer: WebGLRenderer, source: Texture, kernel: number, rect: PixelRect | null, into: WebGLRenderTarget | null = null, alpha = false): void {
@@ -168,42 +184,23 @@ export class FramePipeline {
     }
     const image = source.image as { width: number; height: number };
     (material.uniforms.uSourceTexel!.value as Vector2).set(1 / image.width, 1 / image.height);
-    this.pass(renderer, material, source, rect, into);
+    material.uniforms.uScene!.value = source;
+    this.quad.draw(renderer, material, into, rect);
   }
 
-  private pass(renderer: WebGLRenderer, material: RawShaderMaterial, source: Texture, rect: PixelRect | null, into: WebGLRenderTarget | null = null): void {
-    if (material.uniforms.uScene) material.uniforms.uScene.value = source;
-    this.quad.material = material;
-    renderer.setRenderTarget(into);
-    const autoClear = renderer.autoClear;
-    renderer.autoClear = false;
-    if (rect) {
-      // Scissor rectangles are in CSS pixels for the canvas in three.js.
-      const ratio = into ? 1 : renderer.getPixelRatio();
-      this.scissor.set(rect.x / ratio, rect.y / ratio, rect.width / ratio, rect.height / ratio);
-      renderer.setScissor(this.scissor);
-      renderer.setScissorTest(true);
-    }
-    renderer.render(this.quadScene, this.quadCamera);
-    if (rect) renderer.setScissorTest(false);
-    renderer.autoClear = autoClear;
-  }
-
-  private sceneTargetFor(width: number, height: number, samples: number): WebGLRenderTarget {
-    const key = `${width}x${height}x${samples}`;
-    if (!this.scene || this.sceneKey !== key) {
-      this.scene?.dispose();
-      this.scene = new WebGLRenderTarget(width, height, {
+  private multisampledTargetFor(width: number, height: number): WebGLRenderTarget {
+    const key = `${width}x${height}`;
+    if (!this.multisampled || this.multisampledKey !== key) {
+      this.multisampled?.dispose();
+      this.multisampled = new WebGLRenderTarget(width, height, {
         type: HalfFloatType,
-        samples,
+        samples: 4,
         depthBuffer: true,
         minFilter: LinearFilter,
         magFilter: LinearFilter,
       });
-      this.sceneKey = key;
+      this.multisampledKey = key;
     }
-    return this.scene;
+    return this.multisampled;
   }
-
-
 }

@@ -1,6 +1,7 @@
 import type { Studio } from '../../app/Studio';
 import { setDensity } from '../../model/ops';
 import { gpuFinish, hidePanels } from './gpu';
+import { scalpPixel } from './scalpPixel';
 
 /**
  * `edit.density_dab_ms` and `edit.full_regen_ms`: one density dab of the
@@ -76,19 +77,4 @@ export async function benchDensityDab(studio: Studio, dabs: number, regens: numb
     studio.editor.setTool('style');
     await studio.idle.whenIdle();
   }
-}
-
-/** A canvas pixel (CSS) over the scalp, facing the camera: the centroid of a scalp triangle the picker finds there. */
-function scalpPixel(studio: Studio): { x: number; y: number } {
-  const { editor, head } = studio;
-  const c = head.topology.centroids;
-  for (let k = 0; k < head.scalpTriangles.length; k += 97) {
-    const t = head.scalpTriangles[k]!;
-    const p = editor.screen.project([c[t * 3]!, c[t * 3 + 1]!, c[t * 3 + 2]!]);
-    if (!p.inFront || p.x < 0 || p.y < 0 || p.x > editor.screen.width || p.y > editor.screen.height) continue;
-    const ndc = editor.screen.ndc(p.x, p.y);
-    const hit = editor.picker.pickScalp(editor.screen.camera, ndc.x, ndc.y, { width: editor.screen.width, height: editor.screen.height }, 0);
-    if (hit?.triangle === t) return { x: p.x, y: p.y };
-  }
-  throw new Error('no scalp in view to dab on');
 }

@@ -1,0 +1,94 @@
+import type { Studio } from '../../app/Studio';
+import type { HairStyle } from '../../model/HairStyle';
+import { gpuFinish, hidePanels } from './gpu';
+import { firePointer, scalpPixelToward } from './scalpPixel';
+
+/** What the brush benchmark measured: ms per dab, and what a dab changed. */
+export interface BrushDabRun {
+  readonly times: number[];
+  /** Wisps one dab changed (the last). */
+  readonly wisps: number;
+  /** m: the brush radius that touched them. */
+  readonly radius: number;
+  readonly strands: number;
+}
+
+/** The brush radii tried, m, smallest first: the first whose dab changes `WISPS_WANTED` wisps or more is timed. */
+const RADII = [0.008, 0.012, 0.016, 0.02, 0.025, 0.03, 0.035, 0.04, 0.045, 0.05];
+const WISPS_WANTED = 10;
+/** CSS px the pointer travels down the screen in a dab's stroke, in one move: several millimetres on the scalp, past the comb's spacing, so one move is one dab. */
+const STROKE_PIXELS = 24;
+
+/**
+ * `edit.brush_dab_ms`: one Comb dab on the style shown, touching about ten
+ * wisps, by pointer events on the canvas (down, one move down the
+ * screen, up) through the real tool, op, hair client, worker and upload:
+ * from the pointer-down to every changed wisp's strands on the GPU (and
+ * their per-point frames). Drawing is left out, as for edit.update_ms:
+ * frames are held off and so are the panels. Each dab is undone, untimed,
+ * before the next. The tool is driven only by events, so the benchmark
+ * follows whatever the Comb does inside.
+ */
+export async function benchBrushDab(studio: Studio, dabs: number): Promise<BrushDabRun> {
+  const { viewport, editorState: state } = studio;
+  const renderer = viewport.renderer;
+  const radiusBefore = state.brushRadius;
+  studio.editor.setTool('comb');
+  await studio.idle.whenIdle();
+  viewport.frames.suspend();
+  const showPanels = hidePanels();
+  // Up and to the front of the head: hair all round, as on the crown of a real head.
+  const from = scalpPixelToward(studio, [0, 0.7, 0.7]);
+  const to = { x: from.x, y: from.y + STROKE_PIXELS };
+  /** Waits for the hair client's jobs (frames are held, so idle means the worker is done) and uploads what came back. */
+  const uploaded = async (): Promise<void> => {
+    await studio.idle.whenIdle();
+    studio.scene.hair.prepare(renderer);
+    gpuFinish(renderer);
+  };
+  const changedWisps = (before: HairStyle, after: HairStyle): number => {
+    const old = new Map(before.wisps.map((w) => [w.id, w]));
+    return after.wisps.filter((w) => old.get(w.id) !== w).length;
+  };
+  const dab = async (): Promise<{ ms: number; wisps: number }> => {
+    const before = studio.store.current;
+    const start = performance.now();
+    firePointer(studio, 'pointerdown', from, 13);
+    firePointer(studio, 'pointermove', to, 13);
+    firePointer(studio, 'pointerup', to, 13);
+    await uploaded();
+    const ms = performance.now() - start;
+    const wisps = changedWisps(before, studio.store.current);
+    if (wisps > 0) {
+      studio.session.undo();
+      await uploaded();
+    }
+    return { ms, wisps };
+  };
+  try {
+    gpuFinish(renderer);
+    let radius = RADII[0]!;
+    let wisps = 0;
+    for (radius of RADII) {
+      state.brushRadius = radius;
+      state.changed();
+      wisps = (await dab()).wisps;
+      if (wisps >= WISPS_WANTED) break;
+    }
+    if (wisps === 0) throw new Error('the comb changed nothing: the dab missed the hair');
+    const times: number[] = [];
+    for (let i = 0; i < dabs; i++) {
+      const run = await dab();
+      times.push(run.ms);
+      wisps = run.wisps;
+    }
+    return { times, wisps, radius, strands: studio.hair.counts().strands };
+  } finally {
+    showPanels();
+    viewport.frames.resume();
+    state.brushRadius = radiusBefore;
+    state.changed();
+    studio.editor.setTool('style');
+    await studio.idle.whenIdle();
+  }
+}
