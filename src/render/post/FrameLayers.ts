@@ -99,6 +99,17 @@ export class FrameLayers {
     this.key = '';
   }
 
+  /**
+   * The GL context was lost and is back: the targets' GL objects went with
+   * the old context, so they are dropped, not disposed (deleting an object
+   * of a lost context is an INVALID_OPERATION), and made anew next frame.
+   */
+  forget(): void {
+    this.head = this.hair = this.frame = null;
+    this.depth = null;
+    this.key = '';
+  }
+
   /** Frees what is held, for good. */
   destroy(): void {
     this.dispose();

@@ -119,7 +119,7 @@ export class FramePipeline {
 
   /** The kept layers are gone (the GL context was lost and is back): made and drawn anew on the next frame. */
   forgetLayers(): void {
-    this.layers.dispose();
+    this.layers.forget();
   }
 
   private renderOutput(renderer: WebGLRenderer, source: Texture, hairRect: PixelRect | null): void {
