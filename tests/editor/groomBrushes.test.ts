@@ -3,7 +3,7 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import type { BrushName } from '../../src/editor/EditorState';
 import { ScalpPicker } from '../../src/editor/ScalpPicker';
 import { ScreenSpace } from '../../src/editor/ScreenSpace';
-import { groomBrushes } from '../../src/editor/tools/groomBrushes';
+import { groomBrushes, stepOnSurface } from '../../src/editor/tools/groomBrushes';
 import type { HeadMesh } from '../../src/geometry/head/HeadMesh';
 import { buildMannequinHead } from '../../src/geometry/head/mannequin';
 import { deepFreeze } from '../../src/model/deepFreeze';
@@ -187,5 +187,24 @@ describe('where a hair brush lands', () => {
     });
     expect(off).toBeDefined();
     expect(brush(h, 'cut').down(off!)).toBe(true);
+  });
+});
+
+describe("the comb's step", () => {
+  const dab = (previous: Vec3, center: Vec3, axis: Vec3) => ({ head, center, previous, axis, radius: 0.02, strength: 1, falloff: 'none' as const, depth: 0.03 });
+  it('is the pointer move across the view, not the hop from hair in front to the skin behind it', () => {
+    // Seen from +x: the previous dab landed on hair 1.5 cm in front of the skin, this one on the skin 1 cm lower.
+    const step = stepOnSurface(dab([0.095, 0.05, 0], [0.08, 0.04, 0], [-1, 0, 0]), [1, 0, 0]);
+    const d = [step.center[0] - step.previous[0], step.center[1] - step.previous[1], step.center[2] - step.previous[2]];
+    expect(d[0]).toBeCloseTo(0, 9);
+    expect(d[1]).toBeCloseTo(-0.01, 9);
+    expect(d[2]).toBeCloseTo(0, 9);
+  });
+  it('on a slope keeps the slope: the move across the view lies in the plane of the skin', () => {
+    const n: Vec3 = [Math.SQRT1_2, Math.SQRT1_2, 0];
+    const step = stepOnSurface(dab([0.05, 0.1, 0], [0.05, 0.09, 0], [-1, 0, 0]), n);
+    const d = [step.center[0] - step.previous[0], step.center[1] - step.previous[1], step.center[2] - step.previous[2]];
+    expect(d[0] * n[0] + d[1] * n[1] + d[2] * n[2]).toBeCloseTo(0, 9);
+    expect(d[1]).toBeCloseTo(-0.01, 9);
   });
 });

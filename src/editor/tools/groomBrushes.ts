@@ -15,6 +15,7 @@ import {
   strandsUnderBrush,
 } from '../../model/ops';
 import type { StrokeDab } from '../../model/ops/brushes/BrushDab';
+import type { Vec3 } from '../../model/HairStyle';
 import type { BrushName } from '../EditorState';
 import { BrushTool, withMirrorTwins, type BrushHit } from './BrushTool';
 import type { ToolContext } from './Tool';
@@ -37,8 +38,36 @@ export function dabAt(c: ToolContext, hit: BrushHit, previous: BrushHit | null):
   };
 }
 
-/** An op a key-strand brush runs at each dab; `shift`: Shift was held as the stroke began. */
-type StrandOp = (style: HairStyle, dab: StrokeDab, shift: boolean) => HairStyle;
+/** |cos| of the angle between the view and the surface's normal below which a step is not carried further along the surface. */
+const GRAZING = 0.25;
+
+/**
+ * The dab with its step (previous → centre) made the way the pointer moved
+ * across the view, carried onto the surface under the brush: the step less
+ * its part along the view axis, then moved along that axis until it lies in
+ * the plane of `normal` (the skin's at a skin hit; facing the camera on
+ * hair). The raw step between two hits can point into the view: a big ring
+ * lands on the nearest hair within it, a centimetre or more in front of the
+ * skin, then on the skin again, and a comb laid along the skin that way
+ * turned "down the side" into "up and over". On skin seen square the result
+ * is the step as it was; on a slope (the top of the head from above) it keeps
+ * the slope's fall, as the step between two skin hits does.
+ */
+export function stepOnSurface(dab: StrokeDab, normal: Vec3): StrokeDab {
+  const { center, previous, axis } = dab;
+  const dot = (a: Vec3, b: Vec3): number => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  const l2 = dot(axis, axis) || 1;
+  const raw: Vec3 = [center[0] - previous[0], center[1] - previous[1], center[2] - previous[2]];
+  const along = dot(raw, axis) / l2;
+  const across: Vec3 = [raw[0] - along * axis[0], raw[1] - along * axis[1], raw[2] - along * axis[2]];
+  const facing = dot(axis, normal) / Math.sqrt(l2);
+  const t = -dot(across, normal) / (facing < 0 ? Math.min(facing, -GRAZING) : Math.max(facing, GRAZING)) / Math.sqrt(l2);
+  const step: Vec3 = [across[0] + t * axis[0], across[1] + t * axis[1], across[2] + t * axis[2]];
+  return { ...dab, previous: [center[0] - step[0], center[1] - step[1], center[2] - step[2]] };
+}
+
+/** An op a key-strand brush runs at each dab; `shift`: Shift was held as the stroke began; `hit`: where the brush is. */
+type StrandOp = (style: HairStyle, dab: StrokeDab, shift: boolean, hit: BrushHit) => HairStyle;
 
 /**
  * A brush on key strands: each dab runs its op on the document as the
@@ -56,7 +85,7 @@ function strandBrush(c: ToolContext, label: string, op: StrandOp, moves = false,
     dab(stroke, hit, previous) {
       // A brush that moves hair along the stroke has no direction before its second dab.
       if (moves && !previous) return;
-      c.session.accumulate((doc) => op(doc, dabAt(c, hit, previous), stroke.shift), 'changed');
+      c.session.accumulate((doc) => op(doc, dabAt(c, hit, previous), stroke.shift, hit), 'changed');
     },
   });
 }
@@ -133,7 +162,7 @@ function selectBrush(c: ToolContext): BrushTool<{ remove: boolean; selected: Set
 /** Every groom brush but Density (its own file), by name. */
 export function groomBrushes(c: ToolContext): Record<Exclude<BrushName, 'density'>, BrushTool<unknown>> {
   return {
-    comb: strandBrush(c, 'Comb', (doc, dab) => combStrands(doc, dab), true),
+    comb: strandBrush(c, 'Comb', (doc, dab, _shift, hit) => combStrands(doc, stepOnSurface(dab, hit.normal)), true),
     smooth: strandBrush(c, 'Smooth', (doc, dab) => smoothStrands(doc, dab)),
     puff: strandBrush(c, 'Puff', (doc, dab) => puffStrands(doc, dab)),
     pinch: strandBrush(c, 'Pinch', (doc, dab) => pinchStrands(doc, dab)),
