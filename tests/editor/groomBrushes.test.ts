@@ -168,12 +168,34 @@ describe('brushes that add, delete and select wisps', () => {
   });
 
   it('slide: a stroke over the scalp moves the roots under it along the stroke', () => {
-    const h = harness();
+    const h = toolHarness(head, picker, screen, preset, []);
+    h.c.state.brushRadius = 0.015;
+    h.c.state.brushStrength = 0.8;
     drag(brush(h, 'slide'), ACROSS_SIDE);
     const pairs = changed(preset, h.store.current);
     expect(pairs.length).toBeGreaterThan(0);
     const moved = pairs.reduce((sum, [a, b]) => sum + b.keyStrand[0]![2] - a.keyStrand[0]![2], 0) / pairs.length;
     expect(moved).toBeGreaterThan(0.001);
+  });
+
+  it('slide: a stroke that leaves scalp bare says how many triangles, and how to cover them', () => {
+    const reports: string[] = [];
+    const h = toolHarness(head, picker, screen, preset, reports);
+    h.c.state.brushRadius = 0.015;
+    h.c.state.brushStrength = 1;
+    const covered = (style: HairStyle): number => new Set(style.wisps.flatMap((w) => w.triangles)).size;
+    drag(brush(h, 'slide'), line(260, 150, 140, 150, 24));
+    const bared = covered(preset) - covered(h.store.current);
+    expect(bared).toBeGreaterThan(0);
+    expect(reports).toEqual([`Slide left ${bared} scalp triangles bare behind the wisps it moved: the Add brush (A) or Fill (F) covers them.`]);
+    // Escape takes the stroke back, and says nothing.
+    reports.length = 0;
+    const again = toolHarness(head, picker, screen, preset, reports);
+    const tool = brush(again, 'slide');
+    tool.down(pointerAt(260, 150));
+    for (const p of line(260, 150, 140, 150, 24).slice(1)) tool.move(p);
+    tool.cancel();
+    expect(reports).toEqual([]);
   });
 });
 

@@ -44,6 +44,8 @@ export interface BrushAction<S> {
   start(hit: BrushHit, p: PointerInfo): S | null;
   /** One dab; `previous` is the dab before it in this stroke (null for the first, right after start). */
   dab(stroke: S, hit: BrushHit, previous: BrushHit | null): void;
+  /** The stroke is over and kept (not after Escape): a last word to the user, say. */
+  finish?(stroke: S): void;
 }
 
 /** m: hair this much nearer the camera than the skin under it is what a hair brush lands on (combed hair rests 4 mm up). */
@@ -95,9 +97,11 @@ export class BrushTool<S> implements Tool {
   }
 
   private end(keep: boolean): void {
-    if (!this.stroke) return;
+    const stroke = this.stroke;
+    if (!stroke) return;
     this.stroke = null;
     if (this.action.label !== null) endEdit(this.c, keep);
+    if (keep) this.action.finish?.(stroke.state);
   }
 
   private showRing(hit: BrushHit | null): void {

@@ -159,6 +159,37 @@ function selectBrush(c: ToolContext): BrushTool<{ remove: boolean; selected: Set
   });
 }
 
+/** Scalp triangles some wisp of `style` grows on. */
+function coveredTriangles(style: HairStyle): number {
+  const covered = new Set<number>();
+  for (const wisp of style.wisps) for (const t of wisp.triangles) covered.add(t);
+  return covered.size;
+}
+
+/**
+ * Slide: re-anchors the wisps under the ring along the stroke. A wisp moves
+ * only onto scalp no other wisp holds, so on a covered head a long slide
+ * leaves bare scalp behind the wisps it moved; the stroke says so, and how
+ * to cover it, rather than leave a bald strip to be found later.
+ */
+function slideBrush(c: ToolContext): BrushTool<{ covered: number }> {
+  return new BrushTool<{ covered: number }>(c, {
+    label: 'Slide roots',
+    target: 'scalp',
+    spacing: MOVE_STEP,
+    radius: () => c.state.brushRadius,
+    start: () => ({ covered: coveredTriangles(c.session.current) }),
+    dab(_stroke, hit, previous) {
+      if (!previous) return;
+      c.session.accumulate((doc) => slideRoots(doc, dabAt(c, hit, previous)), 'changed');
+    },
+    finish(stroke) {
+      const bared = stroke.covered - coveredTriangles(c.session.current);
+      if (bared > 0) c.report(`Slide left ${bared} scalp triangle${bared === 1 ? '' : 's'} bare behind the wisps it moved: the Add brush (A) or Fill (F) covers them.`);
+    },
+  });
+}
+
 /** Every groom brush but Density (its own file), by name. */
 export function groomBrushes(c: ToolContext): Record<Exclude<BrushName, 'density'>, BrushTool<unknown>> {
   return {
@@ -167,7 +198,7 @@ export function groomBrushes(c: ToolContext): Record<Exclude<BrushName, 'density
     puff: strandBrush(c, 'Puff', (doc, dab) => puffStrands(doc, dab)),
     pinch: strandBrush(c, 'Pinch', (doc, dab) => pinchStrands(doc, dab)),
     'snake-hook': strandBrush(c, 'Snake hook', (doc, dab) => snakeHookStrands(doc, dab), true),
-    slide: strandBrush(c, 'Slide roots', (doc, dab) => slideRoots(doc, dab), true, 'scalp'),
+    slide: slideBrush(c),
     grow: strandBrush(c, 'Grow / shrink', (doc, dab, shift) => growStrands(doc, { ...dab, shrink: shift })),
     cut: strandBrush(c, 'Cut', (doc, dab) => cutStrands(doc, dab)),
     add: addBrush(c),
