@@ -4,7 +4,8 @@ import type { HeadMesh } from '../../../../src/geometry/head/HeadMesh';
 import type { HairStyle, Vec3 } from '../../../../src/model/HairStyle';
 import { puffStrands } from '../../../../src/model/ops';
 import { BRUSH_LIFT } from '../../../../src/model/ops/brushes/settleKeyStrand';
-import { arcFractions, sampleStrand, segmentLengths, strandsUnderBrush } from '../../../../src/model/ops/brushes/strandsUnderBrush';
+import { PUFF_RATE, PUFF_REACH, puffReach } from '../../../../src/model/ops/brushes/puffStrands';
+import { segmentLengths, strandsUnderBrush } from '../../../../src/model/ops/brushes/strandsUnderBrush';
 import { anchorNormal } from '../../../../src/model/scalpAnchor';
 import { runs, scaledTimeout } from '../../../fuzzSettings';
 import { arbitraryDab, dabFrom, dabOn, dot, expectBrushInvariants, loadFixture, norm, splinePoint, sub } from './brushFixtures';
@@ -24,12 +25,17 @@ function elevation(points: readonly Vec3[], n: Vec3): number {
 /**
  * How far Puff may move the tip: a span turned by f toward the normal moves
  * its end by at most 2f|n − d| ≤ 4f, so the tip by Σ 4·Lᵢ·fᵢ, plus a lift
- * out of the skin.
+ * out of the skin. Only spans that start within PUFF_REACH of the root turn.
  */
 function tipBound(points: readonly Vec3[], strength: number, weight: number): number {
-  const s = arcFractions(sampleStrand(points));
   const lengths = segmentLengths(points);
-  return lengths.reduce((sum, l, i) => (i === 0 ? sum : sum + 4 * l * strength * weight * (1 - s[i - 1]!) ** 2), 0) + 1.05 * BRUSH_LIFT;
+  let along = 0;
+  let bound = 1.05 * BRUSH_LIFT;
+  for (let i = 1; i < points.length; i++) {
+    bound += 4 * lengths[i]! * strength * weight * PUFF_RATE * puffReach(along);
+    along += lengths[i]!;
+  }
+  return bound;
 }
 
 describe('puffStrands', () => {
@@ -44,6 +50,22 @@ describe('puffStrands', () => {
       expect(norm(sub(after.at(-1)!, wisp.keyStrand.at(-1)!))).toBeLessThanOrEqual(tipBound(wisp.keyStrand, 0.5, weight));
       expect(after[0]).toBe(wisp.keyStrand[0]);
     }
+  });
+
+  it('stands long hair out at the roots, not the whole strand: a stroke moves the tip of the longest strand no more than its first PUFF_REACH could swing', () => {
+    const wisp = style.wisps.reduce((a, b) => (segmentLengths(b.keyStrand).reduce((x, y) => x + y) > segmentLengths(a.keyStrand).reduce((x, y) => x + y) ? b : a));
+    const index = style.wisps.indexOf(wisp);
+    let now = style;
+    // Twenty dabs at full strength on the same spot: a long stroke held over one wisp.
+    for (let k = 0; k < 20; k++) now = puffStrands(now, dabOn(head, now.wisps[index]!, splinePoint(now.wisps[index]!, 2), { radius: 0.02, strength: 1 }));
+    const after = now.wisps[index]!.keyStrand;
+    const n = anchorNormal(head, wisp.triangles[0]!);
+    expect(elevation(after, n)).toBeGreaterThan(elevation(wisp.keyStrand, n) + 0.3);
+    // The reach, plus the span that starts inside it (a key strand's spans are centimetres long), swung through a right angle.
+    const lengths = segmentLengths(wisp.keyStrand);
+    let swing = 0;
+    for (let i = 1, along = 0; i < lengths.length && along < PUFF_REACH; along += lengths[i]!, i++) swing += lengths[i]!;
+    expect(norm(sub(after.at(-1)!, wisp.keyStrand.at(-1)!))).toBeLessThanOrEqual(Math.SQRT2 * swing + 2 * BRUSH_LIFT);
   });
 
   it('keeps every span its length', () => {
