@@ -4,8 +4,8 @@ import type { BrushDab } from './BrushDab';
 import { settleStrand } from './settleKeyStrand';
 import { editKeyStrands, segmentLengths, strandsUnderBrush } from './strandsUnderBrush';
 
-/** Share of the way to the scalp normal a root span turns in one dab at full strength: a stroke of dabs stands hair up little by little. */
-export const PUFF_RATE = 0.25;
+/** Share of the way to the scalp normal a root span turns in one dab at full strength. A dab comes every 2 mm of a stroke, so a ring passing over a strand dabs it 10-40 times: one pass at full strength stands it a third to two thirds of the way up. */
+export const PUFF_RATE = 0.05;
 /** m: the length from the root that Puff stands up (fading to nothing there); the rest of the strand follows, its shape kept. */
 export const PUFF_REACH = 0.04;
 

@@ -43,11 +43,12 @@ describe('puffStrands', () => {
     for (const index of [2, 30, 77, 120]) {
       const wisp = style.wisps[index]!;
       const n = anchorNormal(head, wisp.triangles[0]!);
-      const dab = dabOn(head, wisp, splinePoint(wisp, 5), { radius: 0.015, strength: 0.5 });
+      const dab = dabOn(head, wisp, splinePoint(wisp, 5), { radius: 0.015, strength: 1 });
       const weight = strandsUnderBrush(style, dab).find((t) => t.index === index)!.weight;
       const after = puffStrands(style, dab).wisps[index]!.keyStrand;
-      expect(elevation(after, n)).toBeGreaterThan(elevation(wisp.keyStrand, n) + 0.05);
-      expect(norm(sub(after.at(-1)!, wisp.keyStrand.at(-1)!))).toBeLessThanOrEqual(tipBound(wisp.keyStrand, 0.5, weight));
+      // One dab turns the root span PUFF_RATE × weight of the way: at least a quarter of that, in radians (less than all of it where the span already rises).
+      expect(elevation(after, n)).toBeGreaterThan(elevation(wisp.keyStrand, n) + 0.25 * PUFF_RATE * weight);
+      expect(norm(sub(after.at(-1)!, wisp.keyStrand.at(-1)!))).toBeLessThanOrEqual(tipBound(wisp.keyStrand, 1, weight));
       expect(after[0]).toBe(wisp.keyStrand[0]);
     }
   });
