@@ -188,6 +188,12 @@ describe('brushes that add, delete and select wisps', () => {
     const bared = covered(preset) - covered(h.store.current);
     expect(bared).toBeGreaterThan(0);
     expect(reports).toEqual([`Slide left ${bared} scalp triangles bare behind the wisps it moved: the Add brush (A) or Fill (F) covers them.`]);
+    // A press on the hair with no slide to speak of moves nothing, and says why.
+    reports.length = 0;
+    const still = toolHarness(head, picker, screen, preset, reports);
+    drag(brush(still, 'slide'), line(230, 150, 230, 150.5, 2));
+    expect(still.store.current).toBe(preset);
+    expect(reports).toEqual(['Slide moved no roots: a wisp slides only over the scalp, onto scalp no other wisp holds. Drag along the scalp, toward bare scalp or with the wisps ahead under the ring too.']);
     // Escape takes the stroke back, and says nothing.
     reports.length = 0;
     const again = toolHarness(head, picker, screen, preset, reports);

@@ -172,18 +172,23 @@ function coveredTriangles(style: HairStyle): number {
  * leaves bare scalp behind the wisps it moved; the stroke says so, and how
  * to cover it, rather than leave a bald strip to be found later.
  */
-function slideBrush(c: ToolContext): BrushTool<{ covered: number }> {
-  return new BrushTool<{ covered: number }>(c, {
+function slideBrush(c: ToolContext): BrushTool<{ covered: number; before: HairStyle }> {
+  return new BrushTool<{ covered: number; before: HairStyle }>(c, {
     label: 'Slide roots',
     target: 'scalp',
     spacing: MOVE_STEP,
     radius: () => c.state.brushRadius,
-    start: () => ({ covered: coveredTriangles(c.session.current) }),
+    start: () => ({ covered: coveredTriangles(c.session.current), before: c.session.current }),
     dab(_stroke, hit, previous) {
       if (!previous) return;
       c.session.accumulate((doc) => slideRoots(doc, dabAt(c, hit, previous)), 'changed');
     },
     finish(stroke) {
+      // A stroke that moved nothing (off the scalp, into other wisps' ground, a click) would otherwise look like a broken brush.
+      if (c.session.current.wisps === stroke.before.wisps) {
+        c.report('Slide moved no roots: a wisp slides only over the scalp, onto scalp no other wisp holds. Drag along the scalp, toward bare scalp or with the wisps ahead under the ring too.');
+        return;
+      }
       const bared = stroke.covered - coveredTriangles(c.session.current);
       if (bared > 0) c.report(`Slide left ${bared} scalp triangle${bared === 1 ? '' : 's'} bare behind the wisps it moved: the Add brush (A) or Fill (F) covers them.`);
     },
