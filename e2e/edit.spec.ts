@@ -352,12 +352,19 @@ test.describe('undo and redo', () => {
     const combed = after.wisps.filter((w, i) => JSON.stringify(w) !== JSON.stringify(before.wisps[i]));
     expect(combed.length).toBeGreaterThan(0);
     expect(combed.length).toBeLessThan(after.wisps.length / 4);
+    let rise = 0;
     for (const w of combed) {
       const was = before.wisps.find((b) => b.id === w.id)!;
-      // The tip rose (hair lies up the head now) and the root stayed.
-      expect(w.keyStrand.at(-1)![1]).toBeGreaterThan(was.keyStrand.at(-1)![1]);
+      const up = w.keyStrand.at(-1)![1] - was.keyStrand.at(-1)![1];
+      rise += up / combed.length;
+      // No tip goes down by more than a few millimetres: a wisp at the ring's edge turns a little and gets its length
+      // back along its own curve, which can settle its tip by a millimetre or two. The root stays.
+      expect(up).toBeGreaterThan(-0.005);
       expect(w.keyStrand[0]).toEqual(was.keyStrand[0]);
     }
+    // The wisp the stroke began on, and the wisps under the ring on average, point up the head now.
+    expect(after.wisps.find((w) => w.id === start.id)!.keyStrand.at(-1)![1]).toBeGreaterThan(start.keyStrand.at(-1)![1] + 0.05);
+    expect(rise).toBeGreaterThan(0.05);
     await press(page, 'Control+z');
     await idle(page);
     expect(await docText(page)).toBe(beforeText);
