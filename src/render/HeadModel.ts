@@ -77,7 +77,11 @@ export class HeadModel {
 
   /** Per-triangle marks (TRIANGLE_MARK), or null for none: selection and wisp ownership. */
   setMarks(marks: Uint8Array | null): void {
-    this.marks = marks;
+    // The editor hands over marks on every change of its state (an undo, a tool's ring); repainting
+    // all the head's triangles for the same marks cost some 5 ms a comb dab. Compared with a copy
+    // of what was painted, so a caller refilling one array still repaints.
+    if (sameMarks(this.marks, marks)) return;
+    this.marks = marks && marks.slice();
     this.paint();
   }
 
@@ -101,4 +105,11 @@ export class HeadModel {
     this.colors.needsUpdate = true;
     this.paints++;
   }
+}
+
+function sameMarks(a: Uint8Array | null, b: Uint8Array | null): boolean {
+  if (a === null || b === null) return a === b;
+  if (a.length !== b.length) return false;
+  for (let t = 0; t < a.length; t++) if (a[t] !== b[t]) return false;
+  return true;
 }

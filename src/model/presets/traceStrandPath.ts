@@ -23,16 +23,21 @@ export interface TraceOptions {
 
 const STEP = 0.002;
 
-function gradient(grid: DistanceGrid, x: number, y: number, z: number): Vec3 {
+/** The unit gradient of the distance (central differences half a cell wide) at (x, y, z), into `out`. */
+function gradientInto(grid: DistanceGrid, x: number, y: number, z: number, out: Float64Array): void {
   const e = grid.cell * 0.5;
-  const g: Vec3 = [
-    distanceAt(grid, x + e, y, z) - distanceAt(grid, x - e, y, z),
-    distanceAt(grid, x, y + e, z) - distanceAt(grid, x, y - e, z),
-    distanceAt(grid, x, y, z + e) - distanceAt(grid, x, y, z - e),
-  ];
-  const l = Math.hypot(...g) || 1;
-  return [g[0] / l, g[1] / l, g[2] / l];
+  const gx = distanceAt(grid, x + e, y, z) - distanceAt(grid, x - e, y, z);
+  const gy = distanceAt(grid, x, y + e, z) - distanceAt(grid, x, y - e, z);
+  const gz = distanceAt(grid, x, y, z + e) - distanceAt(grid, x, y, z - e);
+  const l = Math.hypot(gx, gy, gz) || 1;
+  out[0] = gx / l;
+  out[1] = gy / l;
+  out[2] = gz / l;
 }
+
+const DOWN: Vec3 = [0, -1, 0];
+const _n = new Float64Array(3);
+const _m = new Float64Array(3);
 
 /**
  * Traces where a combed strand lies, as a polyline from its root: it leaves
@@ -40,48 +45,72 @@ function gradient(grid: DistanceGrid, x: number, y: number, z: number): Vec3 {
  * skin's tangent plane while close to the head), rises to `lift` above the
  * skin and never sinks below it — the way brushed hair rests on a head —
  * and falls under gravity once it has left the head.
+ *
+ * In plain numbers rather than a vector per step: the comb brush traces a
+ * path for every wisp under every dab.
  */
 export function traceStrandPath(grid: DistanceGrid, root: Vec3, normal: Vec3, options: TraceOptions): Vec3[] {
   const stiffness = options.stiffness ?? 60;
   const path: Vec3[] = [root];
   let p: Vec3 = root;
-  let d: Vec3 = normal;
+  let [dx, dy, dz] = normal;
+  const n = _n;
+  const m = _m;
   // Combed hair lies on the head until the head curves away beneath it
   // (the skin faces downward); from there it hangs free under gravity.
   let resting = true;
   const steps = Math.ceil(options.length / STEP);
   for (let i = 1; i <= steps; i++) {
     const travelled = i * STEP;
-    const n = gradient(grid, p[0], p[1], p[2]);
-    if (resting && n[1] < -0.2 && options.hang !== false) resting = false;
-    let want: Vec3 = resting ? options.comb(p, root) : [0, -1, 0];
+    gradientInto(grid, p[0], p[1], p[2], n);
+    if (resting && n[1]! < -0.2 && options.hang !== false) resting = false;
+    // Where it wants to go: the comb's way while resting, straight down once hanging.
+    let [wx, wy, wz] = resting ? options.comb(p, root) : DOWN;
     // Along the skin, never into it.
-    const into = want[0] * n[0] + want[1] * n[1] + want[2] * n[2];
-    if (resting || into < 0) want = [want[0] - into * n[0], want[1] - into * n[1], want[2] - into * n[2]];
-    const wl = Math.hypot(...want) || 1;
-    want = [want[0] / wl, want[1] / wl, want[2] / wl];
+    const into = wx * n[0]! + wy * n[1]! + wz * n[2]!;
+    if (resting || into < 0) {
+      wx -= into * n[0]!;
+      wy -= into * n[1]!;
+      wz -= into * n[2]!;
+    }
+    const wl = Math.hypot(wx, wy, wz) || 1;
+    wx /= wl;
+    wy /= wl;
+    wz /= wl;
     // Leave the root along the normal for the first few millimetres.
     const turn = Math.min(1, stiffness * STEP) * (travelled < 0.006 ? 0.25 : 1);
-    d = [d[0] + turn * (want[0] - d[0]), d[1] + turn * (want[1] - d[1]), d[2] + turn * (want[2] - d[2])];
-    const dl = Math.hypot(...d) || 1;
-    d = [d[0] / dl, d[1] / dl, d[2] / dl];
-    let next: Vec3 = [p[0] + d[0] * STEP, p[1] + d[1] * STEP, p[2] + d[2] * STEP];
+    dx += turn * (wx - dx);
+    dy += turn * (wy - dy);
+    dz += turn * (wz - dz);
+    const dl = Math.hypot(dx, dy, dz) || 1;
+    dx /= dl;
+    dy /= dl;
+    dz /= dl;
+    let nx = p[0] + dx * STEP;
+    let ny = p[1] + dy * STEP;
+    let nz = p[2] + dz * STEP;
     // Height above the skin: `lift` once clear of the root (reached gradually);
     // resting hair is held at it, hanging hair only kept from sinking below.
     const height = Math.min(options.lift, travelled * 0.5);
-    const skin = distanceAt(grid, next[0], next[1], next[2]);
+    const skin = distanceAt(grid, nx, ny, nz);
     if (skin < height || (resting && travelled > 0.006)) {
-      const m = gradient(grid, next[0], next[1], next[2]);
+      gradientInto(grid, nx, ny, nz, m);
       const push = height - skin;
-      next = [next[0] + m[0] * push, next[1] + m[1] * push, next[2] + m[2] * push];
-      const inward = d[0] * m[0] + d[1] * m[1] + d[2] * m[2];
+      nx += m[0]! * push;
+      ny += m[1]! * push;
+      nz += m[2]! * push;
+      const inward = dx * m[0]! + dy * m[1]! + dz * m[2]!;
       if (inward < 0 || resting) {
-        d = [d[0] - inward * m[0], d[1] - inward * m[1], d[2] - inward * m[2]];
-        const l = Math.hypot(...d) || 1;
-        d = [d[0] / l, d[1] / l, d[2] / l];
+        dx -= inward * m[0]!;
+        dy -= inward * m[1]!;
+        dz -= inward * m[2]!;
+        const l = Math.hypot(dx, dy, dz) || 1;
+        dx /= l;
+        dy /= l;
+        dz /= l;
       }
     }
-    p = next;
+    p = [nx, ny, nz];
     path.push(p);
     if (options.hemY !== undefined && p[1] < options.hemY && travelled > 0.03) break;
   }
@@ -157,7 +186,7 @@ export function controlPointsBending(path: readonly Vec3[], count: number, bend:
 }
 
 /** `count` points of a polyline at even steps of a measure that grows along it (`measure[i]` at point i), ends included. */
-function evenlyAlong(path: readonly Vec3[], measure: readonly number[], count: number): Vec3[] {
+export function evenlyAlong(path: readonly Vec3[], measure: readonly number[], count: number): Vec3[] {
   const lengths = measure;
   const total = lengths[lengths.length - 1]!;
   const points: Vec3[] = [];

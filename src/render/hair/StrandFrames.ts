@@ -21,6 +21,8 @@ import { STRAND_TEXTURE_WIDTH } from './StrandTexture';
 
 /** Bytes a point: one 32-bit word (hair_frame.glsl packs it). */
 const BYTES_PER_POINT = 4;
+/** Clip-space x of a band's far corner (see setBands): a power of two, exact in float32. */
+const FAR = 2 ** 20;
 
 /**
  * Per strand point, worked out once rather than for every ribbon vertex that
@@ -28,7 +30,7 @@ const BYTES_PER_POINT = 4;
  * hair (strand_frames.frag), in a half-float texture laid out like the
  * strand texture. Rows are recomputed where points were uploaded, and all
  * of them when the shadow maps change: every range of rows in one pass, as
- * a band of two triangles each (a pass over a render target costs about as
+ * a band of one triangle each (a pass over a render target costs about as
  * much in software as some ten rows of frames, and a scissored full-screen
  * triangle pays for all the target's rows: a dab's eight wisps, eight
  * ranges apart, took 50 ms so, 20 this way).
@@ -40,7 +42,7 @@ export class StrandFrames {
   private readonly camera = new OrthographicCamera(-1, 1, 1, -1, 0, 1);
   private readonly bands: BufferGeometry;
   /** Room for this many ranges' bands (grown when a pass needs more). */
-  private bandCorners = new Float32Array(64 * 18);
+  private bandCorners = new Float32Array(64 * 9);
 
   constructor(ribbonUniforms: Record<string, IUniform>) {
     registerShaderChunks();
@@ -96,11 +98,21 @@ export class StrandFrames {
     this.material.dispose();
   }
 
-  /** Writes a band of two triangles over each range's rows (clip space); returns the vertices to draw. */
+  /**
+   * Writes one triangle over each range's rows (clip space); returns the
+   * vertices to draw. Each is a sliver: its bottom edge runs along the
+   * band's first row, its top from the band's last row at the left edge
+   * to a point far off to the right, so the clipped part (x ≤ 1) is the
+   * band, its top edge off by under a hundredth of a pixel over the 4096
+   * texels. Not two triangles: in software their shared diagonal crosses
+   * some two thousand 2x2 pixel quads, each shaded once for either side,
+   * about two rows of frames more per band (ten bands of four rows took
+   * 32 ms so in SwiftShader, 26 as slivers: as much as one band of forty).
+   */
   private setBands(ranges: readonly RowRange[]): number {
     const rows = this.target.height;
-    if (this.bandCorners.length < ranges.length * 18) {
-      this.bandCorners = new Float32Array(ranges.length * 18 * 2);
+    if (this.bandCorners.length < ranges.length * 9) {
+      this.bandCorners = new Float32Array(ranges.length * 9 * 2);
       this.bands.setAttribute('position', new BufferAttribute(this.bandCorners, 3));
     }
     const corners = this.bandCorners;
@@ -111,21 +123,15 @@ export class StrandFrames {
       if (hi <= lo) continue;
       const y0 = (lo / rows) * 2 - 1;
       const y1 = (hi / rows) * 2 - 1;
-      // Two triangles, (-1,y0) (1,y0) (1,y1) and (-1,y0) (1,y1) (-1,y1); z stays 0.
+      // (-1,y0) (FAR,y0) (-1,y1); z stays 0.
       const o = v * 3;
       corners[o] = -1;
       corners[o + 1] = y0;
-      corners[o + 3] = 1;
+      corners[o + 3] = FAR;
       corners[o + 4] = y0;
-      corners[o + 6] = 1;
+      corners[o + 6] = -1;
       corners[o + 7] = y1;
-      corners[o + 9] = -1;
-      corners[o + 10] = y0;
-      corners[o + 12] = 1;
-      corners[o + 13] = y1;
-      corners[o + 15] = -1;
-      corners[o + 16] = y1;
-      v += 6;
+      v += 3;
     }
     this.bands.setDrawRange(0, v);
     this.bands.attributes.position!.needsUpdate = true;

@@ -22,7 +22,7 @@ export function combStrands(style: HairStyle, dab: StrokeDab): HairStyle {
   const direction: Vec3 = [step[0] / l, step[1] / l, step[2] / l];
   return editKeyStrands(style, strandsUnderBrush(style, dab), ({ wisp, weight, samples }) => {
     const old = wisp.keyStrand;
-    const target = combKeyStrand(dab.head, wisp, direction);
+    const target = combKeyStrand(dab.head, wisp, direction, samples.length);
     const s = arcFractions(samples);
     const blended: Vec3[] = [old[0]!];
     for (let i = 1; i < old.length; i++) {

@@ -1,9 +1,10 @@
-import { centripetalCatmullRom } from '../../../geometry/spline/catmullRom';
+import { centripetalCatmullRom, type CatmullRomCurve } from '../../../geometry/spline/catmullRom';
 import { sampleByArcLength } from '../../../geometry/spline/sampleByArcLength';
 import { deepFreeze } from '../../deepFreeze';
 import type { HairStyle, Vec3, Wisp } from '../../HairStyle';
 import { LIMITS } from '../../limits';
 import type { BrushDab, RootFalloff } from './BrushDab';
+import { rootsMayReach, splineMayReach } from './brushReach';
 
 /**
  * What every key-strand brush shares: which wisps' key strands lie under
@@ -86,7 +87,11 @@ export function rootFalloff(curve: RootFalloff, s: number): number {
 
 /** The spline through `points` sampled about every SAMPLE_SPACING. */
 export function sampleStrand(points: readonly Vec3[]): StrandSamples {
-  const curve = centripetalCatmullRom(points.flat());
+  return sampleCurve(centripetalCatmullRom(points.flat()), points);
+}
+
+/** `curve` (the spline through `points`) sampled about every SAMPLE_SPACING. */
+function sampleCurve(curve: CatmullRomCurve, points: readonly Vec3[]): StrandSamples {
   // The count is set from the control polygon, which the spline's length is close to.
   const count = Math.min(MAX_SAMPLES, Math.max(2, Math.ceil(polygonLength(points) / SAMPLE_SPACING) + 1));
   const { positions, params, length } = sampleByArcLength(curve, count);
@@ -106,11 +111,14 @@ export function strandsUnderBrush(style: HairStyle, dab: BrushDab): StrandUnderB
   const out: StrandUnderBrush[] = [];
   const centroids = dab.head.topology.centroids;
   style.wisps.forEach((wisp, index) => {
-    const byStrand = mayReach(c, wisp.keyStrand);
+    const curve = mayReach(c, wisp.keyStrand) ? centripetalCatmullRom(wisp.keyStrand.flat()) : null;
+    const byStrand = curve !== null && splineMayReach(c, curve);
     let rootWeight = 0;
-    for (const t of wisp.triangles) rootWeight = Math.max(rootWeight, radialWeight(c, centroids[t * 3]!, centroids[t * 3 + 1]!, centroids[t * 3 + 2]!));
+    if (rootsMayReach(c, wisp.triangles, centroids)) {
+      for (const t of wisp.triangles) rootWeight = Math.max(rootWeight, radialWeight(c, centroids[t * 3]!, centroids[t * 3 + 1]!, centroids[t * 3 + 2]!));
+    }
     if (!byStrand && rootWeight === 0) return;
-    const samples = sampleStrand(wisp.keyStrand);
+    const samples = sampleCurve(curve ?? centripetalCatmullRom(wisp.keyStrand.flat()), wisp.keyStrand);
     let weight = 0;
     let nearest = 0;
     const p = samples.positions;
@@ -127,9 +135,10 @@ export function strandsUnderBrush(style: HairStyle, dab: BrushDab): StrandUnderB
 }
 
 /**
- * A cheap test before sampling: a spline span stays within its chord's
- * length of its ends, so a strand none of whose control points comes
- * within radius + its longest span of the line cannot be under the brush.
+ * The cheapest test, before the curve is even built: a spline span stays
+ * within its chord's length of its ends, so a strand none of whose control
+ * points comes within radius + its longest span of the line cannot be under
+ * the brush. What passes is tested again, tighter, by splineMayReach.
  */
 function mayReach(c: BrushCylinder, points: readonly Vec3[]): boolean {
   let span = 0;
