@@ -65,7 +65,7 @@ if (unit) {
 }
 
 // 3. Browser tests.
-const playwrightJson = join(reports, 'playwright.json');
+const playwrightJson = join(reports, process.env.E2E_PORT ? `playwright-${process.env.E2E_PORT}.json` : 'playwright.json');
 const e2eOk = step('browser tests (playwright)', bin('playwright'), ['test']);
 const e2e = existsSync(playwrightJson) ? readJson(playwrightJson) : null;
 if (e2e?.stats) {
