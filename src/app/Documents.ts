@@ -205,7 +205,9 @@ export class Documents {
 
   private showTitle(): void {
     const name = this.host.store.current.name || 'Untitled';
-    document.title = `${this.unsaved ? '• ' : ''}${name} — Hair Studio`;
+    const title = `${this.unsaved ? '• ' : ''}${name} — Hair Studio`;
+    // The store changes on every brush dab; setting the same title again still cost the browser some 4 ms.
+    if (document.title !== title) document.title = title;
   }
 
   /** Style text pasted onto the studio (not into a field) opens it; anything else is left alone. */
