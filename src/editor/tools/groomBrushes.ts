@@ -1,5 +1,6 @@
-import type { HairStyle, WispId } from '../../model/HairStyle';
+import type { HairStyle, Vec3, WispId } from '../../model/HairStyle';
 import {
+  bareScalp,
   combStrands,
   cutStrands,
   deleteWisp,
@@ -15,7 +16,6 @@ import {
   strandsUnderBrush,
 } from '../../model/ops';
 import type { StrokeDab } from '../../model/ops/brushes/BrushDab';
-import type { Vec3 } from '../../model/HairStyle';
 import type { BrushName } from '../EditorState';
 import { BrushTool, withMirrorTwins, type BrushHit } from './BrushTool';
 import type { ToolContext } from './Tool';
@@ -159,26 +159,19 @@ function selectBrush(c: ToolContext): BrushTool<{ remove: boolean; selected: Set
   });
 }
 
-/** Scalp triangles some wisp of `style` grows on. */
-function coveredTriangles(style: HairStyle): number {
-  const covered = new Set<number>();
-  for (const wisp of style.wisps) for (const t of wisp.triangles) covered.add(t);
-  return covered.size;
-}
-
 /**
  * Slide: re-anchors the wisps under the ring along the stroke. A wisp moves
  * only onto scalp no other wisp holds, so on a covered head a long slide
  * leaves bare scalp behind the wisps it moved; the stroke says so, and how
  * to cover it, rather than leave a bald strip to be found later.
  */
-function slideBrush(c: ToolContext): BrushTool<{ covered: number; before: HairStyle }> {
-  return new BrushTool<{ covered: number; before: HairStyle }>(c, {
+function slideBrush(c: ToolContext): BrushTool<{ bare: number; before: HairStyle }> {
+  return new BrushTool<{ bare: number; before: HairStyle }>(c, {
     label: 'Slide roots',
     target: 'scalp',
     spacing: MOVE_STEP,
     radius: () => c.state.brushRadius,
-    start: () => ({ covered: coveredTriangles(c.session.current), before: c.session.current }),
+    start: () => ({ bare: bareScalp(c.session.current, c.head).length, before: c.session.current }),
     dab(_stroke, hit, previous) {
       if (!previous) return;
       c.session.accumulate((doc) => slideRoots(doc, dabAt(c, hit, previous)), 'changed');
@@ -189,7 +182,7 @@ function slideBrush(c: ToolContext): BrushTool<{ covered: number; before: HairSt
         c.report('Slide moved no roots: a wisp slides only over the scalp, onto scalp no other wisp holds. Drag along the scalp, toward bare scalp or with the wisps ahead under the ring too.');
         return;
       }
-      const bared = stroke.covered - coveredTriangles(c.session.current);
+      const bared = bareScalp(c.session.current, c.head).length - stroke.bare;
       if (bared > 0) c.report(`Slide left ${bared} scalp triangle${bared === 1 ? '' : 's'} bare behind the wisps it moved: the Add brush (A) or Fill (F) covers them.`);
     },
   });

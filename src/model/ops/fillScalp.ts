@@ -79,11 +79,23 @@ export function fillScalp(style: HairStyle, { head, triangles, wispArea }: FillS
 }
 
 /** The scalp triangles of `triangles` (default: the whole scalp) that no wisp grows on, each once. */
+/** Per head triangle, 1 where some wisp of `style` grows on it. */
+function takenTriangles(style: HairStyle, head: HeadMesh): Uint8Array {
+  const taken = new Uint8Array(triangleCount(head));
+  for (const wisp of style.wisps) for (const t of wisp.triangles) taken[t] = 1;
+  return taken;
+}
+
+/** The scalp triangles no wisp of `style` grows on, ascending: what Fill would cover. */
+export function bareScalp(style: HairStyle, head: HeadMesh): number[] {
+  const taken = takenTriangles(style, head);
+  return Array.from(head.scalpTriangles).filter((t) => taken[t] === 0);
+}
+
 function freeTriangles(style: HairStyle, head: HeadMesh, triangles: ArrayLike<number> | undefined): number[] {
   const count = triangleCount(head);
-  const taken = new Uint8Array(count);
-  for (const wisp of style.wisps) for (const t of wisp.triangles) taken[t] = 1;
-  if (triangles === undefined) return Array.from(head.scalpTriangles).filter((t) => taken[t] === 0);
+  if (triangles === undefined) return bareScalp(style, head);
+  const taken = takenTriangles(style, head);
   if (typeof triangles !== 'object' || triangles === null || typeof triangles.length !== 'number') throw new OpError(OP, 'triangles must be an array of triangle indices');
   const free: number[] = [];
   for (const t of Array.from(triangles)) {

@@ -4,7 +4,7 @@ export { copyKeyStrand, type KeyStrandShape } from './copyKeyStrand';
 export { createWisp, type CreateWispArgs } from './createWisp';
 export { deleteWisp } from './deleteWisp';
 export { duplicateWisp, type DuplicateWispArgs } from './duplicateWisp';
-export { FILL_WISP_AREA, fillScalp, type FillScalpArgs } from './fillScalp';
+export { bareScalp, FILL_WISP_AREA, fillScalp, type FillScalpArgs } from './fillScalp';
 export { insertControlPoint, type InsertControlPointArgs } from './insertControlPoint';
 export { mirrorWisp, type MirrorWispArgs } from './mirrorWisp';
 export { moveControlPoint, type MoveControlPointArgs } from './moveControlPoint';
