@@ -2,7 +2,8 @@ import type { HeadMesh } from '../geometry/head/HeadMesh';
 import { densityChanges } from '../model/density';
 import { recountedTriangles, type RootSettings } from '../model/HairGenerator';
 import type { DensityMap, HairParams, HairStyle, Wisp, WispId } from '../model/HairStyle';
-import { connectHairService, type ConnectHairService, type HairPlace, type HairTransport } from './HairTransport';
+import { connectHairWorkers } from './HairPool';
+import type { ConnectHairService, HairPlace, HairTransport } from './HairTransport';
 import type { HairReply, HairRequest } from './protocol';
 import { RestartLimit } from './RestartLimit';
 import type { WorkTracker } from './WorkTracker';
@@ -48,7 +49,7 @@ export class HairClient {
     private readonly idle: WorkTracker,
     private readonly listener: StrandsListener,
     private readonly onError: (message: string) => void = (message) => console.error(message),
-    private readonly connect: ConnectHairService = connectHairService,
+    private readonly connect: ConnectHairService = connectHairWorkers,
     private readonly restartLimit = new RestartLimit(),
   ) {
     this.transport = this.open('worker');
