@@ -1,5 +1,6 @@
 import type GUI from 'lil-gui';
 import type { Controller } from 'lil-gui';
+import { setFolderTitle, setText, setTitle, showValue } from './domWrites';
 import { MAX_MODIFIERS, MODIFIER_FIELDS, MODIFIER_TYPES, PROFILE_MEANING, type CutModifier, type Modifier, type ModifierField, type ModifierType, type Profile } from '../model/modifiers';
 
 /** What the stack panel shows: the first selected wisp's stack (null: no wisp selected). */
@@ -103,10 +104,10 @@ export class ModifierStackPanel {
     const values = this.source.values();
     const stack = values.stack;
     this.add.enable(stack !== null && stack.length < MAX_MODIFIERS);
-    this.add.domElement.title = stack === null ? 'Select a wisp first' : stack.length >= MAX_MODIFIERS ? `A stack holds at most ${MAX_MODIFIERS} modifiers` : '';
+    setTitle(this.add.domElement, stack === null ? 'Select a wisp first' : stack.length >= MAX_MODIFIERS ? `A stack holds at most ${MAX_MODIFIERS} modifiers` : '');
     this.useForNew.enable(stack !== null && !values.isDefault);
-    this.folder.title(stack === null ? 'Modifiers (no wisp)' : `Modifiers (${stack.length})`);
-    this.note.textContent =
+    setFolderTitle(this.folder, stack === null ? 'Modifiers (no wisp)' : `Modifiers (${stack.length})`);
+    const note =
       stack === null
         ? 'Select a wisp to see its modifiers.'
         : values.differing > 0
@@ -114,14 +115,15 @@ export class ModifierStackPanel {
           : values.pointsPerTurn !== null && values.pointsPerTurn < ROUND_CURL_POINTS
             ? `The curl has about ${Math.max(1, Math.round(values.pointsPerTurn))} points a turn: raise Points per strand (Hair) for round curls.`
             : '';
-    this.note.hidden = this.note.textContent === '';
+    setText(this.note, note);
+    if (this.note.hidden !== (note === '')) this.note.hidden = note === '';
     const layout = layoutOf(stack);
     if (layout !== this.layout) this.rebuild(stack ?? []);
     this.layout = layout;
     for (const { index, rows } of this.shown) {
       for (const row of rows) {
         row.model.value = row.read(stack![index]!);
-        row.controller.updateDisplay();
+        showValue(row.controller);
       }
     }
   }

@@ -1,3 +1,5 @@
+import { setText } from './domWrites';
+
 /** Where the status line's text comes from, and when it may have changed. */
 export interface StatusSource {
   text(): string;
@@ -8,7 +10,7 @@ export interface StatusSource {
 export class StatusBar {
   constructor(element: HTMLElement, source: StatusSource) {
     const show = (): void => {
-      element.textContent = source.text();
+      setText(element, source.text());
     };
     source.subscribe(show);
     show();

@@ -1,3 +1,5 @@
+import { setAttribute, setDisabled } from './domWrites';
+
 /** A toolbar command: a button, an optional shortcut, and for toggles a pressed state. */
 export interface ToolbarCommand {
   readonly id: string;
@@ -123,8 +125,8 @@ export class Toolbar {
   /** Brings toggle states and choices up to date with the app. */
   refresh(): void {
     for (const { button, command } of this.buttons.values()) {
-      if (command.pressed) button.setAttribute('aria-pressed', String(command.pressed()));
-      if (command.enabled) button.disabled = !command.enabled();
+      if (command.pressed) setAttribute(button, 'aria-pressed', String(command.pressed()));
+      if (command.enabled) setDisabled(button, !command.enabled());
     }
     for (const { select, choice } of this.choices.values()) {
       const options = choice.options();
@@ -141,7 +143,8 @@ export class Toolbar {
           }),
         );
       }
-      select.value = choice.value();
+      const value = choice.value();
+      if (select.value !== value) select.value = value;
     }
   }
 

@@ -1,5 +1,6 @@
 import GUI, { type Controller } from 'lil-gui';
 import type { Distribution, HairParams, WispParams } from '../model/HairStyle';
+import { setFolderTitle, showValue } from './domWrites';
 import type { RootFalloff } from '../model/ops/brushes/BrushDab';
 
 /** What the panel shows: the first selected wisp's settings, the style's hair, the brushes. */
@@ -113,7 +114,7 @@ export class WispPanel {
       m.distribution = values.wisp.distribution;
     }
     for (const c of this.wispFolder.controllers) c.enable(values.wisp !== null);
-    this.wispFolder.title(values.wisp ? 'Selected wisp' : 'Selected wisp (none)');
+    setFolderTitle(this.wispFolder, values.wisp ? 'Selected wisp' : 'Selected wisp (none)');
     m.colour = values.hair.colour;
     m.name = values.name;
     m.width = Math.round(values.hair.strandWidth * 1e6);
@@ -122,7 +123,7 @@ export class WispPanel {
     m.brushDensity = values.brush.density;
     m.brushStrength = Math.round(values.brush.strength * 100);
     m.brushFalloff = values.brush.falloff;
-    for (const c of this.gui.controllersRecursive()) c.updateDisplay();
+    for (const c of this.gui.controllersRecursive()) showValue(c);
   }
 
   dispose(): void {
