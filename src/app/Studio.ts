@@ -222,10 +222,10 @@ export class Studio {
       },
     });
 
-    // The styling bar hangs just below the top bar, which wraps to more rows in narrow windows.
-    if (typeof ResizeObserver !== 'undefined') {
-      new ResizeObserver(() => elements.root.style.setProperty('--toolbar-bottom', `${elements.toolbar.offsetTop + elements.toolbar.offsetHeight}px`)).observe(elements.toolbar);
-    }
+    // The view and the styling bar start just below the top bar, which wraps to more rows in narrow windows.
+    const barBottom = (): void => elements.root.style.setProperty('--toolbar-bottom', `${elements.toolbar.offsetTop + elements.toolbar.offsetHeight}px`);
+    barBottom();
+    if (typeof ResizeObserver !== 'undefined') new ResizeObserver(barBottom).observe(elements.toolbar);
   }
 
   /** Changes how the hair is drawn, and remembers it for next time. */
