@@ -7,7 +7,7 @@ import { groomBrushes, stepOnSurface } from '../../src/editor/tools/groomBrushes
 import type { HeadMesh } from '../../src/geometry/head/HeadMesh';
 import { buildMannequinHead } from '../../src/geometry/head/mannequin';
 import { deepFreeze } from '../../src/model/deepFreeze';
-import { emptyStyle, type HairStyle, type Vec3, type Wisp } from '../../src/model/HairStyle';
+import { emptyStyle, type HairStyle, type Vec3, type Wisp, type WispId } from '../../src/model/HairStyle';
 import { keyStrandLength } from '../../src/model/ops/combWisps';
 import { mirrorTwin } from '../../src/model/ops';
 import { reflectKeyStrand } from '../../src/model/ops/mirrorWisp';
@@ -121,7 +121,7 @@ describe('a key-strand brush stroke', () => {
     expect(light).toBeLessThan(hard * 0.6);
   });
 
-  it('in symmetry mode the twins of what it changed become their reflections', () => {
+  it('in symmetry mode the stroke runs mirrored too: on a symmetric style the twins of what it changed become their reflections', () => {
     const h = harness();
     h.c.state.symmetry = true;
     drag(brush(h, 'puff'), ACROSS_SIDE);
@@ -132,7 +132,32 @@ describe('a key-strand brush stroke', () => {
     expect(left.length).toBeGreaterThan(0);
     for (const [, b] of left) {
       const twin = doc.wisps.find((w) => w.id === mirrorTwin(doc, head, b.id))!;
-      expect(twin.keyStrand).toEqual(reflectKeyStrand(b.keyStrand));
+      const reflected = reflectKeyStrand(b.keyStrand);
+      twin.keyStrand.forEach((p, i) => p.forEach((v, k) => expect(Math.abs(v - reflected[i]![k]!)).toBeLessThan(2e-5)));
+    }
+  });
+
+  it('in symmetry mode each side keeps its own shape: a right side cut shorter stays shorter as Grow lengthens both', () => {
+    const lengths = (doc: HairStyle) => new Map(doc.wisps.map((w) => [w.id, keyStrandLength(w.keyStrand)]));
+    // The right side (x < 0) at 70 % of its length, its shape kept (scaled about the root), as a cut there leaves it.
+    const scaled = (w: Wisp): Wisp => {
+      const r = w.keyStrand[0]!;
+      return { ...w, keyStrand: w.keyStrand.map((p) => [r[0] + (p[0] - r[0]) * 0.7, r[1] + (p[1] - r[1]) * 0.7, r[2] + (p[2] - r[2]) * 0.7] as Vec3) };
+    };
+    const shortened: HairStyle = { ...preset, wisps: preset.wisps.map((w) => (w.keyStrand[0]![0] < -0.01 ? scaled(w) : w)) };
+    const h = harness(shortened);
+    h.c.state.symmetry = true;
+    const before = lengths(shortened);
+    drag(brush(h, 'grow'), ACROSS_SIDE);
+    const doc = h.store.current;
+    const after = lengths(doc);
+    const grew = (id: WispId) => after.get(id)! > before.get(id)! * 1.001;
+    // Right wisps that grew with their twins under the stroke on the left.
+    const pairs = doc.wisps.filter((w) => w.keyStrand[0]![0] < -0.01 && grew(w.id) && grew(mirrorTwin(doc, head, w.id)!));
+    expect(pairs.length, 'the mirrored stroke grows the right side too').toBeGreaterThan(0);
+    for (const w of pairs) {
+      // Each grew from its own length: the right stays well short of its twin (copying the left's result made them equal).
+      expect(after.get(w.id)! / after.get(mirrorTwin(doc, head, w.id)!)!).toBeLessThan(0.8);
     }
   });
 });

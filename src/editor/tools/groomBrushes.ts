@@ -69,11 +69,35 @@ export function stepOnSurface(dab: StrokeDab, normal: Vec3): StrokeDab {
 /** An op a key-strand brush runs at each dab; `shift`: Shift was held as the stroke began; `hit`: where the brush is. */
 type StrandOp = (style: HairStyle, dab: StrokeDab, shift: boolean, hit: BrushHit) => HairStyle;
 
+/** A point or direction reflected in the symmetry plane (x = 0). */
+const reflect = (v: Vec3): Vec3 => [-v[0], v[1], v[2]];
+
+/** The dab's mirror image: the same stroke on the other side of the head. */
+export function mirroredDab(dab: StrokeDab): StrokeDab {
+  return { ...dab, center: reflect(dab.center), previous: reflect(dab.previous), axis: reflect(dab.axis) };
+}
+
+function mirroredHit(c: ToolContext, hit: BrushHit): BrushHit {
+  const mirror = c.head.mirror;
+  return {
+    ...hit,
+    at: reflect(hit.at),
+    normal: reflect(hit.normal),
+    axis: reflect(hit.axis),
+    triangle: hit.triangle >= 0 ? mirror[hit.triangle]! : -1,
+    // −1 where the head has no mirror image of a triangle.
+    triangles: hit.triangles.map((t) => mirror[t]!).filter((t) => t >= 0),
+  };
+}
+
 /**
  * A brush on key strands: each dab runs its op on the document as the
  * stroke has left it so far, on the strands under the ring (the hair the
- * user sees, in front of the skin or off the head's outline). Symmetry
- * mode mirrors every wisp the dab changed; the stroke is one undo step.
+ * user sees, in front of the skin or off the head's outline). In symmetry
+ * mode the dab runs again mirrored, on the hair under the mirrored ring, as
+ * a groomer's symmetric brush does: each side keeps its own shape (a side
+ * cut shorter stays shorter as both grow), rather than one side's result
+ * copied over the other. The stroke is one undo step.
  */
 function strandBrush(c: ToolContext, label: string, op: StrandOp, moves = false, target: 'hair' | 'scalp' = 'hair'): BrushTool<{ shift: boolean }> {
   return new BrushTool<{ shift: boolean }>(c, {
@@ -85,7 +109,14 @@ function strandBrush(c: ToolContext, label: string, op: StrandOp, moves = false,
     dab(stroke, hit, previous) {
       // A brush that moves hair along the stroke has no direction before its second dab.
       if (moves && !previous) return;
-      c.session.accumulate((doc) => op(doc, dabAt(c, hit, previous), stroke.shift, hit), 'changed');
+      const here = dabAt(c, hit, previous);
+      if (!c.state.symmetry) {
+        c.session.accumulate((doc) => op(doc, here, stroke.shift, hit), 'changed');
+        return;
+      }
+      const there = mirroredHit(c, hit);
+      // Shaped wisps [] : the mirrored dab is the symmetry, so the session copies nothing across.
+      c.session.accumulate((doc) => op(op(doc, here, stroke.shift, hit), mirroredDab(here), stroke.shift, there), []);
     },
   });
 }
