@@ -4,8 +4,13 @@ import type { BrushDab } from './BrushDab';
 import { controlPointsFor, keepOutOfHead, MIN_KEY_STRAND_LENGTH, scaleAboutRoot, trimKeyStrand } from './settleKeyStrand';
 import { editKeyStrands, strandsUnderBrush } from './strandsUnderBrush';
 
-/** A full-strength dab on a strand right under the brush centre lengthens it by this fraction (Shrink: divides by 1 + it). */
-export const GROW_RATE = 0.05;
+/**
+ * A full-strength dab on a strand right under the brush centre lengthens it
+ * by this fraction (Shrink: divides by 1 + it). A stroke dabs every 2 mm, so
+ * a 4 cm stroke at full strength makes a strand about a third longer (at
+ * 0.05 a dab, one such stroke more than doubled it: too fast to aim).
+ */
+export const GROW_RATE = 0.015;
 
 export interface GrowDab extends BrushDab {
   /** true: Shrink (shorter), false: Grow (longer). */

@@ -50,7 +50,7 @@ describe('growStrands', () => {
     const wisp = style.wisps[12]!;
     // At the root, so the brush stays on the strand however short it gets.
     const dab = { ...dabOn(head, wisp, wisp.keyStrand[0]!, { radius: 0.003, strength: 1 }), shrink: true };
-    for (let k = 0; k < 120; k++) doc = growStrands(doc, dab);
+    for (let k = 0; k < 500; k++) doc = growStrands(doc, dab);
     const after = doc.wisps[12]!.keyStrand;
     expect(keyStrandLength(after)).toBeGreaterThan(0.99 * MIN_KEY_STRAND_LENGTH);
     expect(keyStrandLength(after)).toBeLessThan(1.01 * MIN_KEY_STRAND_LENGTH);
@@ -62,7 +62,7 @@ describe('growStrands', () => {
     let doc = style;
     const wisp = style.wisps[12]!;
     const dab = { ...dabOn(head, wisp, wisp.keyStrand[0]!, { radius: 0.003, strength: 1 }), shrink: false };
-    for (let k = 0; k < 120; k++) doc = growStrands(doc, dab);
+    for (let k = 0; k < 500; k++) doc = growStrands(doc, dab);
     const after = doc.wisps[12]!.keyStrand;
     expect(Math.max(...after.flat().map(Math.abs))).toBeLessThanOrEqual(LIMITS.maxCoordinate);
     expect(Math.max(...after.flat().map(Math.abs))).toBeGreaterThan(0.99 * LIMITS.maxCoordinate);
