@@ -1,4 +1,5 @@
 import { expect, test } from '@playwright/test';
+import { doc, growWispAt, press, toPage, type V3 } from './editing';
 import { canvasPixels, differingFraction, idle, meanColour, openStudio, studioState } from './studio';
 
 test('the head from the front', async ({ page }) => {
@@ -95,6 +96,29 @@ test('the scalp toggle tints the triangles hair grows on', async ({ page }) => {
   expect(differingFraction(before, await canvasPixels(page), 1)).toBe(0);
 });
 
+test('with wisps grown, the tint marks their triangles, so bare scalp stands out in it', async ({ page }) => {
+  await openStudio(page, '/?style=empty');
+  await page.evaluate(() => window.__hair!.setView('top'));
+  await idle(page);
+  const box = (await page.locator('#viewport canvas').boundingBox())!;
+  const id = await growWispAt(page, { x: box.x + box.width * 0.5, y: box.y + box.height * 0.5 });
+  const root = (await doc(page)).wisps.find((w) => w.id === id)!.keyStrand[0] as V3;
+  // Hair hidden and nothing selected: only the tint and the marks colour the scalp.
+  await press(page, 'h');
+  await press(page, 'Escape');
+  await press(page, 't');
+  const png = await canvasPixels(page);
+  const at = await toPage(page, root);
+  const fx = (at.x - box.x) / box.width;
+  const fy = (at.y - box.y) / box.height;
+  const covered = meanColour(png, fx - 0.004, fy - 0.004, fx + 0.004, fy + 0.004);
+  // Bare scalp: well away from the one wisp, toward the forehead.
+  const bare = meanColour(png, 0.49, fy + 0.18, 0.51, fy + 0.2);
+  // The tint is a warm brown (red well above green); a wisp's triangles are marked green-grey (green above red).
+  expect(bare[0] - bare[1], 'bare scalp in the tint').toBeGreaterThan(20);
+  expect(covered[1] - covered[0], "the wisp's triangles marked").toBeGreaterThan(5);
+});
+
 test('follows the window size and caps the pixel ratio at 2', async ({ browser }) => {
   const context = await browser.newContext({ viewport: { width: 300, height: 200 }, deviceScaleFactor: 3 });
   const page = await context.newPage();
@@ -102,11 +126,20 @@ test('follows the window size and caps the pixel ratio at 2', async ({ browser }
   const size = () =>
     page.evaluate(() => {
       const canvas = document.querySelector('#viewport canvas') as HTMLCanvasElement;
-      return { width: canvas.width, height: canvas.height, cssWidth: canvas.clientWidth, cssHeight: canvas.clientHeight };
+      // The view starts below the top bar.
+      const below = Math.round(canvas.getBoundingClientRect().top);
+      return { width: canvas.width, height: canvas.height, cssWidth: canvas.clientWidth, cssHeight: canvas.clientHeight + below, below };
     });
-  expect(await size()).toEqual({ width: 600, height: 400, cssWidth: 300, cssHeight: 200 });
+  const first = await size();
+  expect(first.below).toBeGreaterThan(20);
+  expect(first).toEqual({ width: 600, height: (200 - first.below) * 2, cssWidth: 300, cssHeight: 200, below: first.below });
   await page.setViewportSize({ width: 360, height: 240 });
-  await expect.poll(size).toEqual({ width: 720, height: 480, cssWidth: 360, cssHeight: 240 });
+  // Drawing-buffer height with the bar's rows added back: the window's height at twice the pixels.
+  const whole = async () => {
+    const now = await size();
+    return { ...now, height: now.height + now.below * 2 };
+  };
+  await expect.poll(whole).toMatchObject({ width: 720, height: 480, cssWidth: 360, cssHeight: 240 });
   await idle(page);
   expect(await page.evaluate(() => window.__hair!.glError())).toBe(0);
   await context.close();

@@ -236,6 +236,8 @@ export class Studio {
 
   setScalpTint(on: boolean): void {
     this.scene.headModel.setScalpTint(on);
+    // The editor marks the wisps' triangles while the scalp is tinted.
+    this.editor.refresh();
     this.viewport.frames.request();
   }
 

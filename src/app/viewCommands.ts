@@ -42,7 +42,7 @@ export function viewCommands(t: ViewTargets): ToolbarItem[] {
       },
     },
     'separator',
-    { id: 'scalp', label: 'Tint', title: 'Tint the scalp: the triangles hair can grow on', key: 't', run: () => t.setScalpTint(!t.scalpTinted()), pressed: () => t.scalpTinted() },
+    { id: 'scalp', label: 'Tint', title: 'Tint the scalp: where hair can grow, the wisps\' triangles marked green, so bare scalp shows in the tint', key: 't', run: () => t.setScalpTint(!t.scalpTinted()), pressed: () => t.scalpTinted() },
     { id: 'hair', label: 'Hair', title: 'Show or hide the hair', key: 'h', run: () => t.setHairShown(!t.hairShown()), pressed: () => t.hairShown() },
     'separator',
     { id: 'view-front', label: 'Front', title: 'View the head from the front', key: '1', run: () => t.setView('front') },

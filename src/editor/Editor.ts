@@ -37,6 +37,8 @@ export interface HeadMarksView {
   setMarks(marks: Uint8Array | null): void;
   /** A scalp being painted (1 per scalp triangle), tinted instead of the head's own, or null. */
   setScalpPreview(mask: Uint8Array | null): void;
+  /** Whether the scalp is tinted (Tint): the wisps' triangles are then marked too, so the bare scalp stands out. */
+  readonly showsScalp: boolean;
 }
 
 export interface EditorView {
@@ -66,7 +68,7 @@ export class Editor {
   private active: Tool | null = null;
   private pointerId: number | null = null;
   private rotateHeld = false;
-  private marksFor: { triangles: ReadonlyArray<readonly number[]>; version: number; tool: ToolName } | null = null;
+  private marksFor: { triangles: ReadonlyArray<readonly number[]>; version: number; tool: ToolName; tinted: boolean } | null = null;
   private version = 0;
   private previewFor: { mask: Uint8Array | null } | null = null;
 
@@ -173,10 +175,11 @@ export class Editor {
     // Repainting the head's 44k triangles is the costly part: only when ownership or the selection changed, not while a key strand moves.
     const triangles = doc.wisps.map((w) => w.triangles);
     const m = this.marksFor;
-    const same = m && m.version === this.version && m.tool === state.tool && m.triangles.length === triangles.length && m.triangles.every((t, i) => t === triangles[i]);
+    const tinted = view.marks.showsScalp;
+    const same = m && m.version === this.version && m.tool === state.tool && m.tinted === tinted && m.triangles.length === triangles.length && m.triangles.every((t, i) => t === triangles[i]);
     if (!same) {
       view.marks.setMarks(this.marks(doc));
-      this.marksFor = { triangles, version: this.version, tool: state.tool };
+      this.marksFor = { triangles, version: this.version, tool: state.tool, tinted };
     }
     // The painted scalp shows while its tool is on, and after, until applied or discarded.
     const preview = state.tool === 'paint-scalp' || this.scalpMask.changed ? this.scalpMask.painted : null;
@@ -189,7 +192,8 @@ export class Editor {
 
   private marks(doc: HairStyle): Uint8Array | null {
     const { state } = this;
-    const showOwners = state.tool === 'scalp' || state.tool === 'density';
+    // With the scalp tinted, the covered scalp is marked too: what stays in the tint is bare.
+    const showOwners = state.tool === 'scalp' || state.tool === 'density' || this.view.marks.showsScalp;
     if (!showOwners && state.wisps.length === 0 && state.triangles.size === 0) return null;
     const owner = triangleOwners(doc, this.head);
     const marks = new Uint8Array(owner.length);
