@@ -36,10 +36,13 @@ test.describe('PNG export', () => {
 
   test('a solid export has the size asked for, opaque, and looks like the view', async ({ page }) => {
     const before = await canvasPixels(page);
-    const probe = await exportPng(page, 640, 480, 'solid', { withData: true });
-    expect(probe).toMatchObject({ width: 640, height: 480, pngSignature: true, cornerAlpha: 255, centreAlpha: 255 });
+    // Twice the view's size (the view is the window less the top bar): the same framing.
+    const width = before.width * 2;
+    const height = before.height * 2;
+    const probe = await exportPng(page, width, height, 'solid', { withData: true });
+    expect(probe).toMatchObject({ width, height, pngSignature: true, cornerAlpha: 255, centreAlpha: 255 });
     expect(probe.bytes).toBeGreaterThan(1000);
-    const png = decode(probe.base64, 'solid-640x480.png');
+    const png = decode(probe.base64, 'solid-twice.png');
     for (let i = 3; i < png.data.length; i += 4) if (png.data[i] !== 255) throw new Error(`alpha ${png.data[i]} at pixel ${(i - 3) / 4}`);
     // The same picture as the screen at twice its size: background, face and hair where they are on screen.
     // (Means over regions: the export resolves single strands the screen blurs together.)

@@ -5,8 +5,9 @@ import type { HairStyle } from '../model/HairStyle';
 /** What is selected, in words: the start of the status line. */
 export function selectionSummary(s: EditorState): string {
   const parts = [`${TOOL_NAMES[s.tool]} tool`];
-  if (s.wisps.length === 1) parts.push(`wisp ${s.wisps[0]}`);
-  else if (s.wisps.length > 1) parts.push(`${s.wisps.length} wisps`);
+  // "selected", so the count of selected wisps is not read as the style's own count later in the line.
+  if (s.wisps.length === 1) parts.push(`wisp ${s.wisps[0]} selected`);
+  else if (s.wisps.length > 1) parts.push(`${s.wisps.length} wisps selected`);
   if (s.point !== null) parts.push(`point ${s.point} · moves along the ${AXIS_NAMES[s.axis]}`);
   if (s.triangles.size > 0) parts.push(`${s.triangles.size} triangles selected`);
   if (s.symmetry) parts.push('symmetry on');

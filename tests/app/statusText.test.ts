@@ -1,5 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { gpuMemoryText } from '../../src/app/statusText';
+import { gpuMemoryText, selectionSummary } from '../../src/app/statusText';
+import { EditorState } from '../../src/editor/EditorState';
+import type { WispId } from '../../src/model/HairStyle';
 
 describe('the hair GPU memory shown in the Render panel', () => {
   it('gives bytes per point drawn when the buffers are mostly in use', () => {
@@ -15,5 +17,15 @@ describe('the hair GPU memory shown in the Render panel', () => {
 
   it('nothing held: only the size', () => {
     expect(gpuMemoryText({ bytes: 0, points: 0, capacity: 0 })).toBe('0.0 MB');
+  });
+});
+
+describe('the status line\'s selection', () => {
+  it('says the wisps are selected, so their count is not read as the style\'s', () => {
+    const state = new EditorState();
+    state.selectWisps(['w1', 'w2', 'w3'] as WispId[]);
+    expect(selectionSummary(state)).toBe('Style tool · 3 wisps selected');
+    state.selectWisps(['w7'] as WispId[]);
+    expect(selectionSummary(state)).toBe('Style tool · wisp w7 selected');
   });
 });
