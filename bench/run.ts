@@ -56,7 +56,7 @@ const notes: Record<string, string> = {
   'edit.full_frame_ms': 'a full redraw of the same view (hair, head, handles; shadow maps cached), request to frame done on the GPU, median of 5',
   'edit.brush_dab_wisps': 'wisps one Comb dab changes (count)',
   'edit.brush_dab_radius_mm': 'the brush radius that touches them (the smallest of a few reaching ten wisps), mm',
-  'edit.brush_dab_ms': 'one Comb dab by pointer events on the same style, pointer-down to every changed wisp\'s strands uploaded, drawing excluded, median of 20; goal <= 3 x update',
+  'edit.brush_dab_ms': 'one Comb dab by pointer events on the same style, inside a stroke under way: the pointer-move to every wisp it changed uploaded, drawing excluded, median of 20; goal <= 3 x update',
   'build.bundle_bytes': 'all JavaScript of a production build (app chunks and workers), bytes',
   'build.bundle_gzip_bytes': 'the same, gzipped at level 9, bytes',
   'build.first_paint_bytes': 'the JavaScript the page loads before its first frame (the entry chunk and the hair worker), bytes',

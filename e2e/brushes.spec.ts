@@ -151,3 +151,22 @@ test('a pen presses the brush harder or lighter; on a touch screen one finger st
   const moved = await toPage(page, [0.08, 0.02, 0.06] as V3);
   expect(Math.hypot(moved.x - ear.x, moved.y - ear.y), 'two fingers orbited the camera').toBeGreaterThan(5);
 });
+
+test('the brush size and the Fill size are there again after a reload', async ({ page }) => {
+  await openStudio(page, '/?style=empty');
+  const radius = page.locator('#wisp-panel .lil-controller').filter({ hasText: 'Radius (mm)' }).locator('input');
+  const fillSize = page.locator('select[data-choice="fill-size"]');
+  const before = Number(await radius.inputValue());
+  await press(page, ']');
+  await press(page, ']');
+  await fillSize.selectOption('8');
+  await idle(page);
+  const set = Number(await radius.inputValue());
+  expect(set).toBeGreaterThan(before);
+  await page.reload();
+  await page.waitForFunction(() => window.__hair !== undefined);
+  await page.evaluate(() => window.__hair!.ready);
+  await idle(page);
+  expect(Number(await radius.inputValue())).toBe(set);
+  await expect(fillSize).toHaveValue('8');
+});

@@ -119,6 +119,23 @@ test('with wisps grown, the tint marks their triangles, so bare scalp stands out
   expect(covered[1] - covered[0], "the wisp's triangles marked").toBeGreaterThan(5);
 });
 
+test('the view lies below the top bar at every window size, so no handle can hide under it', async ({ browser }) => {
+  for (const [width, height] of [[1280, 800], [1024, 768], [760, 560], [400, 300]] as const) {
+    const context = await browser.newContext({ viewport: { width, height } });
+    const page = await context.newPage();
+    await openStudio(page, '/?style=empty');
+    const { bar, view } = await page.evaluate(() => ({
+      bar: document.querySelector('#toolbar')!.getBoundingClientRect().bottom,
+      view: document.querySelector('#viewport canvas')!.getBoundingClientRect().top,
+    }));
+    expect(view, `${width} x ${height}: the view's top against the bar's bottom`).toBeGreaterThanOrEqual(bar);
+    // The head's crown is drawn in the view, below the bar.
+    const crown = await page.evaluate(() => window.__hair!.editor.toPage([0, 0.118, 0]));
+    expect(crown.y).toBeGreaterThan(bar);
+    await context.close();
+  }
+});
+
 test('follows the window size and caps the pixel ratio at 2', async ({ browser }) => {
   const context = await browser.newContext({ viewport: { width: 300, height: 200 }, deviceScaleFactor: 3 });
   const page = await context.newPage();

@@ -13,6 +13,7 @@ import { Viewport } from '../render/Viewport';
 import { Editor } from '../editor/Editor';
 import { EditorState } from '../editor/EditorState';
 import { EditSession } from '../editor/EditSession';
+import { rememberToolPreferences } from '../editor/toolPreferences';
 import { HelpOverlay } from '../ui/HelpOverlay';
 import { Notice } from '../ui/Notice';
 import { RenderPanel, type RenderStats } from '../ui/RenderPanel';
@@ -115,6 +116,8 @@ export class Studio {
     this.session = new EditSession(this.store, head, this.editorState, notify);
 
     const canvas = this.viewport.renderer.domElement;
+    // The brush and Fill settings of last time, and from now on remembered as they change.
+    rememberToolPreferences(this.editorState);
     const overlay = new EditorOverlay(this.viewport.camera, () => canvas.clientHeight || 1);
     this.viewport.scene.add(overlay.group);
     this.viewport.beforeDraw.push(() => overlay.fitToCamera());

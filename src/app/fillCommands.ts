@@ -1,9 +1,8 @@
 import type { Editor } from '../editor/Editor';
+import { FILL_SIZES } from '../editor/toolPreferences';
 import { fillScalp } from '../model/ops';
 import type { ToolbarItem } from '../ui/Toolbar';
 
-/** cm²: the wisp sizes Fill offers (4 cm² covers the mannequin's scalp with about 180 wisps). */
-const FILL_SIZES: readonly number[] = [1, 2, 4, 8, 16];
 
 /**
  * Fill (`F`) and its wisp size: the bald scalp, or the free triangles among
@@ -45,7 +44,9 @@ export function fillCommands(editor: Editor, freeSelection: () => number[], repo
       value: () => String(state.fillArea),
       choose: (value) => {
         const area = Number(value);
-        if (FILL_SIZES.includes(area)) state.fillArea = area;
+        if (!FILL_SIZES.includes(area)) return;
+        state.fillArea = area;
+        state.changed();
       },
     },
   ];

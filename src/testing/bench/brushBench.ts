@@ -21,12 +21,15 @@ const STROKE_PIXELS = 24;
 
 /**
  * `edit.brush_dab_ms`: one Comb dab on the style shown, touching about ten
- * wisps, by pointer events on the canvas (down, one move down the
- * screen, up) through the real tool, op, hair client, worker and upload:
- * from the pointer-down to every changed wisp's strands on the GPU (and
- * their per-point frames). Drawing is left out, as for edit.update_ms:
- * frames are held off and so are the panels. Each dab is undone, untimed,
- * before the next. The tool is driven only by events, so the benchmark
+ * wisps, by pointer events on the canvas through the real tool, op, hair
+ * client, worker and upload: a stroke begun (down, one move down the
+ * screen: its first dab, untimed), then the next move down timed, from the
+ * pointer event to every wisp that dab changed on the GPU (strands and
+ * their per-point frames). Timing a dab inside the stroke, as nearly all of
+ * a stroke's dabs are, leaves out what only a stroke's start and end do
+ * (Undo and Redo changing state, a page repaint each in software). Drawing
+ * is left out, as for edit.update_ms: frames are held off and so are the
+ * panels. Each stroke is undone, untimed, before the next. The tool is driven only by events, so the benchmark
  * follows whatever the Comb does inside.
  */
 export async function benchBrushDab(studio: Studio, dabs: number): Promise<BrushDabRun> {
@@ -39,7 +42,8 @@ export async function benchBrushDab(studio: Studio, dabs: number): Promise<Brush
   const showPanels = hidePanels();
   // Up and to the front of the head: hair all round, as on the crown of a real head.
   const from = scalpPixelToward(studio, [0, 0.7, 0.7]);
-  const to = { x: from.x, y: from.y + STROKE_PIXELS };
+  const mid = { x: from.x, y: from.y + STROKE_PIXELS };
+  const to = { x: from.x, y: from.y + 2 * STROKE_PIXELS };
   /** Waits for the hair client's jobs (frames are held, so idle means the worker is done) and uploads what came back. */
   const uploaded = async (): Promise<void> => {
     await studio.idle.whenIdle();
@@ -50,16 +54,20 @@ export async function benchBrushDab(studio: Studio, dabs: number): Promise<Brush
     const old = new Map(before.wisps.map((w) => [w.id, w]));
     return after.wisps.filter((w) => old.get(w.id) !== w).length;
   };
+  // A dab as most of a stroke's dabs are: with the stroke under way.
   const dab = async (): Promise<{ ms: number; wisps: number }> => {
-    const before = studio.store.current;
-    const start = performance.now();
+    const start = studio.store.current;
     firePointer(studio, 'pointerdown', from, 13);
-    firePointer(studio, 'pointermove', to, 13);
-    firePointer(studio, 'pointerup', to, 13);
+    firePointer(studio, 'pointermove', mid, 13);
     await uploaded();
-    const ms = performance.now() - start;
+    const before = studio.store.current;
+    const t0 = performance.now();
+    firePointer(studio, 'pointermove', to, 13);
+    await uploaded();
+    const ms = performance.now() - t0;
     const wisps = changedWisps(before, studio.store.current);
-    if (wisps > 0) {
+    firePointer(studio, 'pointerup', to, 13);
+    if (studio.store.current !== start) {
       studio.session.undo();
       await uploaded();
     }
