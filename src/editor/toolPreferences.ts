@@ -1,4 +1,5 @@
 import { ROOT_FALLOFFS, type RootFalloff } from '../model/ops/brushes/BrushDab';
+import { numberWithin, readPreferenceObject, safeStorage, writePreference, type PreferenceReader, type PreferenceWriter } from '../io/preferenceStorage';
 import type { EditorState } from './EditorState';
 
 const KEY = 'hair-studio.tools.v1';
@@ -20,33 +21,21 @@ const RADIUS = { min: 0.0005, max: 0.05 };
 /** Strands per cm² the density brush may paint (the panel's range). */
 const DENSITY = { min: 0, max: 400 };
 
-function number(v: unknown, min: number, max: number): number | undefined {
-  return typeof v === 'number' && Number.isFinite(v) && v >= min && v <= max ? v : undefined;
-}
-
 /**
  * The remembered settings that are valid, each on its own (a bad one is
  * left out and keeps its default); nothing when nothing is stored or it
  * is not a small JSON object.
  */
-export function loadToolPreferences(storage: Pick<Storage, 'getItem'> | null = safeStorage()): Partial<ToolPreferences> {
-  let raw: unknown;
-  try {
-    const text = storage?.getItem(KEY);
-    if (!text || text.length > 1000) return {};
-    raw = JSON.parse(text);
-  } catch {
-    return {};
-  }
-  if (typeof raw !== 'object' || raw === null || Array.isArray(raw)) return {};
-  const r = raw as Record<string, unknown>;
+export function loadToolPreferences(storage: PreferenceReader | null = safeStorage()): Partial<ToolPreferences> {
+  const r = readPreferenceObject(storage, KEY, 1000);
+  if (!r) return {};
   const out: { -readonly [K in keyof ToolPreferences]?: ToolPreferences[K] } = {};
-  const radius = number(r.brushRadius, RADIUS.min, RADIUS.max);
+  const radius = numberWithin(r.brushRadius, RADIUS.min, RADIUS.max);
   if (radius !== undefined) out.brushRadius = radius;
-  const strength = number(r.brushStrength, 0, 1);
+  const strength = numberWithin(r.brushStrength, 0, 1);
   if (strength !== undefined) out.brushStrength = strength;
   if (ROOT_FALLOFFS.includes(r.brushFalloff as RootFalloff)) out.brushFalloff = r.brushFalloff as RootFalloff;
-  const density = number(r.brushDensity, DENSITY.min, DENSITY.max);
+  const density = numberWithin(r.brushDensity, DENSITY.min, DENSITY.max);
   if (density !== undefined) out.brushDensity = density;
   if (typeof r.fillArea === 'number' && FILL_SIZES.includes(r.fillArea)) out.fillArea = r.fillArea;
   return out;
@@ -61,25 +50,13 @@ export function toolPreferencesOf(state: EditorState): ToolPreferences {
  * they change (the editor's state changes far more often: only a change of
  * these writes). Returns what stops remembering.
  */
-export function rememberToolPreferences(state: EditorState, storage: Pick<Storage, 'getItem' | 'setItem'> | null = safeStorage()): () => void {
+export function rememberToolPreferences(state: EditorState, storage: (PreferenceReader & PreferenceWriter) | null = safeStorage()): () => void {
   Object.assign(state, loadToolPreferences(storage));
   let saved = JSON.stringify(toolPreferencesOf(state));
   return state.subscribe(() => {
     const now = JSON.stringify(toolPreferencesOf(state));
     if (now === saved) return;
     saved = now;
-    try {
-      storage?.setItem(KEY, now);
-    } catch {
-      // Storage full or disabled: the settings simply are not remembered.
-    }
+    writePreference(storage, KEY, now);
   });
-}
-
-function safeStorage(): Storage | null {
-  try {
-    return typeof localStorage === 'undefined' ? null : localStorage;
-  } catch {
-    return null;
-  }
 }
