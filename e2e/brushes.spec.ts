@@ -1,6 +1,6 @@
 import { expect, test, type Page } from '@playwright/test';
 import type { HairStyle } from '../src/model/HairStyle';
-import { doc, docText, drag, editorState, press, toPage, type V3 } from './editing';
+import { click, doc, docText, drag, editorState, press, toPage, type V3 } from './editing';
 import { idle, openPreset, openStudio } from './studio';
 
 /**
@@ -152,9 +152,46 @@ test('a pen presses the brush harder or lighter; on a touch screen one finger st
   expect(Math.hypot(moved.x - ear.x, moved.y - ear.y), 'two fingers orbited the camera').toBeGreaterThan(5);
 });
 
+test('the brush radius is in screen pixels: zoomed in, a click takes less scalp; in millimetres, the same at any zoom', async ({ page }) => {
+  // Wide enough for the Wisp panel to start open, with its Brush section.
+  await page.setViewportSize({ width: 1280, height: 800 });
+  await openStudio(page, '/?style=empty');
+  // The crown, where the view closes in toward it.
+  const crown: V3 = [0, 0.1, 0.06];
+  const selectedAtCrown = async (): Promise<number> => {
+    await press(page, 's');
+    await click(page, await toPage(page, crown));
+    return (await editorState(page)).triangles.length;
+  };
+  const zoomIn = async (): Promise<void> => {
+    const at = await toPage(page, crown);
+    await page.mouse.move(at.x, at.y);
+    for (let i = 0; i < 3; i++) await page.mouse.wheel(0, -200);
+    await idle(page);
+  };
+  const far = await selectedAtCrown();
+  await zoomIn();
+  const near = await selectedAtCrown();
+  expect(near, 'the same 20 px ring covers less of the head up close').toBeLessThan(far * 0.8);
+  expect(near).toBeGreaterThan(0);
+  // Millimetres on the head: the ring covers the same scalp however close the view is.
+  await page.reload();
+  await page.waitForFunction(() => window.__hair !== undefined);
+  await page.evaluate(() => window.__hair!.ready);
+  await idle(page);
+  await page.locator('#wisp-panel .lil-controller').filter({ hasText: 'Radius in' }).locator('select').selectOption({ label: 'Millimetres on the head' });
+  await idle(page);
+  await expect(page.locator('#wisp-panel .lil-controller').filter({ hasText: 'Radius (px)' })).toBeHidden();
+  await expect(page.locator('#wisp-panel .lil-controller').filter({ hasText: 'Radius (mm)' })).toBeVisible();
+  const farMm = await selectedAtCrown();
+  await zoomIn();
+  const nearMm = await selectedAtCrown();
+  expect(Math.abs(nearMm - farMm), 'the same scalp at both zooms').toBeLessThanOrEqual(Math.max(2, farMm * 0.1));
+});
+
 test('the brush size and the Fill size are there again after a reload', async ({ page }) => {
   await openStudio(page, '/?style=empty');
-  const radius = page.locator('#wisp-panel .lil-controller').filter({ hasText: 'Radius (mm)' }).locator('input');
+  const radius = page.locator('#wisp-panel .lil-controller').filter({ hasText: 'Radius (px)' }).locator('input');
   const fillSize = page.locator('select[data-choice="fill-size"]');
   const before = Number(await radius.inputValue());
   await press(page, ']');

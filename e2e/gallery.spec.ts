@@ -78,10 +78,10 @@ const xy = (p: { x: number; y: number }): [number, number] => [p.x, p.y];
  * hem, one wisp's tip pulled long and combed down the back, that shape
  * pasted onto every wisp, symmetry on.
  */
-async function longHair(g: Gestures, page: Page, hem: number, fuzz: string): Promise<void> {
+async function longHair(g: Gestures, page: Page, hem: number, fuzz: string, radius: string): Promise<void> {
   await g.key('f');
   await g.key('Control+a');
-  await setupPanel(g, page, { density: String(DENSITY), fuzz, radius: '40', strength: 'max', falloff: 'Whole strand alike' });
+  await setupPanel(g, page, { density: String(DENSITY), fuzz, radius, strength: 'max', falloff: 'Whole strand alike' });
   // The hem: the cut plane every wisp shares, dragged down to the jaw from the side.
   await g.view('side');
   await g.key('p');
@@ -120,7 +120,7 @@ async function longHair(g: Gestures, page: Page, hem: number, fuzz: string): Pro
 
 test('smooth medium, made by hand from a bald head', async ({ page }, info) => {
   await madeByHand(page, info, 'smooth-medium', async (g) => {
-    await longHair(g, page, -0.1, '4');
+    await longHair(g, page, -0.1, '4', '60');
     // Combed away from the parting over the top, down the back and the sides, the front swept back over the ears.
     await g.view('top');
     for (const z of [-0.02, -0.07]) await g.strokeOver([[0.015, 0.12, z], [0.07, 0.08, z - 0.01]]);
@@ -144,7 +144,7 @@ test('curly short, made by hand from a bald head', async ({ page }, info) => {
   await madeByHand(page, info, 'curly-short', async (g) => {
     await g.key('f');
     await g.key('Control+a');
-    await setupPanel(g, page, { density: String(DENSITY), points: '40', radius: '30', strength: 'max', falloff: 'Whole strand alike', keepOpen: true });
+    await setupPanel(g, page, { density: String(DENSITY), points: '40', radius: '52', strength: 'max', falloff: 'Whole strand alike', keepOpen: true });
     // Curls and a length, as modifiers on every wisp.
     const panel = page.locator('#wisp-panel');
     await g.menu('add curl', () => addModifier(page, panel, 'curl'));
@@ -179,7 +179,7 @@ test('curly short, made by hand from a bald head', async ({ page }, info) => {
 
 test('bob with a fringe, made by hand from a bald head', async ({ page }, info) => {
   await madeByHand(page, info, 'bob-fringe', async (g) => {
-    await longHair(g, page, -0.085, '4');
+    await longHair(g, page, -0.085, '4', '70');
     // Down from the crown all round (symmetry on: each stroke combs its mirror too).
     await g.view('back');
     for (const x of [0.01, 0.05]) await g.strokeOver([[x, 0.1, -0.1], [x + 0.01, -0.07, -0.08]]);

@@ -209,7 +209,7 @@ export async function setupPanel(
   if (opts.density) await g.typeNumber(await panelControl(page, 'Density (/cm²)'), opts.density);
   if (opts.points) await g.typeNumber(await panelControl(page, 'Points per strand'), opts.points);
   if (opts.fuzz) await g.typeNumber(await panelControl(page, 'Fuzz: offset (mm)'), opts.fuzz);
-  if (opts.radius) await g.typeNumber(await panelControl(page, 'Radius (mm)'), opts.radius);
+  if (opts.radius) await g.typeNumber(await panelControl(page, 'Radius (px)'), opts.radius);
   if (opts.strength) await g.slide(panelLocator(page, 'Strength (%)', '.lil-slider'), 1.2);
   if (opts.falloff) await g.choose(panelLocator(page, 'Root to tip', 'select'), opts.falloff);
   if (!opts.keepOpen) await g.click(await titleOf(page));

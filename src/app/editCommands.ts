@@ -1,6 +1,7 @@
 import type { Editor } from '../editor/Editor';
 import type { ToolName } from '../editor/EditorState';
 import { insertionPoint, triangleOwners } from '../editor/ownership';
+import { nextBrushPixels, nextBrushRadius } from '../model/ops/brushes/brushSize';
 import { defaultCutPlane } from '../model/cutPlane';
 import type { WispId } from '../model/HairStyle';
 import { defaultModifier } from '../model/modifiers';
@@ -310,8 +311,8 @@ export function editCommands(editor: Editor, showHelp: () => void, report: (mess
     'separator',
     { id: 'undo', label: 'Undo', key: 'mod+z', title: 'Undo the last change', enabled: () => session.history.canUndo, run: () => session.undo() },
     { id: 'redo', label: 'Redo', key: 'mod+shift+z', keys: ['mod+y'], title: 'Redo what was undone', enabled: () => session.history.canRedo, run: () => session.redo() },
-    { id: 'brush-smaller', label: '−', key: '[', title: 'Smaller brush', run: () => setBrush(state, 1 / 1.25) },
-    { id: 'brush-larger', label: '+', key: ']', title: 'Larger brush', run: () => setBrush(state, 1.25) },
+    { id: 'brush-smaller', label: '−', key: '[', title: 'Smaller brush: its radius is in screen pixels (or in mm on the head, as Radius in, in the Brush panel, says)', run: () => setBrush(state, 1 / 1.25) },
+    { id: 'brush-larger', label: '+', key: ']', title: 'Larger brush: its radius is in screen pixels (or in mm on the head, as Radius in, in the Brush panel, says)', run: () => setBrush(state, 1.25) },
     { id: 'help', label: '?', key: '?', title: 'Show every shortcut', run: showHelp },
   ];
 }
@@ -372,18 +373,8 @@ export function placeCutPlane(editor: CutPlaneHost, report: (message: string) =>
 /** cm²: a new wisp larger than this gets a hint (the built-in styles' wisps cover about 4). */
 const BIG_WISP_CM2 = 16;
 
-/** Brush radius steps a metre: 0.5 mm (the Wisp panel's slider step), so it reads 12.5 mm, never 30.5175… */
-const BRUSH_STEPS_PER_METRE = 2000;
-
-/** `[` and `]`: the brush a quarter smaller or larger, on the slider's 0.5 mm steps (at least one step each press). */
-export function nextBrushRadius(radius: number, factor: number): number {
-  const steps = Math.round(radius * factor * BRUSH_STEPS_PER_METRE);
-  const now = Math.round(radius * BRUSH_STEPS_PER_METRE);
-  const moved = steps === now ? now + Math.sign(factor - 1) : steps;
-  return Math.min(100, Math.max(1, moved)) / BRUSH_STEPS_PER_METRE;
-}
-
 function setBrush(state: Editor['state'], factor: number): void {
-  state.brushRadius = nextBrushRadius(state.brushRadius, factor);
+  if (state.brushRadiusUnit === 'view') state.brushPixels = nextBrushPixels(state.brushPixels, factor);
+  else state.brushRadius = nextBrushRadius(state.brushRadius, factor);
   state.changed();
 }

@@ -15,7 +15,7 @@ export function wispPanelSource(session: EditSession, state: EditorState): WispP
         wisp: first ? { ...first.params, density: densityAt(style.density, first.triangles[0]!) } : null,
         hair: style.hair,
         name: style.name,
-        brush: { radius: state.brushRadius, density: state.brushDensity, strength: state.brushStrength, falloff: state.brushFalloff },
+        brush: { unit: state.brushRadiusUnit, pixels: state.brushPixels, radius: state.brushRadius, density: state.brushDensity, strength: state.brushStrength, falloff: state.brushFalloff },
       };
     },
     subscribe: (listener) => {
@@ -47,7 +47,9 @@ export function wispPanelActions(session: EditSession, state: EditorState, head:
     },
     setHair: (params) => session.update((d) => setHairParams(d, { params })),
     rename: (name) => session.update((d) => renameStyle(d, { name })),
-    setBrush: ({ radius, density, strength, falloff }) => {
+    setBrush: ({ unit, pixels, radius, density, strength, falloff }) => {
+      if (unit !== undefined) state.brushRadiusUnit = unit;
+      if (pixels !== undefined) state.brushPixels = pixels;
       if (radius !== undefined) state.brushRadius = radius;
       if (density !== undefined) state.brushDensity = density;
       if (strength !== undefined) state.brushStrength = strength;

@@ -1,6 +1,7 @@
 import type { WispId } from '../model/HairStyle';
 import type { RootFalloff } from '../model/ops/brushes/BrushDab';
 import { IDENTITY_ROTATION, type FrameRotation } from './stylingFrame';
+import { DEFAULT_BRUSH_PIXELS, type BrushRadiusUnit } from '../model/ops/brushes/brushSize';
 
 /** The groom brushes: they shape, lengthen, add and remove wisps under a ring that follows the pointer. */
 export type BrushName = 'comb' | 'smooth' | 'puff' | 'pinch' | 'snake-hook' | 'slide' | 'grow' | 'cut' | 'add' | 'erase' | 'density' | 'select';
@@ -56,7 +57,11 @@ export class EditorState {
   cutIndex: number | null = null;
   /** Per key strand: how the user turned its styling frame. */
   readonly rotations = new Map<WispId, FrameRotation>();
-  /** m: radius of the brushes (scalp selection, density, the groom brushes). */
+  /** What the brushes' radius (scalp selection, density, the groom brushes) is measured in: screen pixels or millimetres on the head. */
+  brushRadiusUnit: BrushRadiusUnit = 'view';
+  /** CSS px: the brushes' radius on screen, in `view` units. */
+  brushPixels = DEFAULT_BRUSH_PIXELS;
+  /** m: the brushes' radius on the head, in `scene` units. */
   brushRadius = 0.008;
   /** 0..1: how much a groom brush's dab does (pen pressure scales it). */
   brushStrength = 0.5;

@@ -23,16 +23,14 @@ const viewProjection = new Matrix4();
 /**
  * How far from the camera the nearest hair under a brush at (x, y) CSS
  * pixels is: the closest key-strand sample whose projection lies within the
- * ring (`radius` m, as wide on screen as it is at that sample's depth), or
+ * ring (`reach(depth)` CSS px wide at that sample's depth), or
  * null with none there. Lets a brush land on the hair the user sees — a
  * fringe in front of the face, hair hanging off the head's outline —
  * rather than only on the skin beneath.
  */
-export function hairDepthUnder(camera: PerspectiveCamera, width: number, height: number, wisps: readonly Wisp[], x: number, y: number, radius: number): number | null {
+export function hairDepthUnder(camera: PerspectiveCamera, width: number, height: number, wisps: readonly Wisp[], x: number, y: number, reach: (depth: number) => number): number | null {
   camera.updateMatrixWorld();
   const m = viewProjection.multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse).elements;
-  // Pixels a metre spans at unit depth: the ring's screen radius at depth d is radius × focal / d.
-  const focal = height / 2 / Math.tan(((camera.fov * Math.PI) / 180) / 2);
   const [cx, cy, cz] = [camera.position.x, camera.position.y, camera.position.z];
   let best: number | null = null;
   for (const wisp of wisps) {
@@ -46,8 +44,8 @@ export function hairDepthUnder(camera: PerspectiveCamera, width: number, height:
       const sx = ((m[0]! * px + m[4]! * py + m[8]! * pz + m[12]!) / w + 1) * 0.5 * width;
       const sy = (1 - (m[1]! * px + m[5]! * py + m[9]! * pz + m[13]!) / w) * 0.5 * height;
       const depth = Math.hypot(px - cx, py - cy, pz - cz);
-      const reach = (radius * focal) / depth;
-      if ((sx - x) ** 2 + (sy - y) ** 2 > reach * reach) continue;
+      const r = reach(depth);
+      if ((sx - x) ** 2 + (sy - y) ** 2 > r * r) continue;
       if (best === null || depth < best) best = depth;
     }
   }

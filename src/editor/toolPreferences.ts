@@ -1,5 +1,6 @@
 import { ROOT_FALLOFFS, type RootFalloff } from '../model/ops/brushes/BrushDab';
 import { numberWithin, readPreferenceObject, safeStorage, writePreference, type PreferenceReader, type PreferenceWriter } from '../io/preferenceStorage';
+import { BRUSH_METRES, BRUSH_PIXELS, BRUSH_RADIUS_UNITS, type BrushRadiusUnit } from '../model/ops/brushes/brushSize';
 import type { EditorState } from './EditorState';
 
 const KEY = 'hair-studio.tools.v1';
@@ -9,6 +10,8 @@ export const FILL_SIZES: readonly number[] = [1, 2, 4, 8, 16];
 
 /** The brush and Fill settings a person sets once and expects to find again after a reload. */
 export interface ToolPreferences {
+  readonly brushRadiusUnit: BrushRadiusUnit;
+  readonly brushPixels: number;
   readonly brushRadius: number;
   readonly brushStrength: number;
   readonly brushFalloff: RootFalloff;
@@ -16,8 +19,6 @@ export interface ToolPreferences {
   readonly fillArea: number;
 }
 
-/** m: the brush radii `[` / `]` and the panel reach (0.5 mm to 5 cm). */
-const RADIUS = { min: 0.0005, max: 0.05 };
 /** Strands per cm² the density brush may paint (the panel's range). */
 const DENSITY = { min: 0, max: 400 };
 
@@ -30,7 +31,10 @@ export function loadToolPreferences(storage: PreferenceReader | null = safeStora
   const r = readPreferenceObject(storage, KEY, 1000);
   if (!r) return {};
   const out: { -readonly [K in keyof ToolPreferences]?: ToolPreferences[K] } = {};
-  const radius = numberWithin(r.brushRadius, RADIUS.min, RADIUS.max);
+  if (BRUSH_RADIUS_UNITS.includes(r.brushRadiusUnit as BrushRadiusUnit)) out.brushRadiusUnit = r.brushRadiusUnit as BrushRadiusUnit;
+  const pixels = numberWithin(r.brushPixels, BRUSH_PIXELS.min, BRUSH_PIXELS.max);
+  if (pixels !== undefined) out.brushPixels = pixels;
+  const radius = numberWithin(r.brushRadius, BRUSH_METRES.min, BRUSH_METRES.max);
   if (radius !== undefined) out.brushRadius = radius;
   const strength = numberWithin(r.brushStrength, 0, 1);
   if (strength !== undefined) out.brushStrength = strength;
@@ -42,7 +46,15 @@ export function loadToolPreferences(storage: PreferenceReader | null = safeStora
 }
 
 export function toolPreferencesOf(state: EditorState): ToolPreferences {
-  return { brushRadius: state.brushRadius, brushStrength: state.brushStrength, brushFalloff: state.brushFalloff, brushDensity: state.brushDensity, fillArea: state.fillArea };
+  return {
+    brushRadiusUnit: state.brushRadiusUnit,
+    brushPixels: state.brushPixels,
+    brushRadius: state.brushRadius,
+    brushStrength: state.brushStrength,
+    brushFalloff: state.brushFalloff,
+    brushDensity: state.brushDensity,
+    fillArea: state.fillArea,
+  };
 }
 
 /**

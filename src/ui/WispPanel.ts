@@ -1,7 +1,8 @@
 import GUI, { type Controller } from 'lil-gui';
 import type { Distribution, HairParams, WispParams } from '../model/HairStyle';
-import { setFolderTitle, showValue } from './domWrites';
+import { setFolderTitle, showController, showValue } from './domWrites';
 import type { RootFalloff } from '../model/ops/brushes/BrushDab';
+import { BRUSH_METRES, BRUSH_PIXELS, type BrushRadiusUnit } from '../model/ops/brushes/brushSize';
 
 /** What the panel shows: the first selected wisp's settings, the style's hair, the brushes. */
 export interface WispPanelValues {
@@ -12,8 +13,10 @@ export interface WispPanelValues {
   readonly brush: BrushSettings;
 }
 
-/** The brushes' settings: radius m, density /cm², strength 0..1, how the effect is shared from root to tip. */
+/** The brushes' settings: radius (px on screen or m on the head, as `unit` says), density /cm², strength 0..1, how the effect is shared from root to tip. */
 export interface BrushSettings {
+  readonly unit: BrushRadiusUnit;
+  readonly pixels: number;
   readonly radius: number;
   readonly density: number;
   readonly strength: number;
@@ -56,12 +59,16 @@ export class WispPanel {
     name: '',
     width: 80,
     points: 24,
+    brushUnit: 'view' as BrushRadiusUnit,
+    brushPixels: 20,
     brushRadius: 8,
     brushDensity: 150,
     brushStrength: 50,
     brushFalloff: 'smooth' as RootFalloff,
   };
   private readonly controllers: Controller[] = [];
+  /** The radius in each unit: only the one in use shows. */
+  private readonly radiusControllers: Record<BrushRadiusUnit, Controller>;
   private dragging = false;
 
   /** `sections`: folders of their own (the modifier stack), each given a folder placed just after the selected wisp's settings. */
@@ -89,8 +96,17 @@ export class WispPanel {
     this.slider(hair.add(m, 'width', 20, 300, 1).name('Strand width (µm)'), 'Strand width', (v) => actions.setHair({ strandWidth: v * 1e-6 }));
     this.slider(hair.add(m, 'points', 4, 64, 1).name('Points per strand'), 'Points per strand', (v) => actions.setHair({ pointsPerStrand: Math.round(v) }));
     const brush = this.gui.addFolder('Brush');
+    this.radiusControllers = {
+      view: brush.add(m, 'brushPixels', BRUSH_PIXELS.min, BRUSH_PIXELS.max, 1).name('Radius (px)').onChange((v: number) => actions.setBrush({ pixels: Math.round(v) })),
+      scene: brush.add(m, 'brushRadius', BRUSH_METRES.min * 1000, BRUSH_METRES.max * 1000, 0.5).name('Radius (mm)').onChange((v: number) => actions.setBrush({ radius: v / 1000 })),
+    };
     this.controllers.push(
-      brush.add(m, 'brushRadius', 0.5, 50, 0.5).name('Radius (mm)').onChange((v: number) => actions.setBrush({ radius: v / 1000 })),
+      brush
+        .add(m, 'brushUnit', { 'Screen pixels': 'view', 'Millimetres on the head': 'scene' })
+        .name('Radius in')
+        .onChange((v: BrushRadiusUnit) => actions.setBrush({ unit: v })),
+      this.radiusControllers.view,
+      this.radiusControllers.scene,
       brush.add(m, 'brushStrength', 1, 100, 1).name('Strength (%)').onChange((v: number) => actions.setBrush({ strength: v / 100 })),
       brush
         .add(m, 'brushFalloff', { 'Roots hold, tips follow': 'smooth', 'Even from root to tip': 'linear', 'Whole strand alike': 'none' })
@@ -119,7 +135,10 @@ export class WispPanel {
     m.name = values.name;
     m.width = Math.round(values.hair.strandWidth * 1e6);
     m.points = values.hair.pointsPerStrand;
+    m.brushUnit = values.brush.unit;
+    m.brushPixels = values.brush.pixels;
     m.brushRadius = Math.round(values.brush.radius * 10_000) / 10; // mm, to 0.1 (a radius in metres × 1000 is not always a short decimal)
+    for (const unit of ['view', 'scene'] as const) showController(this.radiusControllers[unit], unit === values.brush.unit);
     m.brushDensity = values.brush.density;
     m.brushStrength = Math.round(values.brush.strength * 100);
     m.brushFalloff = values.brush.falloff;

@@ -46,3 +46,9 @@ export function showValue(controller: Controller): void {
   } else if (Object.is(shownValues.get(controller), controller.getValue())) return;
   controller.updateDisplay();
 }
+
+/** A lil-gui controller shown or hidden, only when that changes. */
+export function showController(controller: Controller, show: boolean): void {
+  if (controller._hidden === !show) return;
+  controller.show(show);
+}

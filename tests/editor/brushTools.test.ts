@@ -1,6 +1,7 @@
 import fc from 'fast-check';
-import { PerspectiveCamera } from 'three';
+import { PerspectiveCamera, Vector3 } from 'three';
 import { beforeAll, beforeEach, describe, expect, it } from 'vitest';
+import { focalPixels } from '../../src/editor/brushRadius';
 import { ScalpMask } from '../../src/editor/ScalpMask';
 import { ScalpPicker } from '../../src/editor/ScalpPicker';
 import { ScreenSpace } from '../../src/editor/ScreenSpace';
@@ -113,6 +114,49 @@ describe('a selection stroke', () => {
     drag(tool, [at(200, 230, { alt: true })]);
     expect(h.c.state.triangles.size).toBeLessThan(selected.length);
     expect(h.c.state.triangles.has(first)).toBe(true);
+  });
+});
+
+describe('a brush sized in screen pixels (the default)', () => {
+  /** The view from `distance` of the default camera's, along the same line of sight. */
+  const closer = (share: number): ScreenSpace => {
+    const camera = screen.camera.clone();
+    camera.position.multiplyScalar(share);
+    camera.updateMatrixWorld();
+    return new ScreenSpace(camera, { clientWidth: 400, clientHeight: 400 } as HTMLElement);
+  };
+  const click = (view: ScreenSpace) => {
+    const h = toolHarness(head, picker, view, emptyStyle(head, 'brush'));
+    h.c.state.brushRadiusUnit = 'view';
+    h.c.state.brushPixels = 24;
+    drag(scalpTool(h.c), [at(200, 200)]);
+    const ring = h.rings.find((r) => r.at !== null)!;
+    const distance = view.camera.position.distanceTo(new Vector3(...ring.at!));
+    return { ring, distance, triangles: h.c.state.triangles.size, h };
+  };
+
+  it('spans its pixels on screen wherever the camera is: zoomed in, it covers less of the head', () => {
+    const far = click(screen);
+    const near = click(closer(0.75));
+    for (const { ring, distance } of [far, near]) {
+      // The ring's radius on the head, seen from where it is, is the brush's 24 px.
+      expect((ring.radius * focalPixels(screen)) / distance).toBeCloseTo(24, 6);
+    }
+    expect(near.ring.radius).toBeLessThan(far.ring.radius * 0.8);
+    expect(near.triangles).toBeLessThan(far.triangles);
+    expect(near.triangles).toBeGreaterThan(0);
+  });
+
+  it('keeps its size on the head in millimetres when set so, at any zoom', () => {
+    const sized = (view: ScreenSpace) => {
+      const h = toolHarness(head, picker, view, emptyStyle(head, 'brush'));
+      h.c.state.brushRadiusUnit = 'scene';
+      h.c.state.brushRadius = 0.01;
+      drag(scalpTool(h.c), [at(200, 200)]);
+      return h.rings.find((r) => r.at !== null)!.radius;
+    };
+    expect(sized(screen)).toBe(0.01);
+    expect(sized(closer(0.75))).toBe(0.01);
   });
 });
 

@@ -21,6 +21,8 @@ export interface ToolHarness {
 export function toolHarness(head: HeadMesh, picker: ScalpPicker, screen: ScreenSpace, style: HairStyle, reports?: string[]): ToolHarness {
   const store = new StyleStore(style);
   const state = new EditorState();
+  // Brush radii on the head, as these tests give them (the studio's default, screen pixels, has tests of its own).
+  state.brushRadiusUnit = 'scene';
   const report = (m: string): void => {
     if (!reports) throw new Error(m);
     reports.push(m);

@@ -21,6 +21,8 @@ describe('the brush and Fill settings across reloads', () => {
     const storage = memory();
     const first = new EditorState();
     rememberToolPreferences(first, storage);
+    first.brushRadiusUnit = 'scene';
+    first.brushPixels = 36;
     first.brushRadius = 0.0125;
     first.brushStrength = 0.8;
     first.brushFalloff = 'none';
@@ -29,7 +31,7 @@ describe('the brush and Fill settings across reloads', () => {
     first.changed();
     const next = new EditorState();
     rememberToolPreferences(next, storage);
-    expect(toolPreferencesOf(next)).toEqual({ brushRadius: 0.0125, brushStrength: 0.8, brushFalloff: 'none', brushDensity: 220, fillArea: 8 });
+    expect(toolPreferencesOf(next)).toEqual({ brushRadiusUnit: 'scene', brushPixels: 36, brushRadius: 0.0125, brushStrength: 0.8, brushFalloff: 'none', brushDensity: 220, fillArea: 8 });
   });
 
   it('keep the defaults where nothing, or something broken, is stored', () => {
@@ -45,17 +47,19 @@ describe('the brush and Fill settings across reloads', () => {
 
   it('take each valid setting on its own and leave out the bad ones', () => {
     const storage = memory();
-    storage.items.set('hair-studio.tools.v1', JSON.stringify({ brushRadius: 3, brushStrength: 0.25, brushFalloff: 'sideways', brushDensity: -5, fillArea: 4 }));
-    expect(loadToolPreferences(storage)).toEqual({ brushStrength: 0.25, fillArea: 4 });
+    storage.items.set('hair-studio.tools.v1', JSON.stringify({ brushRadiusUnit: 'feet', brushPixels: 30, brushRadius: 3, brushStrength: 0.25, brushFalloff: 'sideways', brushDensity: -5, fillArea: 4 }));
+    expect(loadToolPreferences(storage)).toEqual({ brushPixels: 30, brushStrength: 0.25, fillArea: 4 });
   });
 
   it('never give a value out of range, whatever is stored', () => {
     fc.assert(
-      fc.property(fc.oneof(fc.json(), fc.jsonValue().map((v) => JSON.stringify({ brushRadius: v, brushStrength: v, brushFalloff: v, brushDensity: v, fillArea: v }))), (text) => {
+      fc.property(fc.oneof(fc.json(), fc.jsonValue().map((v) => JSON.stringify({ brushRadiusUnit: v, brushPixels: v, brushRadius: v, brushStrength: v, brushFalloff: v, brushDensity: v, fillArea: v }))), (text) => {
         const storage = memory();
         storage.items.set('hair-studio.tools.v1', text);
         const p = loadToolPreferences(storage);
         if (p.brushRadius !== undefined) expect(p.brushRadius >= 0.0005 && p.brushRadius <= 0.05).toBe(true);
+        if (p.brushPixels !== undefined) expect(p.brushPixels >= 2 && p.brushPixels <= 400).toBe(true);
+        if (p.brushRadiusUnit !== undefined) expect(['view', 'scene']).toContain(p.brushRadiusUnit);
         if (p.brushStrength !== undefined) expect(p.brushStrength >= 0 && p.brushStrength <= 1).toBe(true);
         if (p.brushFalloff !== undefined) expect(['smooth', 'linear', 'none']).toContain(p.brushFalloff);
         if (p.brushDensity !== undefined) expect(p.brushDensity >= 0 && p.brushDensity <= 400).toBe(true);

@@ -1,5 +1,6 @@
 import { anchorNormal } from '../../model/scalpAnchor';
 import type { Vec3 } from '../../model/HairStyle';
+import { brushPixelsAt, brushRadiusAt } from '../brushRadius';
 import { hairDepthUnder } from '../hairUnderPointer';
 import type { HeadHit } from '../ScalpPicker';
 import type { PointerInfo } from '../ScreenSpace';
@@ -19,6 +20,8 @@ export interface BrushHit {
   readonly axis: Vec3;
   /** 0..1: the pen's pressure (1 for a mouse or a finger). */
   readonly pressure: number;
+  /** m: the brush's radius here (a radius in screen pixels spans more on hair farther from the camera). */
+  readonly radius: number;
 }
 
 /**
@@ -38,8 +41,8 @@ export interface BrushAction<S> {
   readonly target: 'scalp' | 'head' | 'hair';
   /** Metres the pointer travels on the head between dabs (0: every move dabs). */
   readonly spacing: number;
-  /** The radius now, m. */
-  radius(): number;
+  /** m: a radius on the head of its own (the Head panel's scalp paint), in place of the editor's brush size. */
+  ownRadius?(): number;
   /** A stroke starts at `hit`: its state, or null to leave the gesture to the camera. */
   start(hit: BrushHit, p: PointerInfo): S | null;
   /** One dab; `previous` is the dab before it in this stroke (null for the first, right after start). */
@@ -105,7 +108,7 @@ export class BrushTool<S> implements Tool {
   }
 
   private showRing(hit: BrushHit | null): void {
-    this.c.showBrush(hit?.at ?? null, hit?.normal ?? null, this.action.radius());
+    this.c.showBrush(hit?.at ?? null, hit?.normal ?? null, hit?.radius ?? 0);
   }
 
   /** The brush under the pointer, or null off its target. */
@@ -122,21 +125,23 @@ export class BrushTool<S> implements Tool {
       hit = c.picker.pick(ray.origin, ray.direction);
     }
     if (this.action.target === 'hair') {
-      const depth = hairDepthUnder(c.screen.camera, c.screen.width, c.screen.height, c.session.current.wisps, p.x, p.y, this.action.radius());
+      const depth = hairDepthUnder(c.screen.camera, c.screen.width, c.screen.height, c.session.current.wisps, p.x, p.y, (d) => brushPixelsAt(c.state, c.screen, d));
       // Hair in front of the skin by more than it rests on it (a fringe, strands off the outline): the brush is on the hair.
       if (depth !== null && (!hit || depth < hit.distance - HAIR_IN_FRONT)) {
         const at: Vec3 = [ray.origin.x + axis[0] * depth, ray.origin.y + axis[1] * depth, ray.origin.z + axis[2] * depth];
-        return { at, normal: [-axis[0], -axis[1], -axis[2]], triangle: -1, triangles: [], axis, pressure };
+        return { at, normal: [-axis[0], -axis[1], -axis[2]], triangle: -1, triangles: [], axis, pressure, radius: brushRadiusAt(c.state, c.screen, depth) };
       }
     }
     if (!hit) return null;
+    const radius = this.action.ownRadius?.() ?? brushRadiusAt(c.state, c.screen, hit.distance);
     return {
       at: [hit.point.x, hit.point.y, hit.point.z],
       normal: anchorNormal(c.head, hit.triangle),
       triangle: hit.triangle,
-      triangles: c.picker.brush(hit.triangle, hit.point, this.action.radius()),
+      triangles: c.picker.brush(hit.triangle, hit.point, radius),
       axis,
       pressure,
+      radius,
     };
   }
 }

@@ -13,7 +13,6 @@ export function densityTool(c: ToolContext): BrushTool<Set<number>> {
     label: 'Paint density',
     target: 'scalp',
     spacing: 0,
-    radius: () => c.state.brushRadius,
     start: () => new Set<number>(),
     dab(painted, hit) {
       const before = painted.size;

@@ -12,7 +12,7 @@ export function scalpPaintTool(c: ToolContext, mask: ScalpMask): BrushTool<true>
     label: null,
     target: 'head',
     spacing: 0,
-    radius: () => mask.radius,
+    ownRadius: () => mask.radius,
     start: () => true,
     dab: (_stroke, hit) => mask.paint(hit.at),
   });

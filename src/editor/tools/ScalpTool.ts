@@ -23,7 +23,6 @@ export function scalpTool(c: ToolContext): BrushTool<Selecting> {
     label: null,
     target: 'scalp',
     spacing: 0,
-    radius: () => c.state.brushRadius,
     start(_hit, p) {
       if (!p.alt && !p.shift) c.state.triangles.clear();
       return p.alt ? 'remove' : 'add';

@@ -31,7 +31,7 @@ export function dabAt(c: ToolContext, hit: BrushHit, previous: BrushHit | null):
     head: c.head,
     center: hit.at,
     axis: hit.axis,
-    radius: c.state.brushRadius,
+    radius: hit.radius,
     strength: c.state.brushStrength * hit.pressure,
     falloff: c.state.brushFalloff,
     previous: previous?.at ?? hit.at,
@@ -104,7 +104,6 @@ function strandBrush(c: ToolContext, label: string, op: StrandOp, moves = false,
     label,
     target,
     spacing: moves ? MOVE_STEP : STEP,
-    radius: () => c.state.brushRadius,
     start: (_hit, p) => ({ shift: p.shift }),
     dab(stroke, hit, previous) {
       // A brush that moves hair along the stroke has no direction before its second dab.
@@ -127,7 +126,6 @@ function addBrush(c: ToolContext): BrushTool<Set<number>> {
     label: 'Add wisps',
     target: 'scalp',
     spacing: STEP,
-    radius: () => c.state.brushRadius,
     start: () => new Set<number>(),
     dab(painted, hit) {
       const before = painted.size;
@@ -159,7 +157,6 @@ function eraseBrush(c: ToolContext): BrushTool<object> {
     label: 'Delete wisps',
     target: 'hair',
     spacing: STEP,
-    radius: () => c.state.brushRadius,
     start: () => ({}),
     dab(_stroke, hit) {
       const doc = c.session.current;
@@ -178,7 +175,6 @@ function selectBrush(c: ToolContext): BrushTool<{ remove: boolean; selected: Set
     label: null,
     target: 'hair',
     spacing: STEP,
-    radius: () => c.state.brushRadius,
     start: (_hit, p) => ({ remove: p.alt, selected: new Set(c.state.wisps) }),
     dab(stroke, hit) {
       for (const id of wispsUnder(c, c.session.current, hit)) {
@@ -201,7 +197,6 @@ function slideBrush(c: ToolContext): BrushTool<{ bare: number; before: HairStyle
     label: 'Slide roots',
     target: 'scalp',
     spacing: MOVE_STEP,
-    radius: () => c.state.brushRadius,
     start: () => ({ bare: bareScalp(c.session.current, c.head).length, before: c.session.current }),
     dab(_stroke, hit, previous) {
       if (!previous) return;

@@ -36,6 +36,9 @@ export async function benchBrushDab(studio: Studio, dabs: number): Promise<Brush
   const { viewport, editorState: state } = studio;
   const renderer = viewport.renderer;
   const radiusBefore = state.brushRadius;
+  const unitBefore = state.brushRadiusUnit;
+  // Radii on the head, so the wisps a dab touches do not depend on the window's size.
+  state.brushRadiusUnit = 'scene';
   studio.editor.setTool('comb');
   await studio.idle.whenIdle();
   viewport.frames.suspend();
@@ -95,6 +98,7 @@ export async function benchBrushDab(studio: Studio, dabs: number): Promise<Brush
     showPanels();
     viewport.frames.resume();
     state.brushRadius = radiusBefore;
+    state.brushRadiusUnit = unitBefore;
     state.changed();
     studio.editor.setTool('style');
     await studio.idle.whenIdle();

@@ -21,6 +21,8 @@ export async function benchDensityDab(studio: Studio, dabs: number, regens: numb
   const renderer = viewport.renderer;
   const finish = (): void => gpuFinish(renderer);
   studio.editor.setTool('density');
+  // 8 mm on the head, whatever the window's size.
+  state.brushRadiusUnit = 'scene';
   state.brushRadius = 0.008;
   state.brushDensity = 100;
   state.changed();
