@@ -20,6 +20,10 @@ test.describe('strand files dropped on the studio', () => {
   for (const [file, format, strands, points, unit] of [
     ['hair/Bangs_100.hair', 'hair', 100, 1165, 'mm'],
     ['hair/Bangs_100.data', 'data', 100, 1165, 'mm'],
+    ['hair/Bangs_100.bin', 'bin', 100, 1165, 'mm'],
+    // A .ply holds a groom or a head: its header (strands and edges, no faces) sends it to the groom reader.
+    ['hair/Bangs_100_ascii.ply', 'ply', 100, 1165, 'mm'],
+    ['hair/Bangs_100_binary.ply', 'ply', 100, 1165, 'mm'],
     ['hair/Ratboy_mohawk.tfx', 'tfx', 2228, 2228 * 32, 'm'],
   ] as const) {
     test(`${file} is imported as a groom and drawn on the head`, async ({ page }) => {

@@ -1,3 +1,5 @@
+import { GROOM_FORMATS_TEXT } from './groomFiles';
+
 /** Something that opens files of some kinds: style files, strand files, head meshes. */
 export interface FileTaker {
   takes(file: File): boolean;
@@ -13,7 +15,7 @@ export class FileDrop {
   constructor(studio: HTMLElement, takers: readonly FileTaker[]) {
     const target = document.createElement('div');
     target.id = 'drop-target';
-    target.textContent = 'Drop a style (.json), a strand file (.hair, .tfx, .data) or a head mesh (.glb, .obj, .ply)';
+    target.textContent = `Drop a style (.json), a strand file (${GROOM_FORMATS_TEXT}) or a head mesh (.glb, .obj, .ply)`;
     target.hidden = true;
     studio.appendChild(target);
     const hasFiles = (event: DragEvent): boolean => event.dataTransfer?.types.includes('Files') ?? false;

@@ -34,7 +34,7 @@ export interface ImportedGroomState {
 }
 
 /**
- * An imported groom (.hair, .tfx, .data) shown on the head beside the styled
+ * An imported groom (.hair, .tfx, .data, .bin, strand .ply) shown on the head beside the styled
  * wisps, or instead of them, drawn by the same renderer. The file is read and
  * resampled in a worker; placement is fitted to the head and adjustable; the
  * file's own numbers are what export writes. A bad file says what is wrong

@@ -8,7 +8,7 @@ import { showProblem } from '../ui/Dialogs';
 import { download } from '../ui/download';
 import type { ToolbarItem } from '../ui/Toolbar';
 import type { GroomImport, GroomImportHost, ImportedGroomState } from './GroomImport';
-import { GROOM_EXTENSIONS, isGroomFile } from './groomFiles';
+import { GROOM_EXTENSIONS, GROOM_FORMATS_TEXT, isGroomFile, plyHoldsStrands } from './groomFiles';
 import type { ExtraStrands } from './HairFlow';
 import { HEAD_FILE_EXTENSIONS, isHeadFile } from './HeadLibrary';
 
@@ -47,7 +47,7 @@ export class Interchange {
 
   toolbarItems(): ToolbarItem[] {
     return [
-      { id: 'import', label: 'Import', title: 'Import a strand file (.hair, .tfx, .data) or a head mesh (.glb, .gltf, .obj, .ply)', key: 'mod+i', run: () => void this.importDialog() },
+      { id: 'import', label: 'Import', title: `Import a strand file (${GROOM_FORMATS_TEXT}) or a head mesh (.glb, .gltf, .obj, .ply)`, key: 'mod+i', run: () => void this.importDialog() },
       { id: 'export', label: 'Export', title: 'Export the strands as .hair, or a picture of the view', key: 'mod+e', run: () => void this.exportDialog() },
     ];
   }
@@ -69,9 +69,11 @@ export class Interchange {
   }
 
   async importFile(file: File): Promise<boolean> {
-    if (isGroomFile(file.name)) return (await this.grooms()).importFile(file);
+    // A .ply is a head or a groom, as its header says: faces make a surface, strands or edges make hair.
+    const ply = file.name.toLowerCase().endsWith('.ply');
+    if (ply ? await plyHoldsStrands(file) : isGroomFile(file.name)) return (await this.grooms()).importFile(file);
     if (isHeadFile(file.name)) return this.importHead(file);
-    await showProblem('The file could not be imported', `${file.name} is not a strand file (.hair, .tfx, .data) or a head mesh (.glb, .gltf, .obj, .ply). Your style is unchanged.`);
+    await showProblem('The file could not be imported', `${file.name} is not a strand file (${GROOM_FORMATS_TEXT}) or a head mesh (.glb, .gltf, .obj, .ply). Your style is unchanged.`);
     return false;
   }
 
@@ -102,7 +104,7 @@ export class Interchange {
 
   async importDialog(): Promise<boolean> {
     const { chooseImportFile } = await import('../ui/InterchangeDialogs');
-    const file = await chooseImportFile([...GROOM_EXTENSIONS, ...HEAD_FILE_EXTENSIONS].join(','));
+    const file = await chooseImportFile([...new Set([...GROOM_EXTENSIONS, ...HEAD_FILE_EXTENSIONS])].join(','));
     return file ? this.importFile(file) : false;
   }
 

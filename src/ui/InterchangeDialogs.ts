@@ -7,8 +7,8 @@ export function chooseImportFile(accept: string): Promise<File | null> {
     (close) => {
       const hint = element(
         'p',
-        'A strand file (.hair, .tfx or .data) is shown on the head as an imported groom, drawn like your styled hair. ' +
-          'A head mesh (.glb, .gltf, .obj or .ply) becomes the head you style on. You can also drop either on the studio.',
+        'A strand file (.hair, .tfx, .data, CT2Hair .bin, or a .ply of strands) is shown on the head as an imported groom, drawn like your styled hair. ' +
+          'A head mesh (.glb, .gltf, .obj, or a .ply of faces) becomes the head you style on. You can also drop either on the studio.',
         'muted',
       );
       const input = element('input');

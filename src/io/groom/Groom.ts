@@ -9,7 +9,7 @@
  * the groom on the head is a later step, and export writes them unchanged.
  */
 
-export type GroomFormat = 'hair' | 'tfx' | 'data';
+export type GroomFormat = 'hair' | 'tfx' | 'data' | 'bin' | 'ply';
 
 /** What a .hair header says about arrays the file may leave out, and its free text. */
 export interface HairDefaults {
@@ -56,7 +56,7 @@ export const GROOM_LIMITS = Object.freeze({
   hairPointsPerStrand: 65_536,
   /** Vertices per .tfx strand: the ones the TressFX loader accepts. */
   tfxVerticesPerStrand: Object.freeze([4, 8, 16, 32, 64] as const),
-  /** Points in one .data strand (USC strands have 100). */
+  /** Points in one .data or CT2Hair .bin strand (USC strands have 100). */
   dataPointsPerStrand: 10_000,
 });
 

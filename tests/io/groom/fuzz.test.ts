@@ -1,14 +1,15 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { GroomError, type Groom } from '../../../src/io/groom/Groom';
-import { readData } from '../../../src/io/groom/readData';
+import { readBin, readData } from '../../../src/io/groom/readCountedStrands';
+import { readStrandPly } from '../../../src/io/groom/readStrandPly';
 import { readGroom } from '../../../src/io/groom/readGroomFile';
 import { readHair } from '../../../src/io/groom/readHair';
 import { readTfx } from '../../../src/io/groom/readTfx';
 import { writeHair } from '../../../src/io/groom/writeHair';
 import { runs, scaledTimeout } from '../../fuzzSettings';
 import { countWork, type Work } from '../../workCount';
-import { expectWholeGroom, f32, makeData, makeTfx, smallGroom } from './groomFixtures';
+import { expectWholeGroom, f32, makeBin, makeData, makeStrandPly, makeTfx, smallGroom } from './groomFixtures';
 
 /**
  * Hostile input for every strand reader: random bytes, and small valid files
@@ -132,7 +133,21 @@ const dataFiles = fc
   .array(fc.integer({ min: 0, max: 5 }).chain((n) => fc.array(f32, { minLength: 3 * n, maxLength: 3 * n })), { maxLength: 6 })
   .map((strands) => makeData(strands));
 
+const binFiles = fc
+  .array(fc.integer({ min: 0, max: 4 }).chain((n) => fc.array(f32, { minLength: 3 * n, maxLength: 3 * n })), { maxLength: 5 })
+  .map((strands) => makeBin(strands));
+const plyFiles = fc
+  .record({
+    strands: fc.array(fc.integer({ min: 1, max: 5 }).chain((n) => fc.array(f32, { minLength: 3 * n, maxLength: 3 * n })), { minLength: 1, maxLength: 5 }),
+    binary: fc.boolean(),
+    strandElement: fc.boolean(),
+    colours: fc.boolean(),
+  })
+  .map(({ strands, ...options }) => makeStrandPly(strands, options));
+
 const HAIR_WORDS = [4, 8, 12, 16, 20, 128];
+/** Where a strand PLY's header counts and its first rows lie (the header is text: a word there garbles a count or a keyword). */
+const PLY_WORDS = [0, 20, 95, 110, 150, 200, 240, 280];
 const TFX_WORDS = [0, 4, 8, 12, 16, 20, 24, 28];
 const DATA_WORDS = [0, 4, 16, 28, 40];
 
@@ -187,11 +202,27 @@ describe('fuzzing the strand readers', () => {
     report('readData', fuzz(readData, inputs(dataFiles, DATA_WORDS)));
   });
 
-  it(`readGroom: ${RUNS} files of any of the three kinds under any name`, { timeout: TIMEOUT_MS }, () => {
-    const any = fc.oneof(inputs(hairFiles, HAIR_WORDS), inputs(tfxFiles, TFX_WORDS), inputs(dataFiles, DATA_WORDS));
-    const names = fc.constantFrom('a.hair', 'b.TFX', 'c.data', 'd.Hair', 'noextension', 'e.obj', '.hair', 'hair', 'f.tfx.bak');
+  it(`readBin: ${RUNS} random and damaged CT2Hair .bin files`, { timeout: TIMEOUT_MS }, () => {
+    report('readBin', fuzz(readBin, inputs(binFiles, DATA_WORDS)));
+  });
+
+  it(`readStrandPly: ${RUNS} random and damaged strand PLY files, ASCII and binary`, { timeout: TIMEOUT_MS }, () => {
+    report('readStrandPly', fuzz(readStrandPly, inputs(plyFiles, PLY_WORDS, new TextEncoder().encode('ply\nformat binary_little_endian 1.0\nelement vertex 3\n'))));
+  });
+
+  it(`readGroom: ${RUNS} files of any of the five kinds under any name`, { timeout: TIMEOUT_MS }, () => {
+    // Each kind mostly under a name of its own (any case), sometimes under another kind's or none.
+    const other = fc.constantFrom('noextension', 'e.obj', '.hair', 'hair', 'f.tfx.bak', 'c.data', 'g.bin', 'h.PLY');
+    const named = (files: fc.Arbitrary<Uint8Array>, ...own: string[]) => fc.tuple(files, fc.oneof({ arbitrary: fc.constantFrom(...own), weight: 3 }, { arbitrary: other, weight: 1 }));
+    const any = fc.oneof(
+      named(inputs(hairFiles, HAIR_WORDS), 'a.hair', 'd.Hair'),
+      named(inputs(tfxFiles, TFX_WORDS), 'b.TFX', 'b.tfx'),
+      named(inputs(dataFiles, DATA_WORDS), 'c.data'),
+      named(inputs(binFiles, DATA_WORDS), 'g.bin', 'G.BIN'),
+      named(inputs(plyFiles, PLY_WORDS), 'h.PLY', 'i.ply'),
+    );
     let name = '';
-    const files = fc.tuple(any, names).map(([bytes, n]) => ((name = n), bytes));
+    const files = any.map(([bytes, n]) => ((name = n), bytes));
     report('readGroom', fuzz((bytes) => readGroom(bytes, name), files));
   });
 });

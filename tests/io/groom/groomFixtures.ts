@@ -97,7 +97,7 @@ export const bits = (a: Float32Array): Uint32Array => new Uint32Array(a.buffer, 
 
 /** What every reader promises of a groom it returns, checked without trusting the reader's own code. */
 export function expectWholeGroom(g: Groom): void {
-  expect(['hair', 'tfx', 'data']).toContain(g.format);
+  expect(['hair', 'tfx', 'data', 'bin', 'ply']).toContain(g.format);
   expect(Number.isInteger(g.strandCount) && g.strandCount > 0).toBe(true);
   expect(g.firstPoint).toBeInstanceOf(Uint32Array);
   expect(g.firstPoint.length).toBe(g.strandCount + 1);
@@ -129,4 +129,79 @@ export function groomError(run: () => unknown): GroomError {
     return error as GroomError;
   }
   return expect.fail('expected a GroomError');
+}
+
+/** A CT2Hair .bin file: the .data layout with 7 f32s a point (xyz, then four more the reader drops). */
+export function makeBin(strands: Strands, extra = 0.5): Uint8Array {
+  const out = new Uint8Array(4 + strands.reduce((a, s) => a + 4 + (28 * s.length) / 3, 0));
+  const view = new DataView(out.buffer);
+  view.setInt32(0, strands.length, true);
+  let at = 4;
+  for (const s of strands) {
+    view.setInt32(at, s.length / 3, true);
+    at += 4;
+    for (let p = 0; p < s.length; p += 3) {
+      for (let k = 0; k < 3; k++) (view.setFloat32(at, s[p + k]!, true), (at += 4));
+      for (let k = 0; k < 4; k++) (view.setFloat32(at, extra + k, true), (at += 4));
+    }
+  }
+  return out;
+}
+
+/**
+ * A strand PLY as hapPLY writes it (vertex x y z, uchar red green blue;
+ * `strand` ushort nsegs; `edge` int vertex1 vertex2), ASCII or binary little
+ * endian; `strandElement: false` leaves the strand element out (the edges say).
+ */
+export function makeStrandPly(strands: Strands, options: { binary: boolean; strandElement?: boolean; colours?: boolean }): Uint8Array {
+  const withStrands = options.strandElement ?? true;
+  const withColours = options.colours ?? true;
+  const vertices = strands.reduce((a, s) => a + s.length / 3, 0);
+  const edges: Array<[number, number]> = [];
+  let first = 0;
+  for (const s of strands) {
+    for (let p = 1; p < s.length / 3; p++) edges.push([first + p - 1, first + p]);
+    first += s.length / 3;
+  }
+  const header = [
+    'ply',
+    `format ${options.binary ? 'binary_little_endian' : 'ascii'} 1.0`,
+    'comment Written with hapPLY (https://github.com/nmwsharp/happly)',
+    `element vertex ${vertices}`,
+    'property float x',
+    'property float y',
+    'property float z',
+    ...(withColours ? ['property uchar red', 'property uchar green', 'property uchar blue'] : []),
+    ...(withStrands ? [`element strand ${strands.length}`, 'property ushort nsegs'] : []),
+    `element edge ${edges.length}`,
+    'property int vertex1',
+    'property int vertex2',
+    'end_header',
+    '',
+  ].join('\n');
+  const colourOf = (v: number): number[] => [(v * 37) % 256, (v * 91) % 256, (v * 13) % 256];
+  if (!options.binary) {
+    const rows: string[] = [];
+    let v = 0;
+    for (const s of strands) for (let p = 0; p < s.length; p += 3) rows.push([s[p], s[p + 1], s[p + 2], ...(withColours ? colourOf(v++) : [])].join(' '));
+    if (withStrands) for (const s of strands) rows.push(String(s.length / 3 - 1));
+    for (const [a, b] of edges) rows.push(`${a} ${b}`);
+    return new TextEncoder().encode(header + rows.join('\n') + '\n');
+  }
+  const size = vertices * (12 + (withColours ? 3 : 0)) + (withStrands ? 2 * strands.length : 0) + 8 * edges.length;
+  const head = new TextEncoder().encode(header);
+  const out = new Uint8Array(head.length + size);
+  out.set(head);
+  const view = new DataView(out.buffer);
+  let at = head.length;
+  let v = 0;
+  for (const s of strands) {
+    for (let p = 0; p < s.length; p += 3) {
+      for (let k = 0; k < 3; k++) (view.setFloat32(at, s[p + k]!, true), (at += 4));
+      if (withColours) for (const c of colourOf(v++)) view.setUint8(at++, c);
+    }
+  }
+  if (withStrands) for (const s of strands) (view.setUint16(at, s.length / 3 - 1, true), (at += 2));
+  for (const [a, b] of edges) (view.setInt32(at, a, true), view.setInt32(at + 4, b, true), (at += 8));
+  return out;
 }

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { groomBounds, groomRoots } from '../../../src/io/groom/groomBounds';
-import { readData } from '../../../src/io/groom/readData';
+import { readData } from '../../../src/io/groom/readCountedStrands';
 import { readGroom } from '../../../src/io/groom/readGroomFile';
 import { readHair } from '../../../src/io/groom/readHair';
 import { readTfx } from '../../../src/io/groom/readTfx';
@@ -43,6 +43,33 @@ describe.skipIf(!hasSharedHair)('the real strand files', () => {
     expect(Array.from(data.firstPoint)).toEqual(Array.from(hair.firstPoint));
     expect(bits(data.points)).toEqual(bits(hair.points));
     expect(bits(groomRoots(data))).toEqual(bits(groomRoots(hair)));
+  });
+
+  for (const name of ['Bangs_100.bin', 'Bangs_100_ascii.ply', 'Bangs_100_binary.ply']) {
+    it(`${name} holds the same strands and points as the .hair file`, () => {
+      const hair = readHair(sharedHair('Bangs_100.hair'));
+      const g = readGroom(sharedHair(name), name);
+      expectWholeGroom(g);
+      expect(g.format).toBe(name.endsWith('.bin') ? 'bin' : 'ply');
+      expect(g.strandCount).toBe(100);
+      expect(Array.from(g.firstPoint)).toEqual(Array.from(hair.firstPoint));
+      if (name.endsWith('_ascii.ply')) {
+        // Six significant digits in the text: the same points to float precision.
+        for (let i = 0; i < hair.points.length; i++) expect(Math.abs(g.points[i]! - hair.points[i]!)).toBeLessThanOrEqual(1e-4);
+      } else {
+        expect(bits(g.points)).toEqual(bits(hair.points));
+      }
+    });
+  }
+
+  it('the strand PLYs carry each point\'s colour (each file its own: the two were written with different colours)', () => {
+    for (const [name, first] of [['Bangs_100_ascii.ply', [40, 139, 94]], ['Bangs_100_binary.ply', [118, 95, 24]]] as const) {
+      const g = readGroom(sharedHair(name), name);
+      expect(g.colours!.length).toBe(g.points.length);
+      expect(g.colours!.every((c) => c >= 0 && c <= 1)).toBe(true);
+      // The first vertex's uchar red, green, blue, as the file has them.
+      expect(Array.from(g.colours!.subarray(0, 3)).map((c) => Math.round(c * 255))).toEqual(first);
+    }
   });
 
   it('re-exporting Bangs_100.hair gives the same file, byte for byte', () => {

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { GroomError } from '../../../src/io/groom/Groom';
 import { groomBounds, groomRoots, rootBounds } from '../../../src/io/groom/groomBounds';
-import { readData } from '../../../src/io/groom/readData';
+import { readData } from '../../../src/io/groom/readCountedStrands';
 import { readGroom } from '../../../src/io/groom/readGroomFile';
 import { readTfx } from '../../../src/io/groom/readTfx';
 import { writeHair } from '../../../src/io/groom/writeHair';
@@ -124,9 +124,11 @@ describe('readGroom', () => {
     expect(readGroom(makeTfx(4, positions), 'b.Tfx').format).toBe('tfx');
     expect(readGroom(makeData([[0, 0, 0, 1, 1, 1]]), 'c.DATA').format).toBe('data');
     expect(readGroom(hair, 'download').format).toBe('hair');
-    const e = groomError(() => readGroom(makeData([[0, 0, 0, 1, 1, 1]]), 'strands.bin'));
+    const e = groomError(() => readGroom(makeData([[0, 0, 0, 1, 1, 1]]), 'strands.abcd'));
     expect(e.field).toBe('file type');
-    expect(e.message).toBe('"strands.bin" is not a strand file the app reads. It reads .hair (Cem Yuksel HAIR), .tfx (AMD TressFX), .data (USC-HairSalon).');
+    expect(e.message).toBe('"strands.abcd" is not a strand file the app reads. It reads .hair (Cem Yuksel HAIR), .tfx (AMD TressFX), .data (USC-HairSalon), .bin (CT2Hair), .ply (strand PLY).');
+    // A .data file named .bin is read as CT2Hair's seven floats a point, and its counts then do not fit.
+    expect(groomError(() => readGroom(makeData([[0, 0, 0, 1, 1, 1]]), 'strands.bin')).field).toBe('strands[0].pointCount');
     expect(groomError(() => readGroom(hair, 'x.data')).field).toBe('strand count');
   });
 });
