@@ -34,6 +34,8 @@ test.describe('strand files dropped on the studio', () => {
       const g = (await groom(page))!;
       expect(g).toMatchObject({ format, strands, points, unit, drawnStrands: strands, styledShown: true });
       expect((await studioState(page)).hair.strands).toBe(strands);
+      // The status line counts the groom's strands as drawn hair (it said 0 with a groom on screen).
+      await expect(page.locator('#status')).toContainText(`${strands.toLocaleString('en')} strands`);
       await expect(page.locator('#groom-panel')).toBeVisible();
       expect(await page.evaluate(() => window.__hair!.render.hairRect())).not.toBeNull();
       expect(await page.evaluate(() => window.__hair!.glError())).toBe(0);

@@ -55,7 +55,7 @@ export class HairFlow implements ExtraStrands {
     this.show(store.current);
   }
 
-  /** Told as each wisp's new strands reach the renderer (the status bar, benchmarks). */
+  /** Told as each wisp's new strands (or imported strands, under their key) reach the renderer (the status bar, benchmarks). */
   onStrands(listener: (wispId: WispId) => void): () => void {
     this.arrivals.add(listener);
     return () => this.arrivals.delete(listener);
@@ -93,6 +93,8 @@ export class HairFlow implements ExtraStrands {
 
   draw(key: WispId, strands: WispStrandData | null): void {
     this.hair.setWisp(key, strands);
+    // Imported strands count as drawn hair too (the status line's strand count).
+    for (const listener of this.arrivals) listener(key);
     this.requestFrame();
   }
 
