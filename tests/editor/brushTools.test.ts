@@ -147,6 +147,23 @@ describe('a brush sized in screen pixels (the default)', () => {
     expect(near.triangles).toBeGreaterThan(0);
   });
 
+  it('is drawn as a circle on the screen, facing the camera, so it is as wide as it says on a slope', () => {
+    const { ring, h } = click(screen);
+    const toCamera = new Vector3().subVectors(screen.camera.position, new Vector3(...ring.at!)).normalize();
+    expect(new Vector3(...ring.normal!).dot(toCamera)).toBeCloseTo(1, 6);
+    // Its edge, a radius out across the view, lies 24 px from its centre on screen.
+    const across = new Vector3(...ring.normal!).cross(new Vector3(0, 0, 1)).normalize().multiplyScalar(ring.radius);
+    const centre = screen.project(ring.at!);
+    const edge = screen.project([ring.at![0] + across.x, ring.at![1] + across.y, ring.at![2] + across.z]);
+    expect(Math.hypot(edge.x - centre.x, edge.y - centre.y)).toBeGreaterThan(23.5);
+    expect(Math.hypot(edge.x - centre.x, edge.y - centre.y)).toBeLessThan(25);
+    // In millimetres on the head it lies on the skin instead.
+    h.c.state.brushRadiusUnit = 'scene';
+    drag(scalpTool(h.c), [at(200, 200)]);
+    const onSkin = h.rings.filter((r) => r.at !== null).at(-1)!;
+    expect(new Vector3(...onSkin.normal!).dot(toCamera)).toBeLessThan(0.999);
+  });
+
   it('keeps its size on the head in millimetres when set so, at any zoom', () => {
     const sized = (view: ScreenSpace) => {
       const h = toolHarness(head, picker, view, emptyStyle(head, 'brush'));

@@ -12,7 +12,7 @@ export interface ToolHarness {
   readonly c: ToolContext;
   readonly store: StyleStore;
   /** Every brush ring the tool asked for, in order. */
-  readonly rings: Array<{ at: Vec3 | null; radius: number }>;
+  readonly rings: Array<{ at: Vec3 | null; normal: Vec3 | null; radius: number }>;
   /** Every preview-quality switch, in order. */
   readonly interacting: boolean[];
 }
@@ -40,7 +40,7 @@ export function toolHarness(head: HeadMesh, picker: ScalpPicker, screen: ScreenS
     gizmo: () => null,
     cutPlane: () => null,
     setInteracting: (on) => interacting.push(on),
-    showBrush: (at, _normal, radius) => rings.push({ at, radius }),
+    showBrush: (at, normal, radius) => rings.push({ at, normal, radius }),
     report,
   };
   return { c, store, rings, interacting };

@@ -107,8 +107,17 @@ export class BrushTool<S> implements Tool {
     if (keep) this.action.finish?.(stroke.state);
   }
 
+  /**
+   * The ring where the brush is: a radius in screen pixels is drawn as a
+   * circle on the screen, facing the camera (Blender's view radius), so it
+   * is as wide as it says on any slope; one in millimetres on the head lies
+   * on the skin.
+   */
   private showRing(hit: BrushHit | null): void {
-    this.c.showBrush(hit?.at ?? null, hit?.normal ?? null, hit?.radius ?? 0);
+    if (!hit) return this.c.showBrush(null, null, 0);
+    const onScreen = this.action.ownRadius === undefined && this.c.state.brushRadiusUnit === 'view';
+    const normal: Vec3 = onScreen ? [-hit.axis[0], -hit.axis[1], -hit.axis[2]] : hit.normal;
+    this.c.showBrush(hit.at, normal, hit.radius);
   }
 
   /** The brush under the pointer, or null off its target. */
