@@ -27,9 +27,13 @@ export function brushRadiusAt(size: BrushSize, view: BrushView, distance: number
   return (size.brushPixels * Math.max(distance, 1e-6)) / focalPixels(view);
 }
 
-/** CSS px the brush's radius spans on screen at `distance` m from the camera. */
-export function brushPixelsAt(size: BrushSize, view: BrushView, distance: number): number {
-  if (size.brushRadiusUnit === 'view') return size.brushPixels;
-  return (size.brushRadius * focalPixels(view)) / Math.max(distance, 1e-6);
+/** CSS px the brush's radius spans on screen, by distance (m) from the camera: worked out once for a pointer move's many samples. */
+export function brushPixelsAt(size: BrushSize, view: BrushView): (distance: number) => number {
+  if (size.brushRadiusUnit === 'view') {
+    const pixels = size.brushPixels;
+    return () => pixels;
+  }
+  const across = size.brushRadius * focalPixels(view);
+  return (distance) => across / Math.max(distance, 1e-6);
 }
 

@@ -80,14 +80,25 @@ export function makeTfx(
 
 /** A .data file of our own making: strand count, then each strand's point count and points. */
 export function makeData(strands: Strands): Uint8Array {
-  const out = new Uint8Array(4 + strands.reduce((a, s) => a + 4 + 4 * s.length, 0));
+  return makeCountedStrands(strands, []);
+}
+
+/**
+ * The .data layout with `extra` floats after each point's xyz (CT2Hair's
+ * .bin has four): strand count, then each strand's point count and points.
+ */
+function makeCountedStrands(strands: Strands, extra: readonly number[]): Uint8Array {
+  const pointBytes = 12 + 4 * extra.length;
+  const out = new Uint8Array(4 + strands.reduce((a, s) => a + 4 + (pointBytes * s.length) / 3, 0));
   const view = new DataView(out.buffer);
   view.setInt32(0, strands.length, true);
   let at = 4;
   for (const s of strands) {
     view.setInt32(at, s.length / 3, true);
     at += 4;
-    for (const v of s) (view.setFloat32(at, v, true), (at += 4));
+    for (let p = 0; p < s.length; p += 3) {
+      for (const v of [s[p]!, s[p + 1]!, s[p + 2]!, ...extra]) (view.setFloat32(at, v, true), (at += 4));
+    }
   }
   return out;
 }
@@ -133,19 +144,7 @@ export function groomError(run: () => unknown): GroomError {
 
 /** A CT2Hair .bin file: the .data layout with 7 f32s a point (xyz, then four more the reader drops). */
 export function makeBin(strands: Strands, extra = 0.5): Uint8Array {
-  const out = new Uint8Array(4 + strands.reduce((a, s) => a + 4 + (28 * s.length) / 3, 0));
-  const view = new DataView(out.buffer);
-  view.setInt32(0, strands.length, true);
-  let at = 4;
-  for (const s of strands) {
-    view.setInt32(at, s.length / 3, true);
-    at += 4;
-    for (let p = 0; p < s.length; p += 3) {
-      for (let k = 0; k < 3; k++) (view.setFloat32(at, s[p + k]!, true), (at += 4));
-      for (let k = 0; k < 4; k++) (view.setFloat32(at, extra + k, true), (at += 4));
-    }
-  }
-  return out;
+  return makeCountedStrands(strands, [extra, extra + 1, extra + 2, extra + 3]);
 }
 
 /**
