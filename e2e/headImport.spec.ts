@@ -9,18 +9,20 @@ const HEAD = resolve(DATA, 'heads/LeePerrySmith.glb');
 if (!existsSync(HEAD)) console.log(`head import tests with the scanned head skip: ${HEAD} is absent`);
 
 
-/** Waits for the studio to start again (a new head restarts it) and go quiet. */
-/** A call that reloads the page: its evaluation may end with the page it ran in (the reload is what is waited for). */
-async function navigating(call: Promise<unknown>): Promise<void> {
-  await call.catch((error: unknown) => {
-    if (!/Execution context was destroyed|navigation/i.test(String(error))) throw error;
+/**
+ * Runs `action`, which moves the studio to another head or scalp, and waits
+ * for the new studio to start on the same page (no page load: a mark left
+ * on the window is still there) and go quiet.
+ */
+async function restarted(page: Page, action: () => Promise<unknown>): Promise<void> {
+  const before = await page.evaluate(() => {
+    (window as unknown as { samePage: boolean }).samePage = true;
+    return window.__hair!.starts;
   });
-}
-
-async function restarted(page: Page, reload: Promise<unknown>): Promise<void> {
-  await reload;
-  await page.waitForFunction(() => window.__hair !== undefined);
+  await action();
+  await page.waitForFunction((n) => window.__hair!.starts > n, before);
   await page.evaluate(() => window.__hair!.ready);
+  expect(await page.evaluate(() => (window as unknown as { samePage?: boolean }).samePage)).toBe(true);
   await idle(page);
 }
 
@@ -31,10 +33,19 @@ test.describe('your own head', () => {
 
   test('the scanned head imports, its scalp is painted, and a wisp grows on it', async ({ page }) => {
     test.setTimeout(240_000);
-    await openStudio(page, '/?style=empty');
-    await restarted(page, Promise.all([page.waitForEvent('load'), dropFile(page, readFileSync(HEAD), 'LeePerrySmith.glb')]));
+    const { errors } = await openStudio(page, '/?style=empty');
+    await restarted(page, () => dropFile(page, readFileSync(HEAD), 'LeePerrySmith.glb'));
     const state = await studioState(page);
     expect(state.head.key).toMatch(/^imported-[0-9a-f]{8}-1$/);
+    // One studio on the page, the first one gone with everything it built: one view, one of each bar and overlay,
+    // and a shortcut acts once (two studios' keys would toggle the hair off and on again).
+    for (const selector of ['#viewport canvas', '#help', '#drop-target', '#toolbar button[data-command="hair"]', '#tools button[data-command="wisp-mirror"]']) {
+      expect(await page.locator(selector).count(), selector).toBe(1);
+    }
+    await press(page, 'h');
+    await expect(page.locator('#toolbar button[data-command="hair"]')).toHaveAttribute('aria-pressed', 'false');
+    await press(page, 'h');
+    await expect(page.locator('#toolbar button[data-command="hair"]')).toHaveAttribute('aria-pressed', 'true');
     expect(state.head.triangles).toBeGreaterThan(17_000);
     expect(state.head.scalpTriangles).toBeGreaterThan(1_000);
     await expect(page.locator('#head-panel')).toBeVisible();
@@ -46,7 +57,7 @@ test.describe('your own head', () => {
     // Erase a patch of scalp on the upper left side and keep it: the head comes back with that scalp.
     const left = await page.evaluate(() => window.__hair!.scalp.paint([0.06, 0.09, -0.02], 20, true));
     expect(left).toBeLessThan(state.head.scalpTriangles);
-    await restarted(page, Promise.all([page.waitForEvent('load'), navigating(page.evaluate(() => window.__hair!.scalp.apply()))]));
+    await restarted(page, () => page.evaluate(() => window.__hair!.scalp.apply()));
     expect((await studioState(page)).head.scalpTriangles).toBe(left);
 
     // A wisp grown on the side of the head, as on the mannequin.
@@ -83,6 +94,8 @@ test.describe('your own head', () => {
       return window.__hair!.openStyle(doc);
     });
     expect(problem).toMatch(/made on head "mannequin" version 1, but the loaded head is "imported-/);
+    // Nothing of the studios taken down spoke up after they were gone.
+    expect(errors).toEqual([]);
   });
 });
 
@@ -93,7 +106,7 @@ test.describe('a head from a z-up tool', () => {
   test('stands up on its own, shows its up axis, and the Head panel turns it', async ({ page }) => {
     test.setTimeout(300_000);
     await openStudio(page, '/?style=empty');
-    await restarted(page, Promise.all([page.waitForEvent('load'), dropFile(page, readFileSync(HEAD), 'LeePerrySmith.glb')]));
+    await restarted(page, () => dropFile(page, readFileSync(HEAD), 'LeePerrySmith.glb'));
     const upright = await studioState(page);
     // The same head as a Blender OBJ export writes it by default for z up: (x, y, z) → (x, −z, y), in centimetres.
     const { readHeadFile } = await import('../src/io/head/readHeadFile');
@@ -101,7 +114,7 @@ test.describe('a head from a z-up tool', () => {
     const lines: string[] = [];
     for (let i = 0; i < raw.positions.length; i += 3) lines.push(`v ${raw.positions[i]! * 100} ${-raw.positions[i + 2]! * 100} ${raw.positions[i + 1]! * 100}`);
     for (let i = 0; i < raw.indices.length; i += 3) lines.push(`f ${raw.indices[i]! + 1} ${raw.indices[i + 1]! + 1} ${raw.indices[i + 2]! + 1}`);
-    await restarted(page, Promise.all([page.waitForEvent('load'), dropFile(page, new TextEncoder().encode(lines.join('\n')), 'lee-z-up.obj')]));
+    await restarted(page, () => dropFile(page, new TextEncoder().encode(lines.join('\n')), 'lee-z-up.obj'));
     const stood = await studioState(page);
     expect(stood.head.key).toMatch(/^imported-[0-9a-f]{8}-pz0-1$/);
     // Placed as the upright file was: the same scalp guessed, triangle for triangle.
@@ -109,13 +122,26 @@ test.describe('a head from a z-up tool', () => {
     const control = (name: string) => page.locator('#head-panel .lil-controller').filter({ has: page.locator('.lil-name', { hasText: name }) }).locator('select');
     await expect(control('Up axis (file)')).toHaveValue('+z');
     // Turned by hand the wrong way, the head lies on its side and its scalp guess is another; turned back, it is the upright head again.
-    await restarted(page, Promise.all([page.waitForEvent('load'), control('Turn').selectOption({ label: '90°' })]));
+    await restarted(page, () => control('Turn').selectOption({ label: '90°' }));
     const turned = await studioState(page);
     expect(turned.head.key).toMatch(/-pz90-1$/);
     await expect(control('Turn')).toHaveValue('90°');
     expect(turned.head.scalpTriangles).not.toBe(upright.head.scalpTriangles);
-    await restarted(page, Promise.all([page.waitForEvent('load'), control('Turn').selectOption({ label: '0°' })]));
+    await restarted(page, () => control('Turn').selectOption({ label: '0°' }));
     expect((await studioState(page)).head.scalpTriangles).toBe(upright.head.scalpTriangles);
+
+    // Sized by hand, a tenth bigger: another head, named so, its triangles and scalp as before and every extent a tenth longer.
+    const number = (name: string) => page.locator('#head-panel .lil-controller').filter({ has: page.locator('.lil-name', { hasText: name }) }).locator('input').first();
+    await expect(number('Size (%)')).toHaveValue('100');
+    await restarted(page, async () => {
+      await number('Size (%)').fill('110');
+      await number('Size (%)').press('Enter');
+    });
+    const sized = await studioState(page);
+    expect(sized.head.key).toMatch(/^imported-[0-9a-f]{8}-pz0-a1100_0_0-1$/);
+    expect([sized.head.triangles, sized.head.scalpTriangles]).toEqual([upright.head.triangles, upright.head.scalpTriangles]);
+    sized.head.size.forEach((s, c) => expect(s / upright.head.size[c]!).toBeCloseTo(1.1, 3));
+    await expect(number('Size (%)')).toHaveValue('110');
   });
 });
 
@@ -146,7 +172,7 @@ test.describe('a head and a groom from one scene', () => {
     const strands = points.length / 6;
     const hair = writeHair({ strandCount: strands, firstPoint: Uint32Array.from({ length: strands + 1 }, (_, s) => s * 2), points: Float32Array.from(points) });
     await openStudio(page, '/?style=empty');
-    await restarted(page, Promise.all([page.waitForEvent('load'), dropFile(page, new TextEncoder().encode(lines.join('\n')), 'scene-head.obj')]));
+    await restarted(page, () => dropFile(page, new TextEncoder().encode(lines.join('\n')), 'scene-head.obj'));
     await dropFile(page, hair, 'scene-groom.hair');
     await expect(page.locator('#notice')).toHaveText(/Imported scene-groom\.hair: .* placed in the head’s frame/);
     await idle(page);
@@ -170,7 +196,7 @@ test.describe('painting the scalp', () => {
   test('the Head panel\'s brush shows the scalp, erases it under a drag, and ends with another tool', async ({ page }) => {
     test.setTimeout(240_000);
     await openStudio(page, '/?style=empty');
-    await restarted(page, Promise.all([page.waitForEvent('load'), dropFile(page, readFileSync(HEAD), 'LeePerrySmith.glb')]));
+    await restarted(page, () => dropFile(page, readFileSync(HEAD), 'LeePerrySmith.glb'));
     const panel = page.locator('#head-panel');
     const scalpCount = async (): Promise<number> => Number((await panel.getByRole('textbox', { name: 'Scalp', exact: true }).inputValue()).replace(/[^\d]/g, ''));
     const paintBox = panel.getByRole('checkbox', { name: 'Paint the scalp' });

@@ -22,6 +22,8 @@ function element(id: string): HTMLElement {
 
 let studio: Studio | null = null;
 let bootError: string | null = null;
+/** Studios started on this page: one at load, one more each time the studio moves to another head. */
+let starts = 0;
 
 function describe(error: unknown): string {
   return error instanceof Error ? error.message : String(error);
@@ -76,8 +78,9 @@ async function boot(): Promise<void> {
   try {
     studio = new Studio(
       { root: element('studio'), viewport: element('viewport'), toolbar: element('toolbar'), tools: element('tools'), status: element('status'), panels: element('panels') },
-      { loaded, initial, presets, localStore: store, restored },
+      { loaded, initial, presets, localStore: store, restored, restart: () => void restart() },
     );
+    starts++;
     const { documents } = studio;
     if (loaded.problem) void showProblem('The head of your last session could not be loaded', `${loaded.problem} The studio starts on the mannequin.`);
     if (kept && !kept.ok) void showProblem('Your last session could not be restored', `${kept.error.message} It is kept in this browser, untouched; the studio starts afresh.`);
@@ -92,8 +95,25 @@ async function boot(): Promise<void> {
   await studio.idle.whenIdle();
 }
 
-const ready = boot();
+/**
+ * The studio moved to another head (or scalp), its work kept in the browser:
+ * it is taken down and a new one starts on the page from that work, as at
+ * load, without loading the page again. After the event that asked for it
+ * has finished with the old one.
+ */
+async function restart(): Promise<void> {
+  await Promise.resolve();
+  const old = studio;
+  studio = null;
+  old?.dispose();
+  ready = boot();
+  await ready;
+}
+
+let ready = boot();
 // The browser tests' handle (window.__hair) exists in development and test builds only: a production build drops this branch and the module with it.
 if (import.meta.env.DEV || import.meta.env.MODE === 'test') {
-  void import('./testing/testHandle').then(({ installTestHandle }) => installTestHandle(ready, () => studio, () => bootError));
+  void import('./testing/testHandle').then(({ installTestHandle }) =>
+    installTestHandle({ ready: () => ready, starts: () => starts }, () => studio, () => bootError),
+  );
 }

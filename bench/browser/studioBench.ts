@@ -137,6 +137,7 @@ async function benchFullHeadEdits(browser: Browser): Promise<BenchResults> {
     'edit.brush_dab_wisps': brushRun.wisps,
     'edit.brush_dab_radius_mm': brushRun.radius * 1000,
     'edit.brush_dab_ms': median(brushRun.times),
+    'edit.brush_release_ms': median(brushRun.releases),
   };
 }
 

@@ -30,6 +30,7 @@ export class Autosaver {
     private readonly history: History<HairStyle>,
     private readonly unsaved: () => boolean,
     private readonly report: (message: string) => void,
+    signal?: AbortSignal,
   ) {
     history.subscribe(() => {
       if (!history.inGesture) this.schedule();
@@ -39,10 +40,14 @@ export class Autosaver {
     const flushNow = (): void => {
       if (this.timer) void this.flush();
     };
-    window.addEventListener('pagehide', flushNow);
-    document.addEventListener('visibilitychange', () => {
-      if (document.visibilityState === 'hidden') flushNow();
-    });
+    window.addEventListener('pagehide', flushNow, { signal });
+    document.addEventListener(
+      'visibilitychange',
+      () => {
+        if (document.visibilityState === 'hidden') flushNow();
+      },
+      { signal },
+    );
   }
 
   /** The session kept from last time, or null when there is none. A record that cannot be read is kept aside under another name. */
@@ -79,8 +84,9 @@ export class Autosaver {
 
   /**
    * Writes `session` as the kept work instead of the history and stops
-   * keeping anything after it: the studio is about to reload onto another
-   * head, and the page's last moments must not write the old head's work over it.
+   * keeping anything after it: the studio is about to start again on
+   * another head, and the old studio's last moments must not write the old
+   * head's work over it.
    */
   async replaceAndStop(session: SavedSession): Promise<void> {
     this.stopped = true;

@@ -26,6 +26,8 @@ export interface DocumentsHost {
   restoreHistory(snapshot: SavedSession['history']): void;
   readonly notify: (message: string) => void;
   readonly idle: IdleTracker;
+  /** Ends the listeners on the window and the page (the studio moving to another head). */
+  readonly signal?: AbortSignal;
 }
 
 /** Where a style being opened came from, for the questions and messages about it. */
@@ -62,11 +64,11 @@ export class Documents {
     this.head = host.head;
     if (restored) host.restoreHistory(restored.history);
     this.baseline = restored?.unsaved ? null : host.store.current;
-    this.autosaver = new Autosaver(store, host.history, () => this.unsaved, host.notify);
+    this.autosaver = new Autosaver(store, host.history, () => this.unsaved, host.notify, host.signal);
     host.store.subscribe(() => this.showTitle());
     this.showTitle();
     this.listenForPaste();
-    window.addEventListener('hashchange', () => void this.openFromAddress());
+    window.addEventListener('hashchange', () => void this.openFromAddress(), { signal: host.signal });
   }
 
   /** The file commands on the top toolbar. */
@@ -225,6 +227,6 @@ export class Documents {
         event.preventDefault();
         void this.openText(text);
       }
-    });
+    }, { signal: this.host.signal });
   }
 }

@@ -12,7 +12,7 @@ export interface FileTaker {
  * whose message says what is wrong with it).
  */
 export class FileDrop {
-  constructor(studio: HTMLElement, takers: readonly FileTaker[]) {
+  constructor(studio: HTMLElement, takers: readonly FileTaker[], signal?: AbortSignal) {
     const target = document.createElement('div');
     target.id = 'drop-target';
     target.textContent = `Drop a style (.json), a strand file (${GROOM_FORMATS_TEXT}) or a head mesh (.glb, .obj, .ply)`;
@@ -24,10 +24,10 @@ export class FileDrop {
       event.preventDefault();
       if (event.dataTransfer) event.dataTransfer.dropEffect = 'copy';
       target.hidden = false;
-    });
+    }, { signal });
     window.addEventListener('dragleave', (event) => {
       if (event.relatedTarget === null) target.hidden = true;
-    });
+    }, { signal });
     window.addEventListener('drop', (event) => {
       if (!hasFiles(event)) return;
       event.preventDefault();
@@ -36,6 +36,6 @@ export class FileDrop {
       if (!file) return;
       const taker = takers.find((t) => t.takes(file)) ?? takers[takers.length - 1];
       void taker?.open(file);
-    });
+    }, { signal });
   }
 }

@@ -25,12 +25,18 @@ export interface ExtraStrands {
  * changed; their strands arrive here, go into the GPU buffers, and a frame
  * is asked for. Colour, strand width and each wisp's taper (how its
  * strands are drawn, not grown) go straight to the renderer.
+ *
+ * While an edit is drawn at preview quality (setPreview), only the preview
+ * strands of a reshaped wisp are grown; when it ends the rest are grown and
+ * the preview is held (holdPreview) until they have arrived, so full
+ * quality never shows strands of the shape before the stroke.
  */
 export class HairFlow implements ExtraStrands {
   private readonly client: HairClient;
   private readonly arrivals = new Set<(wispId: WispId) => void>();
   /** Per wisp, the stack its taper was last read from: stacks are immutable, so an unchanged one is the same array. */
   private readonly taperFrom = new Map<WispId, readonly Modifier[]>();
+  private previewing = false;
 
   constructor(
     head: HeadMesh,
@@ -39,12 +45,13 @@ export class HairFlow implements ExtraStrands {
     idle: IdleTracker,
     private readonly requestFrame: () => void,
     report: (message: string) => void,
+    private readonly holdPreview: (on: boolean) => void = () => undefined,
   ) {
     this.client = new HairClient(
       head,
       idle,
       (wispId, strands) => {
-        hair.setWisp(wispId, strands);
+        if (!hair.setWisp(wispId, strands)) return;
         for (const listener of this.arrivals) listener(wispId);
         requestFrame();
       },
@@ -55,6 +62,24 @@ export class HairFlow implements ExtraStrands {
     );
     store.subscribe((style) => this.show(style));
     this.show(store.current);
+  }
+
+  /**
+   * An edit is drawn at preview quality (on) or no longer (off): while on,
+   * reshaped wisps grow only their preview strands; going off grows the
+   * rest, holding the preview until they are in.
+   */
+  setPreview(on: boolean): void {
+    if (on === this.previewing) return;
+    this.previewing = on;
+    if (on) return;
+    this.holdPreview(true);
+    this.client.endPreview(() => this.holdPreview(false));
+  }
+
+  /** Stops the hair workers (the studio is taken down). */
+  dispose(): void {
+    this.client.dispose();
   }
 
   /** Told as each wisp's new strands (or imported strands, under their key) reach the renderer (the status bar, benchmarks). */
@@ -124,7 +149,7 @@ export class HairFlow implements ExtraStrands {
     this.hair.setColour(style.hair.colour);
     this.hair.setStrandWidth(style.hair.strandWidth);
     this.showTapers(style);
-    this.client.update(style);
+    this.client.update(style, this.previewing);
     this.requestFrame();
   }
 

@@ -19,8 +19,9 @@ export interface KeptWork {
 /**
  * Moving the studio onto another head, or onto a newly painted scalp:
  * styles index a head's triangles, so every part of the studio is built for
- * one head. The head is kept in the browser with the work, and the page
- * starts again on it, the way it starts on any kept work.
+ * one head. The head is kept in the browser with the work, and the studio
+ * starts again on it, the way it starts on any kept work: the app builds a
+ * new studio on the page (`restart`; a plain page load where none is given).
  */
 export class HeadSwitch {
   constructor(

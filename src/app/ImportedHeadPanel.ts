@@ -1,3 +1,4 @@
+import { checkedAdjust, isUnadjusted, UNADJUSTED } from '../geometry/head/headAdjust';
 import { UPRIGHT } from '../geometry/head/headOrientation';
 import { buildMannequinHead } from '../geometry/head/mannequin';
 import type { Editor } from '../editor/Editor';
@@ -27,7 +28,7 @@ export function showImportedHead(
   const mirror = report.symmetric ? `on: ${Math.round(report.mirroredFraction * 100)} % of the scalp has a mirror image` : (report.symmetryMessage ?? 'off');
   new HeadPanel(
     panels,
-    { file: record.name, triangles: report.triangles, scalpTriangles: head.scalpTriangles.length, mirror, scale: report.scale, orientation: record.orientation ?? UPRIGHT },
+    { file: record.name, triangles: report.triangles, scalpTriangles: head.scalpTriangles.length, mirror, scale: report.scale, orientation: record.orientation ?? UPRIGHT, adjust: record.adjust ?? UNADJUSTED },
     {
       scalpTriangles: () => mask.scalpTriangles(),
       painting: () => editor.state.tool === 'paint-scalp',
@@ -54,6 +55,19 @@ export function showImportedHead(
           const turned = reorientedHead(record, orientation);
           return heads.moveTo(turned.head, turned.record, `${record.name} stood up on ${orientation.up}, turned ${orientation.turn}°`);
         }).catch((error: unknown) => showProblem('The head could not be turned', `${error instanceof Error ? error.message : String(error)} Your style is unchanged.`)),
+      adjust: (wanted) => {
+        const adjust = checkedAdjust(wanted);
+        if (!adjust) return void showProblem('The head was not changed', 'Its size and shift must be numbers. Your style is unchanged.');
+        const now = record.adjust ?? UNADJUSTED;
+        if (adjust.size === now.size && adjust.raise === now.raise && adjust.forward === now.forward) return;
+        void import('./headImport')
+          .then(({ adjustedHead }) => {
+            const moved = adjustedHead(record, adjust);
+            const how = isUnadjusted(adjust) ? 'as placed from its shape' : `at ${(adjust.size * 100).toFixed(1)} %, raised ${(adjust.raise * 1000).toFixed(1)} mm, forward ${(adjust.forward * 1000).toFixed(1)} mm`;
+            return heads.moveTo(moved.head, moved.record, `${record.name} ${how}`);
+          })
+          .catch((error: unknown) => showProblem('The head could not be sized', `${error instanceof Error ? error.message : String(error)} Your style is unchanged.`));
+      },
     },
   );
   if (!report.symmetric && report.symmetryMessage) notify(report.symmetryMessage);

@@ -55,6 +55,12 @@ export interface StudioStart {
   readonly presets: readonly PresetEntry[];
   readonly localStore: LocalStore;
   readonly restored: SavedSession | null;
+  /**
+   * Starts the studio again from the work kept in the browser (after it
+   * moved to another head or scalp): by default the page loads again; the
+   * app builds a new studio in its place instead.
+   */
+  readonly restart?: () => void;
 }
 
 /** What the studio shows right now, in plain data (read by the tests). */
@@ -66,6 +72,8 @@ export interface StudioState {
     readonly vertices: number;
     readonly triangles: number;
     readonly scalpTriangles: number;
+    /** m: the head's extent along x, y and z. */
+    readonly size: readonly [number, number, number];
   };
   readonly style: { readonly name: string; readonly wisps: number };
   readonly hair: { readonly wisps: number; readonly strands: number; readonly points: number; readonly inWorker: boolean };
@@ -96,11 +104,16 @@ export class Studio {
   readonly documents: Documents;
   readonly heads: HeadSwitch;
   readonly interchange: Interchange;
+  /** Ends every listener the studio put on the window, the page and the elements it was given (see dispose). */
+  private readonly lifetime = new AbortController();
+  private readonly teardown: Array<() => void> = [];
 
   constructor(elements: StudioElements, start: StudioStart) {
     const head = (this.head = start.loaded.head);
     this.headRecord = start.loaded.record;
     const overlayParent = elements.viewport.parentElement ?? elements.viewport;
+    const signal = this.lifetime.signal;
+    this.keepElementsOf(elements, overlayParent);
     const notify = (message: string): void => this.notice.show(message);
     const requestFrame = (): void => this.viewport.frames.request();
 
@@ -112,7 +125,7 @@ export class Studio {
     this.viewport.contextRestored.push(() => notify('The view is back.'));
 
     this.store = new StyleStore(start.initial);
-    this.hair = new HairFlow(head, this.store, this.scene.hair, this.idle, requestFrame, notify);
+    this.hair = new HairFlow(head, this.store, this.scene.hair, this.idle, requestFrame, notify, (on) => this.scene.holdPreview(on));
     this.session = new EditSession(this.store, head, this.editorState, notify);
 
     const canvas = this.viewport.renderer.domElement;
@@ -132,8 +145,13 @@ export class Studio {
         handles: overlay,
         marks: this.scene.headModel,
         redraw: requestFrame,
-        setInteracting: (on) => this.scene.setInteracting(on),
+        setInteracting: (on) => {
+          // Growing only the preview strands while the preview is drawn; the hair flow holds it at the end until the rest are grown.
+          this.hair.setPreview(on);
+          this.scene.setInteracting(on);
+        },
         wispBounds: (wispId) => this.hair.bounds(wispId as WispId),
+        signal,
       },
       notify,
     );
@@ -151,6 +169,7 @@ export class Studio {
         restoreHistory: (snapshot) => this.session.restore(snapshot),
         notify,
         idle: this.idle,
+        signal,
       },
       start.presets,
       start.localStore,
@@ -164,6 +183,7 @@ export class Studio {
         keepAndStop: (session) => documents.autosaver.replaceAndStop(session),
       },
       start.localStore,
+      start.restart,
     );
     this.interchange = new Interchange({
       head,
@@ -181,10 +201,14 @@ export class Studio {
       switchHead: (imported) => this.heads.moveTo(imported.head, imported.record, imported.record.name),
     });
     const interchange = this.interchange;
-    new FileDrop(elements.root, [
-      { takes: (file) => interchange.takes(file), open: (file) => interchange.importFile(file) },
-      { takes: () => true, open: (file) => documents.openFile(file) },
-    ]);
+    new FileDrop(
+      elements.root,
+      [
+        { takes: (file) => interchange.takes(file), open: (file) => interchange.importFile(file) },
+        { takes: () => true, open: (file) => documents.openFile(file) },
+      ],
+      signal,
+    );
 
     // Toolbars and panels follow the document and the selection themselves.
     const changes = (listener: () => void): void => {
@@ -208,9 +232,10 @@ export class Studio {
         }),
       ],
       changes,
+      signal,
     );
-    const help: HelpOverlay = new HelpOverlay(overlayParent, () => [...topBar.shortcuts(), ...stylingBar.shortcuts()]);
-    const stylingBar = new Toolbar(elements.tools, 'Styling', editCommands(this.editor, () => help.toggle(), notify), changes);
+    const help: HelpOverlay = new HelpOverlay(overlayParent, () => [...topBar.shortcuts(), ...stylingBar.shortcuts()], signal);
+    const stylingBar = new Toolbar(elements.tools, 'Styling', editCommands(this.editor, () => help.toggle(), notify), changes, signal);
 
     keepWheelForScrolling(elements.panels);
     new RenderPanel(elements.panels, this.scene.settings, { read: () => this.renderStats(), subscribe: (listener) => this.onFrame(listener) }, (c) => this.setRenderSettings(c));
@@ -231,7 +256,37 @@ export class Studio {
     // The view and the styling bar start just below the top bar, which wraps to more rows in narrow windows.
     const barBottom = (): void => elements.root.style.setProperty('--toolbar-bottom', `${elements.toolbar.offsetTop + elements.toolbar.offsetHeight}px`);
     barBottom();
-    if (typeof ResizeObserver !== 'undefined') new ResizeObserver(barBottom).observe(elements.toolbar);
+    if (typeof ResizeObserver !== 'undefined') {
+      const observer = new ResizeObserver(barBottom);
+      observer.observe(elements.toolbar);
+      this.teardown.push(() => observer.disconnect());
+    }
+  }
+
+  /**
+   * Takes the studio down, so that another can be built in its place on the
+   * same page (another head): its listeners end, its workers stop, its GL
+   * context goes, and the elements it built leave the page. The work is
+   * kept in the browser before this (HeadSwitch), as before a reload.
+   */
+  dispose(): void {
+    this.lifetime.abort();
+    this.viewport.frames.suspend();
+    this.hair.dispose();
+    this.scene.hair.dispose();
+    this.viewport.dispose();
+    for (const step of this.teardown.splice(0).reverse()) step();
+  }
+
+  /** What dispose() clears: the bars and panels it fills, and whatever it adds beside the view. */
+  private keepElementsOf(elements: StudioElements, overlayParent: HTMLElement): void {
+    const filled = [elements.toolbar, elements.tools, elements.status, elements.panels];
+    const before = new Map([elements.root, overlayParent].map((parent) => [parent, new Set(parent.children)]));
+    this.teardown.push(() => {
+      for (const element of filled) element.replaceChildren();
+      for (const [parent, kept] of before) for (const child of [...parent.children]) if (!kept.has(child) && !filled.includes(child as HTMLElement)) child.remove();
+      elements.root.style.removeProperty('--toolbar-bottom');
+    });
   }
 
   /** Changes how the hair is drawn, and remembers it for next time. */
@@ -265,6 +320,7 @@ export class Studio {
         vertices: this.head.positions.length / 3,
         triangles: this.head.indices.length / 3,
         scalpTriangles: this.head.scalpTriangles.length,
+        size: extent(this.head.positions),
       },
       style: { name: this.store.current.name, wisps: this.store.current.wisps.length },
       hair: { ...counts, inWorker: this.hair.inWorker },
@@ -297,3 +353,17 @@ export class Studio {
   }
 }
 
+/** m: how far xyz points reach along each axis. */
+function extent(positions: Float32Array): [number, number, number] {
+  const out: [number, number, number] = [0, 0, 0];
+  for (let c = 0; c < 3; c++) {
+    let lo = Infinity;
+    let hi = -Infinity;
+    for (let i = c; i < positions.length; i += 3) {
+      lo = Math.min(lo, positions[i]!);
+      hi = Math.max(hi, positions[i]!);
+    }
+    out[c] = hi - lo;
+  }
+  return out;
+}

@@ -1,4 +1,5 @@
 import type { HeadMesh } from '../geometry/head/HeadMesh';
+import type { HeadAdjust } from '../geometry/head/headAdjust';
 import { detectHeadOrientation, type HeadOrientation } from '../geometry/head/headOrientation';
 import { buildImportedHead, type ImportReport } from '../geometry/head/importedHead';
 import { importedHeadId, type HeadRecord } from '../io/head/headRecord';
@@ -16,7 +17,7 @@ export { HeadFileError } from '../geometry/head/HeadFileError';
 export function buildFromRecord(record: HeadRecord): { head: HeadMesh; report: ImportReport } {
   return buildImportedHead(
     { positions: record.positions, indices: record.indices },
-    { id: record.id, ...(record.scalp ? { scalpMask: record.scalp } : {}), ...(record.orientation ? { orientation: record.orientation } : {}) },
+    { id: record.id, ...(record.scalp ? { scalpMask: record.scalp } : {}), ...(record.orientation ? { orientation: record.orientation } : {}), ...(record.adjust ? { adjust: record.adjust } : {}) },
   );
 }
 
@@ -32,6 +33,16 @@ export async function importHeadFile(file: File): Promise<{ record: HeadRecord; 
 
 /** The same mesh stood up another way: another head (its own id), with the scalp guessed again, since its triangles are numbered anew. */
 export function reorientedHead(record: HeadRecord, orientation: HeadOrientation): { record: HeadRecord; head: HeadMesh; report: ImportReport } {
-  const next: HeadRecord = { ...record, id: importedHeadId(record, orientation), scalp: null, orientation };
+  const next: HeadRecord = { ...record, id: importedHeadId(record, orientation, record.adjust), scalp: null, orientation };
+  return { record: next, ...buildFromRecord(next) };
+}
+
+/**
+ * The same mesh at another size or shifted: another head (its own id). The
+ * triangles keep their numbers (they are numbered along the head's shape,
+ * which a similarity keeps), so the painted scalp stays where it was.
+ */
+export function adjustedHead(record: HeadRecord, adjust: HeadAdjust): { record: HeadRecord; head: HeadMesh; report: ImportReport } {
+  const next: HeadRecord = { ...record, id: importedHeadId(record, record.orientation, adjust), adjust };
   return { record: next, ...buildFromRecord(next) };
 }

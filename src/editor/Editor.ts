@@ -51,6 +51,8 @@ export interface EditorView {
   readonly setInteracting: (on: boolean) => void;
   /** Bounds of a wisp's strands as drawn (m), or null: what its cut plane is sized to. */
   readonly wispBounds?: WispBounds;
+  /** Ends the editor's listeners on the view and the window (the studio moving to another head). */
+  readonly signal?: AbortSignal;
 }
 
 /**
@@ -107,15 +109,16 @@ export class Editor {
     };
     this.scalpMask.subscribe(() => this.refresh());
     // Capture phase on the container: the tool sees the pointer before the orbit controls on the canvas do.
-    view.container.addEventListener('pointerdown', this.onDown, { capture: true });
-    view.container.addEventListener('pointermove', this.onMove, { capture: true });
-    view.container.addEventListener('pointerup', this.onUp, { capture: true });
-    view.container.addEventListener('pointercancel', this.onCancel, { capture: true });
-    view.container.addEventListener('pointerleave', () => this.tools[this.state.tool].hover(null));
+    const signal = view.signal;
+    view.container.addEventListener('pointerdown', this.onDown, { capture: true, signal });
+    view.container.addEventListener('pointermove', this.onMove, { capture: true, signal });
+    view.container.addEventListener('pointerup', this.onUp, { capture: true, signal });
+    view.container.addEventListener('pointercancel', this.onCancel, { capture: true, signal });
+    view.container.addEventListener('pointerleave', () => this.tools[this.state.tool].hover(null), { signal });
     // Capture, as the toolbars do: the panels keep keys from bubbling out of them.
-    window.addEventListener('keydown', this.onKeyDown, { capture: true });
-    window.addEventListener('keyup', this.onKeyUp, { capture: true });
-    window.addEventListener('blur', () => (this.rotateHeld = false));
+    window.addEventListener('keydown', this.onKeyDown, { capture: true, signal });
+    window.addEventListener('keyup', this.onKeyUp, { capture: true, signal });
+    window.addEventListener('blur', () => (this.rotateHeld = false), { signal });
     state.subscribe(() => {
       this.version++;
       this.refresh();

@@ -16,6 +16,26 @@ export interface WispStrands {
   readonly positions: Float32Array;
   readonly strandCount: number;
   readonly pointsPerStrand: number;
+  /** The wisp's preview strands (isPreviewRoot): the first this many of its strands. */
+  readonly previewCount: number;
+  /** 'preview': only those strands were grown (strandCount = previewCount). */
+  readonly part: WispPart;
+}
+
+/** Which of a wisp's strands to grow: all of them, or only the preview strands (drawn while something moves). */
+export type WispPart = 'all' | 'preview';
+
+/** Share of the strands drawn while the camera or an edit moves. */
+export const PREVIEW_FRACTION = 0.25;
+
+/**
+ * Whether the root `id` (rootId) grows one of the preview strands: a hash
+ * of its identity, so a strand stays in the preview whatever else changes
+ * (the density of other triangles, the wisp's shape), and the preview is an
+ * even thinning of every wisp.
+ */
+export function isPreviewRoot(id: number): boolean {
+  return hash32(id, 0x70726576) / 4294967296 < PREVIEW_FRACTION;
 }
 
 const SQUARE_CM = 1e-4; // m²
@@ -128,26 +148,41 @@ export class HairGenerator {
     return rootFieldView(field, counts.slice());
   }
 
-  /** The strands of one wisp, with the style's points per strand and seed. */
-  generateWisp(wisp: Wisp, hair: Pick<HairParams, 'pointsPerStrand' | 'seed'>): WispStrands {
+  /**
+   * The strands of one wisp, with the style's points per strand and seed:
+   * the preview strands first (isPreviewRoot), then the others, each in root
+   * order, so that the preview is one run at the start of the wisp's strands
+   * and growing only it (`part` 'preview', while a stroke goes on and only
+   * the preview is drawn) makes exactly those strands, to the bit.
+   */
+  generateWisp(wisp: Wisp, hair: Pick<HairParams, 'pointsPerStrand' | 'seed'>, part: WispPart = 'all'): WispStrands {
     const { field, density, counts } = this.need();
     field.cover(wisp.triangles, counts, density);
     const { start, positions: points } = field;
     const pointsPerStrand = hair.pointsPerStrand;
-    let count = 0;
-    for (const t of wisp.triangles) count += counts[t]!;
+    let all = 0;
+    let previewCount = 0;
+    for (const t of wisp.triangles) {
+      for (let j = 0; j < counts[t]!; j++) if (isPreviewRoot(rootId(t, j))) previewCount++;
+      all += counts[t]!;
+    }
+    const count = part === 'preview' ? previewCount : all;
     const rootPositions = new Float32Array(count * 3);
     const rootIds = new Uint32Array(count);
     let m = 0;
-    for (const t of wisp.triangles) {
-      const first = start[t]!;
-      for (let j = 0; j < counts[t]!; j++) {
-        const r = first + j;
-        rootPositions[m * 3] = points[r * 3]!;
-        rootPositions[m * 3 + 1] = points[r * 3 + 1]!;
-        rootPositions[m * 3 + 2] = points[r * 3 + 2]!;
-        rootIds[m] = rootId(t, j);
-        m++;
+    for (const preview of part === 'preview' ? [true] : [true, false]) {
+      for (const t of wisp.triangles) {
+        const first = start[t]!;
+        for (let j = 0; j < counts[t]!; j++) {
+          const id = rootId(t, j);
+          if (isPreviewRoot(id) !== preview) continue;
+          const r = first + j;
+          rootPositions[m * 3] = points[r * 3]!;
+          rootPositions[m * 3 + 1] = points[r * 3 + 1]!;
+          rootPositions[m * 3 + 2] = points[r * 3 + 2]!;
+          rootIds[m] = id;
+          m++;
+        }
       }
     }
     const positions = new Float32Array(count * pointsPerStrand * 3);
@@ -155,7 +190,7 @@ export class HairGenerator {
     // The wisp's own draws come from its id, so reordering or editing other wisps never changes them.
     const stack = wisp.modifiers.length > 0 ? prepareStack(wisp.modifiers, pointsPerStrand, hash32(hair.seed, hashString(wisp.id))) : null;
     generateMembers(sampling, rootPositions, rootIds, wisp.params, pointsPerStrand, hair.seed, this.head.distance, positions, stack);
-    return { wispId: wisp.id, positions, strandCount: count, pointsPerStrand };
+    return { wispId: wisp.id, positions, strandCount: count, pointsPerStrand, previewCount, part };
   }
 
   private need(): { field: OrderedRootField; density: Float64Array; counts: Uint32Array } {

@@ -125,8 +125,23 @@ export class StudioScene {
     this.viewport.frames.request();
   }
 
-  /** Preview quality while something moves (camera, edit); full quality when it stops. */
+  /** Preview quality while something moves (camera, edit); full quality when it stops (and nothing holds the preview). */
   setInteracting(on: boolean): void {
+    this.interacting = on;
+    this.showPreview();
+  }
+
+  /** Keeps the preview drawn after the movement stops (on), until every strand has its new shape (off). */
+  holdPreview(on: boolean): void {
+    this.previewHeld = on;
+    this.showPreview();
+  }
+
+  private interacting = false;
+  private previewHeld = false;
+
+  private showPreview(): void {
+    const on = this.interacting || this.previewHeld;
     if (this.hair.previewing === on) return;
     this.hair.setPreview(on);
     this.revision++;
@@ -187,7 +202,11 @@ export class StudioScene {
     if (offscreen) {
       // An export: every strand (nothing moves while it is made), ribbons
       // sized in its own pixels, lines only where strands are under one.
-      if (this.hair.previewing) this.setInteracting(false);
+      if (this.hair.previewing) {
+        this.interacting = false;
+        this.previewHeld = false;
+        this.showPreview();
+      }
       this.size.set(offscreen.width, offscreen.height);
       rasterHeight = offscreen.height;
     } else {

@@ -199,6 +199,8 @@ export class Viewport {
     this.controls.dispose();
     this.pipeline.dispose();
     this.renderer.dispose();
+    // The context itself goes now, not when the canvas is collected: a page has room for only a few.
+    this.renderer.forceContextLoss();
     this.renderer.domElement.remove();
   }
 

@@ -21,8 +21,10 @@ import type { Studio, StudioState } from '../app/Studio';
  * tests drive and read the studio through it instead of sleeping.
  */
 export interface StudioTestHandle {
-  /** Settles when boot has finished (with or without a studio). */
+  /** Settles when the latest boot has finished (with or without a studio). */
   readonly ready: Promise<void>;
+  /** Studios started on this page (a move to another head starts a new one, without loading the page). */
+  readonly starts: number;
   /** Resolves once every pending frame, worker job and upload is done. */
   whenIdle(): Promise<void>;
   /** The studio's state, or null where it could not start (see `bootError`). */
@@ -94,7 +96,7 @@ export interface StudioTestHandle {
   readonly scalp: {
     /** Paints (or erases) under a brush of `radiusMm` at a head point, as a drag there would. */
     paint(point: [number, number, number], radiusMm: number, erase: boolean): number;
-    /** Keeps the painted scalp (the page starts again on it); false with a message when the style would not fit it. */
+    /** Keeps the painted scalp (the studio starts again on it); false with a message when the style would not fit it. */
     apply(): Promise<boolean>;
   };
   /** Renderer probes: synthetic strands, read-backs, counters. */
@@ -130,7 +132,7 @@ declare global {
 }
 
 /** Puts the handle on `window.__hair` (main.ts loads this module in development and test builds only). */
-export function installTestHandle(ready: Promise<void>, studio: () => Studio | null, bootError: () => string | null): void {
+export function installTestHandle(boot: { ready(): Promise<void>; starts(): number }, studio: () => Studio | null, bootError: () => string | null): void {
   const need = (): Studio => {
     const s = studio();
     if (!s) throw new Error(bootError() ?? 'the studio has not started');
@@ -144,7 +146,12 @@ export function installTestHandle(ready: Promise<void>, studio: () => Studio | n
   let mainThread: HairGenerator | null = null;
   let arrivals: string[] | null = null;
   window.__hair = {
-    ready,
+    get ready() {
+      return boot.ready();
+    },
+    get starts() {
+      return boot.starts();
+    },
     whenIdle: () => studio()?.idle.whenIdle() ?? Promise.resolve(),
     state: () => studio()?.state() ?? null,
     bootError,

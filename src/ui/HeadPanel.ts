@@ -1,4 +1,5 @@
 import GUI from 'lil-gui';
+import { HEAD_ADJUST_LIMITS, type HeadAdjust } from '../geometry/head/headAdjust';
 import { SIGNED_AXES, TURNS, type HeadOrientation } from '../geometry/head/headOrientation';
 
 /** What the Head panel shows about an imported head. */
@@ -11,6 +12,8 @@ export interface HeadPanelInfo {
   readonly scale: number;
   /** How the file's axes were stood up. */
   readonly orientation: HeadOrientation;
+  /** The person's size and shift on top of the placement found. */
+  readonly adjust: HeadAdjust;
 }
 
 /** What the panel shows as it changes: the painted scalp, and whether its brush is on. */
@@ -28,6 +31,8 @@ export interface HeadPanelActions {
   readonly mannequin: () => void;
   /** Stands the file's axes up another way (another head: the studio moves to it). */
   readonly orient: (orientation: HeadOrientation) => void;
+  /** Sizes or shifts the head (another head: the studio moves to it). */
+  readonly adjust: (adjust: HeadAdjust) => void;
 }
 
 /** The imported head's panel (lil-gui): what it is, and painting its scalp. */
@@ -48,6 +53,16 @@ export class HeadPanel {
     const orient = () => actions.orient({ up: orientation.up, turn: Number(orientation.turn) as HeadOrientation['turn'] });
     this.gui.add(orientation, 'up', SIGNED_AXES).name('Up axis (file)').onChange(orient);
     this.gui.add(orientation, 'turn', Object.fromEntries(TURNS.map((t) => [`${t}°`, String(t)]))).name('Turn').onChange(orient);
+    // Size and shift on top of the fit found (cranium width, mirror plane): for a head placed too big, too low or too far back.
+    // Applied when a value is set (Enter, or the slider let go), not at every step: each is another head.
+    const { minSize, maxSize, maxShift } = HEAD_ADJUST_LIMITS;
+    // Shown on the steps kept (a tenth of a per cent, a tenth of a millimetre), not as 110.00000000000001.
+    const tenths = (value: number): number => Math.round(value * 10) / 10;
+    const placed = { size: tenths(info.adjust.size * 100), raise: tenths(info.adjust.raise * 1000), forward: tenths(info.adjust.forward * 1000) };
+    const adjust = () => actions.adjust({ size: placed.size / 100, raise: placed.raise / 1000, forward: placed.forward / 1000 });
+    this.gui.add(placed, 'size', minSize * 100, maxSize * 100, 0.1).name('Size (%)').onFinishChange(adjust);
+    this.gui.add(placed, 'raise', -maxShift * 1000, maxShift * 1000, 0.1).name('Raise (mm)').onFinishChange(adjust);
+    this.gui.add(placed, 'forward', -maxShift * 1000, maxShift * 1000, 0.1).name('Forward (mm)').onFinishChange(adjust);
     const mirror = this.gui.add({ mirror: info.mirror }, 'mirror').name('Mirror').disable();
     mirror.domElement.title = info.mirror;
     const scalp = this.gui.add(this.model, 'scalp').name('Scalp').disable();

@@ -11,6 +11,7 @@ export class HelpOverlay {
   constructor(
     parent: HTMLElement,
     private readonly shortcuts: () => Shortcut[],
+    signal?: AbortSignal,
   ) {
     this.element = document.createElement('div');
     this.element.id = 'help';
@@ -21,9 +22,13 @@ export class HelpOverlay {
     this.element.addEventListener('click', (e) => {
       if (e.target === this.element || (e.target as HTMLElement).dataset.close !== undefined) this.hide();
     });
-    window.addEventListener('keydown', (e) => {
-      if (e.key === 'Escape' && !this.element.hidden) this.hide();
-    });
+    window.addEventListener(
+      'keydown',
+      (e) => {
+        if (e.key === 'Escape' && !this.element.hidden) this.hide();
+      },
+      { signal },
+    );
     parent.appendChild(this.element);
   }
 

@@ -66,6 +66,7 @@ export class Toolbar {
     title: string,
     items: readonly ToolbarItem[],
     changes?: (listener: () => void) => void,
+    signal?: AbortSignal,
   ) {
     const heading = document.createElement('span');
     heading.className = 'title';
@@ -98,7 +99,7 @@ export class Toolbar {
       this.addButton(item, root);
     }
     // Capture: the panels (lil-gui) stop keys from bubbling out of them, and a shortcut must work wherever the focus was left.
-    window.addEventListener('keydown', this.onKey, { capture: true });
+    window.addEventListener('keydown', this.onKey, { capture: true, signal });
     changes?.(() => this.refresh());
     this.refresh();
   }

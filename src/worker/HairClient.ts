@@ -1,6 +1,6 @@
 import type { HeadMesh } from '../geometry/head/HeadMesh';
 import { densityChanges } from '../model/density';
-import { recountedTriangles, type RootSettings } from '../model/HairGenerator';
+import { recountedTriangles, type RootSettings, type WispPart } from '../model/HairGenerator';
 import type { DensityMap, HairParams, HairStyle, Wisp, WispId } from '../model/HairStyle';
 import { connectHairWorkers } from './HairPool';
 import type { ConnectHairService, HairPlace, HairTransport } from './HairTransport';
@@ -13,6 +13,10 @@ export interface ArrivedStrands {
   readonly positions: Float32Array;
   readonly strandCount: number;
   readonly pointsPerStrand: number;
+  /** The wisp's preview strands lead its strands: this many. */
+  readonly previewCount: number;
+  /** 'preview': these are the leading preview strands only; the others are as they were. */
+  readonly part: WispPart;
 }
 
 export type StrandsListener = (wispId: WispId, strands: ArrivedStrands | null) => void;
@@ -28,6 +32,11 @@ type SentHair = Pick<HairParams, 'pointsPerStrand' | 'seed'>;
  * request and hands on only the newest result per wisp: a late reply to an
  * old request is dropped.
  *
+ * While an edit draws only the preview strands (`update(style, true)`), it
+ * asks for only those of a changed wisp whose roots stay as they were (same
+ * triangles, same root counts): a quarter of the work for every dab. The
+ * others follow in full when the preview ends (`endPreview`).
+ *
  * It remembers what it last sent (head, roots, every wisp) so that when the
  * worker crashes it can start a new one and ask it for the whole latest
  * style: the hair on screen stays until the new strands replace it.
@@ -38,7 +47,11 @@ export class HairClient {
   private generation = 0;
   private restartCount = 0;
   private nextRequestId = 1;
-  private readonly newestRequest = new Map<WispId, number>();
+  /** Per wisp, the newest request for all its strands, and for its preview strands (only when newer than that). */
+  private readonly newestFull = new Map<WispId, number>();
+  private readonly newestPreview = new Map<WispId, number>();
+  /** Wisps whose preview strands were grown to a shape the rest have not been. */
+  private readonly previewed = new Set<WispId>();
   private readonly pendingEnds = new Map<number, () => void>();
   private sentWisps = new Map<WispId, Wisp>();
   private sentRoots: RootSettings | null = null;
@@ -70,8 +83,12 @@ export class HairClient {
     this.transport.crash?.();
   }
 
-  /** Sends what changed between the last style and this one. */
-  update(style: HairStyle): void {
+  /**
+   * Sends what changed between the last style and this one; `preview`:
+   * only the preview strands are drawn now, so a changed wisp whose roots
+   * stay grows only those.
+   */
+  update(style: HairStyle, preview = false): void {
     const roots: RootSettings = { density: style.density, densityScale: style.hair.densityScale, seed: style.hair.seed };
     const sent = this.sentRoots;
     // A new seed moves every root, a new scale recounts every triangle: the worker gets everything.
@@ -83,21 +100,41 @@ export class HairClient {
 
     const current = new Map<WispId, Wisp>();
     const changed: Wisp[] = [];
+    const reshaped: Wisp[] = [];
     for (const wisp of style.wisps) {
       current.set(wisp.id, wisp);
-      if (everything || this.sentWisps.get(wisp.id) !== wisp || (recounted && wisp.triangles.some((t) => recounted[t] === 1))) {
-        changed.push(wisp);
-      }
+      const sentWisp = this.sentWisps.get(wisp.id);
+      const recount = recounted !== null && wisp.triangles.some((t) => recounted[t] === 1);
+      if (everything || recount) changed.push(wisp);
+      else if (sentWisp === wisp) continue;
+      // Same triangles, same counts: the same roots, so the same strand slots and the same preview strands.
+      else if (preview && sentWisp !== undefined && sameTriangles(sentWisp.triangles, wisp.triangles)) reshaped.push(wisp);
+      else changed.push(wisp);
     }
     for (const id of this.sentWisps.keys()) {
       if (current.has(id)) continue;
-      this.newestRequest.delete(id);
+      this.newestFull.delete(id);
+      this.newestPreview.delete(id);
+      this.previewed.delete(id);
       this.listener(id, null);
     }
     this.sentWisps = current;
     this.sentRoots = roots;
     this.sentHair = { pointsPerStrand: style.hair.pointsPerStrand, seed: style.hair.seed };
-    this.generate(changed);
+    this.generate(changed, 'all');
+    this.generate(reshaped, 'preview');
+  }
+
+  /**
+   * The preview is over: grows in full every wisp whose preview strands
+   * were grown alone; `done` is told once they have all arrived (at once
+   * when there are none), so that the studio draws every strand only when
+   * every strand has its new shape.
+   */
+  endPreview(done: () => void = () => undefined): void {
+    const wisps = [...this.previewed].map((id) => this.sentWisps.get(id)).filter((w): w is Wisp => w !== undefined);
+    if (wisps.length === 0) return done();
+    this.generate(wisps, 'all', done);
   }
 
   /**
@@ -157,17 +194,39 @@ export class HairClient {
         ? `${message}; started it again and regrowing the hair`
         : `${message}; it failed too often, so the hair now grows on the main thread (slower)`,
     );
-    this.generate([...this.sentWisps.values()]);
+    this.generate([...this.sentWisps.values()], 'all');
     // Ended after the new request began, so the studio never looks idle in between.
     for (const end of unfinished) end();
   }
 
-  private generate(wisps: Wisp[]): void {
-    if (wisps.length === 0 || !this.sentHair) return;
+  /** Asks for `part` of `wisps`' strands; `then` runs when the request is over (answered, failed or lost), just before the studio may look idle. */
+  private generate(wisps: Wisp[], part: WispPart, then?: () => void): void {
+    if (wisps.length === 0 || !this.sentHair) {
+      then?.();
+      return;
+    }
     const requestId = this.nextRequestId++;
-    for (const wisp of wisps) this.newestRequest.set(wisp.id, requestId);
-    this.pendingEnds.set(requestId, this.idle.begin());
-    this.post({ type: 'generate', requestId, hair: this.sentHair, wisps });
+    for (const wisp of wisps) {
+      if (part === 'all') {
+        this.newestFull.set(wisp.id, requestId);
+        this.newestPreview.delete(wisp.id);
+        this.previewed.delete(wisp.id);
+      } else {
+        this.newestPreview.set(wisp.id, requestId);
+        this.previewed.add(wisp.id);
+      }
+    }
+    const end = this.idle.begin();
+    this.pendingEnds.set(
+      requestId,
+      then
+        ? () => {
+            then();
+            end();
+          }
+        : end,
+    );
+    this.post({ type: 'generate', requestId, hair: this.sentHair, wisps, part });
   }
 
   private post(request: HairRequest): void {
@@ -176,10 +235,13 @@ export class HairClient {
 
   private receive(reply: HairReply): void {
     switch (reply.type) {
-      case 'wisp':
-        if (this.newestRequest.get(reply.wispId) !== reply.requestId) return; // stale
+      case 'wisp': {
+        // Stale: a newer request of the same part, or (a preview) a newer full one, will answer for this wisp.
+        const newest = reply.part === 'all' ? this.newestFull : this.newestPreview;
+        if (newest.get(reply.wispId) !== reply.requestId) return;
         this.listener(reply.wispId, reply);
         return;
+      }
       case 'done':
         this.finish(reply.requestId);
         return;
@@ -194,4 +256,12 @@ export class HairClient {
     this.pendingEnds.get(requestId)?.();
     this.pendingEnds.delete(requestId);
   }
+}
+
+/** Whether two triangle lists are the same list (an op that leaves a wisp's triangles alone keeps the array). */
+function sameTriangles(a: readonly number[], b: readonly number[]): boolean {
+  if (a === b) return true;
+  if (a.length !== b.length) return false;
+  for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
+  return true;
 }

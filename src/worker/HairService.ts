@@ -9,8 +9,10 @@ type Generate = Extract<HairRequest, { type: 'generate' }>;
  * settings and density edits as they come (an edit recounts only its
  * triangles, so a queued request for a wisp it does not touch grows the
  * same hair before or after it), queues generate requests and, when it gets
- * to them, skips every wisp that a later queued request asks for again (a
- * drag sends many; only the newest shape matters).
+ * to them, skips every wisp that a later queued request grows again in full
+ * or at least as far (a drag sends many; only the newest shape matters). A
+ * full request is not skipped for a later preview: its strands past the
+ * preview are still wanted, as the hair drawn when the stroke ends.
  */
 export class HairService {
   private generator: HairGenerator | null = null;
@@ -47,16 +49,23 @@ export class HairService {
   private drain(): void {
     this.scheduled = false;
     const pending = this.queue.splice(0);
-    // The newest request for each wisp wins; older ones are answered "done" without work.
+    // The newest request for each wisp wins (a full one over any before it, a preview over previews); older ones are answered "done" without work.
+    const newestFull = new Map<WispId, number>();
     const newest = new Map<WispId, number>();
-    for (const request of pending) for (const wisp of request.wisps) newest.set(wisp.id, request.requestId);
+    for (const request of pending) {
+      for (const wisp of request.wisps) {
+        newest.set(wisp.id, request.requestId);
+        if (request.part === 'all') newestFull.set(wisp.id, request.requestId);
+      }
+    }
     for (const request of pending) {
       const start = performance.now();
       try {
         const generator = this.need();
         for (const wisp of request.wisps) {
-          if (newest.get(wisp.id) !== request.requestId) continue;
-          const strands = generator.generateWisp(wisp, request.hair);
+          const wanted = request.part === 'all' ? newestFull.get(wisp.id) : newest.get(wisp.id);
+          if (wanted !== request.requestId) continue;
+          const strands = generator.generateWisp(wisp, request.hair, request.part);
           this.post(
             {
               type: 'wisp',
@@ -65,6 +74,8 @@ export class HairService {
               positions: strands.positions,
               strandCount: strands.strandCount,
               pointsPerStrand: strands.pointsPerStrand,
+              previewCount: strands.previewCount,
+              part: strands.part,
             },
             [strands.positions.buffer],
           );

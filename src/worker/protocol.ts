@@ -1,6 +1,6 @@
 import type { HeadMesh } from '../geometry/head/HeadMesh';
 import type { HairParams, Wisp, WispId } from '../model/HairStyle';
-import type { DensityEdit, RootSettings } from '../model/HairGenerator';
+import type { DensityEdit, RootSettings, WispPart } from '../model/HairGenerator';
 
 /** Messages to the hair service (the worker, or its main-thread stand-in). */
 export type HairRequest =
@@ -14,6 +14,8 @@ export type HairRequest =
       readonly requestId: number;
       readonly hair: Pick<HairParams, 'pointsPerStrand' | 'seed'>;
       readonly wisps: readonly Wisp[];
+      /** 'preview': grow only the wisps' preview strands (a stroke under way draws no others). */
+      readonly part: WispPart;
     };
 
 /** Messages back. Positions are transferred, not copied. */
@@ -25,6 +27,10 @@ export type HairReply =
       readonly positions: Float32Array;
       readonly strandCount: number;
       readonly pointsPerStrand: number;
+      /** The wisp's preview strands lead its strands: this many of them. */
+      readonly previewCount: number;
+      /** 'preview': the positions are those leading strands only. */
+      readonly part: WispPart;
     }
   | { readonly type: 'done'; readonly requestId: number; readonly milliseconds: number }
   | { readonly type: 'error'; readonly requestId: number; readonly message: string };

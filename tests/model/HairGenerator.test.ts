@@ -5,7 +5,8 @@ import { buildMannequinHead } from '../../src/geometry/head/mannequin';
 import { mannequinSdf } from '../../src/geometry/head/mannequinSdf';
 import { rootCount, rootDither } from '../../src/geometry/roots/rootCount';
 import { densityAt, densityChanges, expectedStrandCount } from '../../src/model/density';
-import { densityPerSquareMetre, HairGenerator, recountedTriangles, type WispStrands } from '../../src/model/HairGenerator';
+import { rootId } from '../../src/geometry/roots/orderedRootField';
+import { densityPerSquareMetre, HairGenerator, isPreviewRoot, PREVIEW_FRACTION, recountedTriangles, type WispStrands } from '../../src/model/HairGenerator';
 import type { HairStyle, Wisp } from '../../src/model/HairStyle';
 import { createWisp, moveControlPoint, setDensity, setHairParams, setWispParams } from '../../src/model/ops';
 import { emptyStyle } from '../../src/model/HairStyle';
@@ -31,17 +32,24 @@ function same(a: Float32Array, b: Float32Array): boolean {
   return Buffer.from(a.buffer, a.byteOffset, a.byteLength).equals(Buffer.from(b.buffer, b.byteOffset, b.byteLength));
 }
 
-/** Each strand's bytes, keyed by the triangle it grows on and its index there. */
-function strandsByRoot(s: HairStyle, wisp: Wisp, strands: WispStrands): Map<string, Float32Array> {
+/** The wisp's roots as `triangle:index`, in the order its strands come: the preview roots first, then the others, each in triangle order. */
+function rootOrder(s: HairStyle, wisp: Wisp): string[] {
   const density = densityPerSquareMetre(head, s.density, s.hair.densityScale);
-  const out = new Map<string, Float32Array>();
-  const size = strands.pointsPerStrand * 3;
-  let m = 0;
+  const order: string[][] = [[], []];
   for (const t of wisp.triangles) {
     const n = rootCount(density[t]!, head.topology.areas[t]!, rootDither(t));
-    for (let j = 0; j < n; j++, m++) out.set(`${t}:${j}`, strands.positions.subarray(m * size, (m + 1) * size));
+    for (let j = 0; j < n; j++) order[isPreviewRoot(rootId(t, j)) ? 0 : 1]!.push(`${t}:${j}`);
   }
-  expect(m).toBe(strands.strandCount);
+  return [...order[0]!, ...order[1]!];
+}
+
+/** Each strand's bytes, keyed by the triangle it grows on and its index there. */
+function strandsByRoot(s: HairStyle, wisp: Wisp, strands: WispStrands): Map<string, Float32Array> {
+  const out = new Map<string, Float32Array>();
+  const size = strands.pointsPerStrand * 3;
+  const order = rootOrder(s, wisp);
+  order.forEach((root, m) => out.set(root, strands.positions.subarray(m * size, (m + 1) * size)));
+  expect(order.length).toBe(strands.strandCount);
   return out;
 }
 
@@ -164,6 +172,42 @@ describe('hair generation', () => {
     expect(kept).toBeGreaterThan(0);
     const grown = triangles.reduce((n, t) => n + count(t, painted) - count(t, densityAt(style.density, t)), 0);
     expect(after[0]!.strandCount - before[0]!.strandCount).toBe(grown);
+  });
+
+  it('grows a wisp’s preview strands first, and grown alone they are those strands to the bit', () => {
+    const g = generator(style);
+    for (const wisp of style.wisps) {
+      const all = g.generateWisp(wisp, style.hair);
+      const preview = g.generateWisp(wisp, style.hair, 'preview');
+      expect(preview.part).toBe('preview');
+      expect(preview.strandCount).toBe(all.previewCount);
+      expect(preview.previewCount).toBe(all.previewCount);
+      expect(same(preview.positions, all.positions.subarray(0, all.previewCount * all.pointsPerStrand * 3))).toBe(true);
+      // The roots in front are the preview roots.
+      expect(rootOrder(style, wisp).slice(0, all.previewCount).every((root) => isPreviewRoot(rootId(...(root.split(':').map(Number) as [number, number]))))).toBe(true);
+    }
+  });
+
+  it('makes the preview an even quarter of a wisp: its share of the strands, and spread over its triangles', () => {
+    const g = generator(style);
+    for (const wisp of style.wisps) {
+      const all = g.generateWisp(wisp, style.hair);
+      expect(Math.abs(all.previewCount / all.strandCount - PREVIEW_FRACTION)).toBeLessThan(0.05);
+      // The preview's roots sit around the same middle as all the roots, within a tenth of the wisp's extent.
+      const rootsOf = (from: number, to: number) => {
+        const c = [0, 0, 0];
+        for (let m = from; m < to; m++) for (let k = 0; k < 3; k++) c[k]! += all.positions[m * all.pointsPerStrand * 3 + k]! / (to - from);
+        return c;
+      };
+      const middle = rootsOf(0, all.strandCount);
+      const previewMiddle = rootsOf(0, all.previewCount);
+      let extent = 0;
+      for (let m = 0; m < all.strandCount; m++) {
+        const o = m * all.pointsPerStrand * 3;
+        extent = Math.max(extent, Math.hypot(all.positions[o]! - middle[0]!, all.positions[o + 1]! - middle[1]!, all.positions[o + 2]! - middle[2]!));
+      }
+      expect(Math.hypot(previewMiddle[0]! - middle[0]!, previewMiddle[1]! - middle[1]!, previewMiddle[2]! - middle[2]!)).toBeLessThan(0.1 * extent);
+    }
   });
 
   it('recounts every triangle when the density scale changes, without sampling the roots again', () => {

@@ -12,11 +12,13 @@ import { validateStyle } from '../../src/model/validateStyle';
  * Version-1 styles grow, after the migration to version 2 (empty modifier
  * stacks), exactly the strands the version-1 studio grew: the digests were
  * taken with the generator as released with schema version 1, over every
- * wisp's positions (CRC-32 of each wisp's bytes, then of those CRCs).
+ * wisp's strands whatever their order within the wisp (the generator now
+ * lists a wisp's preview strands first): CRC-32 of each strand's bytes,
+ * those sorted, their CRC per wisp, then the CRC of the wisps' CRCs.
  */
 const RELEASED = [
-  { file: 'style-v1.json', strands: 22, digest: 0x0a76e8c7 },
-  { file: 'fuzzy-v1.json', strands: 107213, digest: 0x54651bc1 },
+  { file: 'style-v1.json', strands: 22, digest: 0x6df4a416 },
+  { file: 'fuzzy-v1.json', strands: 107213, digest: 0x4533ab67 },
 ];
 
 let head: HeadMesh;
@@ -39,7 +41,10 @@ describe('a migrated version-1 style', () => {
     style.wisps.forEach((wisp, i) => {
       const out = generator.generateWisp(wisp, style.hair);
       count += out.strandCount;
-      crcs[i] = crc32(new Uint8Array(out.positions.buffer));
+      const floats = out.pointsPerStrand * 3;
+      const strandCrcs = new Uint32Array(out.strandCount);
+      for (let s = 0; s < out.strandCount; s++) strandCrcs[s] = crc32(new Uint8Array(out.positions.buffer, s * floats * 4, floats * 4));
+      crcs[i] = crc32(new Uint8Array(strandCrcs.sort().buffer));
     });
     expect(count).toBe(strands);
     expect(crc32(new Uint8Array(crcs.buffer))).toBe(digest);

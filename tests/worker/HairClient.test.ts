@@ -109,7 +109,7 @@ describe('the hair client', () => {
     const generates = sent.filter((r): r is Extract<HairRequest, { type: 'generate' }> => r.type === 'generate');
     expect(generates.map((r) => r.wisps.map((x) => x.id))).toEqual([style.wisps.map((x) => x.id), [w.id]]);
     const reply = (requestId: number, wispId: WispId, marker: number): void =>
-      receive({ type: 'wisp', requestId, wispId, positions: new Float32Array([marker, 0, 0]), strandCount: 1, pointsPerStrand: 1 });
+      receive({ type: 'wisp', requestId, wispId, positions: new Float32Array([marker, 0, 0]), strandCount: 1, pointsPerStrand: 1, previewCount: 0, part: 'all' });
     // The newer request is answered first; then the old one's reply for w arrives late.
     reply(2, w.id, 2);
     reply(1, w.id, 1);
@@ -164,5 +164,74 @@ describe('the hair client', () => {
     const nudge = [150.5, 149.5, 151, 149].find((d) => same(d) === same(150))!;
     c.update(setDensity(offWisps, { head, triangles: [t], density: nudge }));
     expect(sent.map((r) => r.type)).toEqual(['density']);
+  });
+
+  it('while the preview is drawn asks for only the preview strands of a reshaped wisp, and for its others when the preview ends', async () => {
+    const { c, idle, arrived } = client();
+    c.update(style);
+    await idle.whenIdle();
+    arrived.length = 0;
+    const w = style.wisps[1]!;
+    const moved = moveControlPoint(style, { wispId: w.id, index: 2, position: [0.01, 0.12, -0.02] });
+    c.update(moved, true);
+    await idle.whenIdle();
+    const fresh = new HairGenerator(head);
+    fresh.setRootSettings({ density: style.density, densityScale: style.hair.densityScale, seed: style.hair.seed });
+    const full = fresh.generateWisp(moved.wisps[1]!, moved.hair);
+    expect(arrived.map(([id, s]) => [id, s!.part, s!.strandCount])).toEqual([[w.id, 'preview', full.previewCount]]);
+    expect(arrived[0]![1]!.positions).toEqual(full.positions.slice(0, full.previewCount * full.pointsPerStrand * 3));
+    arrived.length = 0;
+    let done = false;
+    c.endPreview(() => (done = true));
+    expect(done).toBe(false);
+    await idle.whenIdle();
+    expect(done).toBe(true);
+    expect(arrived.map(([id, s]) => [id, s!.part])).toEqual([[w.id, 'all']]);
+    expect(arrived[0]![1]!.positions).toEqual(full.positions);
+    // Nothing grown alone since: the next end has nothing to do and says so at once.
+    done = false;
+    c.endPreview(() => (done = true));
+    expect(done).toBe(true);
+  });
+
+  it('grows a new wisp, or one with other triangles, in full even while the preview is drawn', () => {
+    const { c, sent } = recording();
+    c.update(style);
+    sent.length = 0;
+    const w = style.wisps[0]!;
+    const regrown = { ...style, wisps: style.wisps.map((x) => (x === w ? { ...w, triangles: w.triangles.slice(1) } : x)) };
+    const added = createWisp(regrown, { head, triangles: Array.from(head.scalpTriangles.subarray(3000, 3020)) });
+    c.update(added, true);
+    const generates = sent.filter((r): r is Extract<HairRequest, { type: 'generate' }> => r.type === 'generate');
+    expect(generates.map((r) => [r.part, r.wisps.map((x) => x.id)])).toEqual([['all', [w.id, added.wisps[3]!.id]]]);
+  });
+
+  it('hands on a full reply asked before a preview of the same wisp, and drops a preview a later full request covers', () => {
+    let receive: (reply: HairReply) => void = () => undefined;
+    const arrived: Array<[WispId, string]> = [];
+    const c = new HairClient(head, new IdleTracker(), (id, s) => arrived.push([id, s!.part]), undefined, (r) => {
+      receive = r;
+      return { post: () => undefined, terminate: () => undefined, inWorker: true };
+    });
+    const w = style.wisps[0]!;
+    c.update(style); // request 1: all three, in full
+    const a = moveControlPoint(style, { wispId: w.id, index: 2, position: [0.03, 0.1, -0.05] });
+    c.update(a, true); // request 2: w's preview
+    const reply = (requestId: number, part: 'all' | 'preview'): void =>
+      receive({ type: 'wisp', requestId, wispId: w.id, positions: new Float32Array(3), strandCount: 1, pointsPerStrand: 1, previewCount: 1, part });
+    reply(1, 'all');
+    reply(2, 'preview');
+    c.endPreview(); // request 3: w in full
+    const b = moveControlPoint(a, { wispId: w.id, index: 2, position: [0.031, 0.1, -0.05] });
+    c.update(b, true); // request 4: w's preview again
+    c.update(style); // request 5: w in full (a cancelled stroke, say)
+    reply(4, 'preview');
+    reply(3, 'all');
+    reply(5, 'all');
+    expect(arrived).toEqual([
+      [w.id, 'all'],
+      [w.id, 'preview'],
+      [w.id, 'all'],
+    ]);
   });
 });

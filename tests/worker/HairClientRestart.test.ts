@@ -55,7 +55,7 @@ function generates(w: FakeWorker): Generate[] {
 /** Answers a generate request with one marker point per wisp, then done. */
 function answer(w: FakeWorker, request: Generate, marker: number): void {
   for (const wisp of request.wisps) {
-    w.reply({ type: 'wisp', requestId: request.requestId, wispId: wisp.id, positions: new Float32Array([marker, 0, 0]), strandCount: 1, pointsPerStrand: 1 });
+    w.reply({ type: 'wisp', requestId: request.requestId, wispId: wisp.id, positions: new Float32Array([marker, 0, 0]), strandCount: 1, pointsPerStrand: 1, previewCount: 0, part: 'all' });
   }
   w.reply({ type: 'done', requestId: request.requestId, milliseconds: 0 });
 }

@@ -47,11 +47,11 @@ function fakes(inWorker = true) {
 const generates = (f: Fake): Generate[] => f.sent.filter((r): r is Generate => r.type === 'generate');
 
 function wispReply(requestId: number, wisp: Wisp, marker: number): HairReply {
-  return { type: 'wisp', requestId, wispId: wisp.id, positions: new Float32Array([marker]), strandCount: 1, pointsPerStrand: 1 };
+  return { type: 'wisp', requestId, wispId: wisp.id, positions: new Float32Array([marker]), strandCount: 1, pointsPerStrand: 1, previewCount: 0, part: 'all' };
 }
 
 function request(requestId: number, wisps: readonly Wisp[]): Generate {
-  return { type: 'generate', requestId, hair: { pointsPerStrand: 8, seed: 1 }, wisps };
+  return { type: 'generate', requestId, hair: { pointsPerStrand: 8, seed: 1 }, wisps, part: 'all' };
 }
 
 /** What the client was handed, as short strings: "w:<id>" per wisp, "done:<request>", "error:<request>". */

@@ -45,6 +45,7 @@ import {
 } from './importedHeadPlacement';
 import { fitMirrorPlane, mirrorTriangles } from './importedHeadSymmetry';
 import { meshDistanceGrid } from './meshDistanceGrid';
+import { adjustMatrix, isUnadjusted, type HeadAdjust } from './headAdjust';
 import { orientationMatrix, UPRIGHT, type HeadOrientation } from './headOrientation';
 import { isScalpPoint } from './scalpRegion';
 
@@ -92,6 +93,8 @@ export interface ImportOptions {
   readonly scalpMask?: Uint8Array;
   /** How the file's axes are stood up before the head is placed; default: upright (y up, face +z). */
   readonly orientation?: HeadOrientation;
+  /** A person's correction to the placement found (size, up, forward); default: none. */
+  readonly adjust?: HeadAdjust;
 }
 
 /** Vertices this close (relative to the bounding box diagonal) are one. */
@@ -166,6 +169,13 @@ export function buildImportedHead(raw: RawMesh, options: ImportOptions): Importe
 
   // Number triangles along a Hilbert curve (as the mannequin), vertices in order of first use.
   const order = hilbertPermutation(triangleCentroids(positions, indices));
+  // A person's size and shift after the numbering, so that the triangles keep their numbers (and a painted scalp its place) whatever they ask.
+  if (options.adjust && !isUnadjusted(options.adjust)) {
+    const adjusted = adjustMatrix(options.adjust, CRANIUM_CENTRE);
+    transformPoints(adjusted, positions);
+    matrix = composeAffine(adjusted, matrix);
+    scale *= options.adjust.size;
+  }
   const vertexCount = positions.length / 3;
   const newVertex = new Int32Array(vertexCount).fill(-1);
   const oldVertex = new Uint32Array(vertexCount);
@@ -203,7 +213,8 @@ export function buildImportedHead(raw: RawMesh, options: ImportOptions): Importe
     if (options.scalpMask.some((m) => m > 1)) throw new HeadFileError('The scalp mask has entries other than 0 and 1.');
     scalpMask = Uint8Array.from(options.scalpMask);
   } else {
-    scalpMask = guessScalp(positions32, indices, topology.centroids);
+    // Guessed where the head was fitted, so that a size or shift asked for guesses the same scalp.
+    scalpMask = guessScalp(positions32, indices, options.adjust ? unadjusted(topology.centroids, options.adjust) : topology.centroids);
   }
 
   // Mirror map, and whether there is enough of it.
@@ -270,6 +281,17 @@ export function buildImportedHead(raw: RawMesh, options: ImportOptions): Importe
  * hair starts), facing away from the middle of the cranium (so no inner
  * surface, and nothing under a ledge, counts).
  */
+/** Points of a head sized and shifted by `adjust` where they were before it (see adjustMatrix). */
+function unadjusted(points: Float64Array, adjust: HeadAdjust): Float64Array {
+  const out = new Float64Array(points.length);
+  const shift = [0, adjust.raise, adjust.forward];
+  for (let i = 0; i < points.length; i++) {
+    const c = i % 3;
+    out[i] = CRANIUM_CENTRE[c]! + (points[i]! - CRANIUM_CENTRE[c]! - shift[c]!) / adjust.size;
+  }
+  return out;
+}
+
 function guessScalp(positions: Float32Array, indices: Uint32Array, centroids: Float64Array): Uint8Array {
   const triangles = indices.length / 3;
   const mask = new Uint8Array(triangles);

@@ -1,6 +1,7 @@
 import { HEAD_FILE_LIMITS } from './headFileLimits';
 import type { RawMesh } from '../../geometry/mesh/rawMesh';
 import { crc32 } from '../crc32';
+import { adjustIdSuffix, checkedAdjust, UNADJUSTED, type HeadAdjust } from '../../geometry/head/headAdjust';
 import { SIGNED_AXES, TURNS, UPRIGHT, type HeadOrientation } from '../../geometry/head/headOrientation';
 
 /** An imported head as kept in the browser: the mesh as read, and the scalp painted on it. */
@@ -17,6 +18,8 @@ export interface HeadRecord {
   readonly scalp: Uint8Array | null;
   /** How the file's axes are stood up (absent in heads kept before there was a choice: upright, as they were built). */
   readonly orientation?: HeadOrientation;
+  /** A person's correction to its placement (absent: as placed from its shape). */
+  readonly adjust?: HeadAdjust;
 }
 
 /** Ids of imported heads start so: the mannequin's never does. */
@@ -34,9 +37,9 @@ export function headRecordKey(id: string): string {
  * orientation builds another head, whose triangles styles cannot share, so
  * it is named in the id.
  */
-export function importedHeadId(raw: RawMesh, orientation: HeadOrientation = UPRIGHT): string {
+export function importedHeadId(raw: RawMesh, orientation: HeadOrientation = UPRIGHT, adjust: HeadAdjust = UNADJUSTED): string {
   const turned = orientation.up === UPRIGHT.up && orientation.turn === UPRIGHT.turn ? '' : `-${orientation.up === '+y' ? 'y' : orientation.up.replace('+', 'p').replace('-', 'n')}${orientation.turn}`;
-  return `${meshId(raw)}${turned}`;
+  return `${meshId(raw)}${turned}${adjustIdSuffix(adjust)}`;
 }
 
 function meshId(raw: RawMesh): string {
@@ -70,6 +73,16 @@ export function readHeadRecord(value: unknown): { ok: true; record: HeadRecord }
     if (typeof o !== 'object' || o === null || !SIGNED_AXES.includes(o['up'] as HeadOrientation['up']) || !TURNS.includes(o['turn'] as HeadOrientation['turn'])) return fail('its orientation is not an up axis and a turn');
     orientation = { up: o['up'] as HeadOrientation['up'], turn: o['turn'] as HeadOrientation['turn'] };
   }
-  if (importedHeadId({ positions, indices }, orientation) !== r['id']) return fail('its mesh does not match its id (it was changed)');
-  return { ok: true, record: { format: 'hair-studio-head', version: 1, id: r['id'], name: r['name'], positions, indices, scalp: scalp as Uint8Array | null, ...(orientation ? { orientation } : {}) } };
+  let adjust: HeadAdjust | undefined;
+  if (r['adjust'] !== undefined) {
+    const a = r['adjust'] as Record<string, unknown> | null;
+    const checked = typeof a === 'object' && a !== null ? checkedAdjust({ size: a['size'], raise: a['raise'], forward: a['forward'] }) : null;
+    if (!checked || checked.size !== a!['size'] || checked.raise !== a!['raise'] || checked.forward !== a!['forward']) return fail('its size and shift are not numbers within their limits');
+    adjust = checked;
+  }
+  if (importedHeadId({ positions, indices }, orientation, adjust) !== r['id']) return fail('its mesh does not match its id (it was changed)');
+  return {
+    ok: true,
+    record: { format: 'hair-studio-head', version: 1, id: r['id'], name: r['name'], positions, indices, scalp: scalp as Uint8Array | null, ...(orientation ? { orientation } : {}), ...(adjust ? { adjust } : {}) },
+  };
 }

@@ -1,10 +1,11 @@
 import { Box3, LineSegments, Mesh, type IUniform, type WebGLRenderer } from 'three';
+import { PREVIEW_FRACTION, type WispPart } from '../../model/HairGenerator';
 import type { WispId } from '../../model/HairStyle';
 import type { Profile } from '../../model/modifiers';
 import { DEFAULT_TIP_FRACTION, HairMaterial, ribbonUniforms } from './HairMaterial';
 import { StrandFrames } from './StrandFrames';
 import { StrandGeometry, type StrandPrimitive } from './StrandGeometry';
-import { PREVIEW_FRACTION, StrandInstances } from './StrandInstances';
+import { StrandInstances } from './StrandInstances';
 import { StrandSlots } from './StrandSlots';
 import { StrandTexture } from './StrandTexture';
 import { TaperTable } from './TaperTable';
@@ -16,6 +17,10 @@ export interface WispStrandData {
   readonly positions: Float32Array;
   readonly strandCount: number;
   readonly pointsPerStrand: number;
+  /** The preview strands lead: this many (grown wisps); absent, a hashed share of the slots is the preview (imported strands). */
+  readonly previewCount?: number;
+  /** 'preview': the positions are the leading preview strands only, the rest stay as they are. */
+  readonly part?: WispPart;
 }
 
 /**
@@ -45,6 +50,8 @@ export class HairStrands {
   /** Wisps whose taper row changed since the instance lists were last written. */
   private readonly retagged = new Set<WispId>();
   private readonly wispBounds = new Map<WispId, Box3>();
+  /** Per grown wisp, how many of its strands lead as its preview. */
+  private readonly leading = new Map<WispId, number>();
   private boundsCache: Box3 | null = null;
   private changes = 0;
   /** Shared by the hair material and the shadow passes: where ribbons are and how wide. */
@@ -199,17 +206,24 @@ export class HairStrands {
     return this.tapers.rowOf(wispId as WispId);
   }
 
-  /** Replaces one wisp's strands (null removes the wisp). */
-  setWisp(wispId: WispId, strands: WispStrandData | null): void {
+  /**
+   * Replaces one wisp's strands (null removes the wisp), or (part
+   * 'preview') only its leading preview strands. Returns false where a
+   * preview does not fit what is held (no strands yet, another count): it
+   * is dropped, and the full strands that follow replace it.
+   */
+  setWisp(wispId: WispId, strands: WispStrandData | null): boolean {
+    if (strands?.part === 'preview') return this.setPreviewStrands(wispId, strands);
     this.changes++;
     this.boundsCache = null;
     if (!strands || strands.strandCount === 0) {
       this.wispBounds.delete(wispId);
+      this.leading.delete(wispId);
       if (this.slots.get(wispId)) {
         this.slots.release(wispId);
         this.slotListDirty = true;
       }
-      return;
+      return true;
     }
     this.wispBounds.set(wispId, boundsOf(strands.positions));
     if (strands.pointsPerStrand !== this.pointsPerStrand) this.restart(strands.pointsPerStrand);
@@ -218,7 +232,24 @@ export class HairStrands {
     const { range, moved } = this.slots.place(wispId, strands.strandCount);
     this.texture.reserve(this.slots.size * this.pointsPerStrand);
     this.texture.write(range.start * this.pointsPerStrand, strands.positions);
-    if (moved || beforeCount !== range.count) this.slotListDirty = true;
+    const leadBefore = this.leading.get(wispId);
+    if (strands.previewCount === undefined) this.leading.delete(wispId);
+    else this.leading.set(wispId, strands.previewCount);
+    if (moved || beforeCount !== range.count || leadBefore !== strands.previewCount) this.slotListDirty = true;
+    return true;
+  }
+
+  /** A wisp's leading preview strands, written over the first of its slots; its bounds only grow until its full strands come. */
+  private setPreviewStrands(wispId: WispId, strands: WispStrandData): boolean {
+    const range = this.slots.get(wispId);
+    if (!range || strands.pointsPerStrand !== this.pointsPerStrand || this.leading.get(wispId) !== strands.strandCount || strands.strandCount > range.count) return false;
+    this.changes++;
+    this.boundsCache = null;
+    const box = boundsOf(strands.positions);
+    const held = this.wispBounds.get(wispId);
+    this.wispBounds.set(wispId, held ? box.union(held) : box);
+    this.texture.write(range.start * this.pointsPerStrand, strands.positions);
+    return true;
   }
 
   /** Uploads what changed and works out its tangents and light; call before drawing. */
@@ -319,7 +350,7 @@ export class HairStrands {
 
   private rebuildSlotList(): void {
     const lists = this.instances;
-    lists.rebuild(this.slots.entries(), (key) => this.isShown(key), (key) => this.tapers.rowOf(key));
+    lists.rebuild(this.slots.entries(), (key) => this.isShown(key), (key) => this.tapers.rowOf(key), (key) => this.leading.get(key));
     this.mesh.geometry.setSlots(lists.slots, lists.tapers, lists.count);
     this.lines.geometry.shareSlots(this.mesh.geometry);
     this.previewMesh.geometry.setSlots(lists.previewSlots, lists.previewTapers, lists.previewCount);

@@ -1,4 +1,4 @@
-/** Rows [from, to) of a texture. */
+/** Rows [from, to) of a texture (or, where said, points: texels in row order). */
 export interface RowRange {
   readonly from: number;
   readonly to: number;

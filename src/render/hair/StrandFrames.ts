@@ -16,24 +16,23 @@ import {
 import fullscreenVertex from '../../../shaders/post/fullscreen.vert?raw';
 import framesFragment from '../../../shaders/strand_frames.frag?raw';
 import { registerShaderChunks } from '../shaderChunks';
+import { frameSlivers } from './frameSlivers';
 import type { RowRange } from './RowRanges';
 import { STRAND_TEXTURE_WIDTH } from './StrandTexture';
 
 /** Bytes a point: one 32-bit word (hair_frame.glsl packs it). */
 const BYTES_PER_POINT = 4;
-/** Clip-space x of a band's far corner (see setBands): a power of two, exact in float32. */
-const FAR = 2 ** 20;
 
 /**
  * Per strand point, worked out once rather than for every ribbon vertex that
  * uses it: the unit tangent and the light reaching the point through the
  * hair (strand_frames.frag), in a half-float texture laid out like the
- * strand texture. Rows are recomputed where points were uploaded, and all
- * of them when the shadow maps change: every range of rows in one pass, as
- * a band of one triangle each (a pass over a render target costs about as
- * much in software as some ten rows of frames, and a scissored full-screen
- * triangle pays for all the target's rows: a dab's eight wisps, eight
- * ranges apart, took 50 ms so, 20 this way).
+ * strand texture. The points uploaded are recomputed, and all of them when
+ * the shadow maps change: every range of points in one pass, as slivers
+ * over exactly its texels (frameSlivers). A pass over a render target costs
+ * about as much in software as some ten rows of frames, and a scissored
+ * full-screen triangle pays for all the target's rows: a dab's eight wisps,
+ * eight ranges apart, took 50 ms so, 20 as bands of whole rows.
  */
 export class StrandFrames {
   readonly material: RawShaderMaterial;
@@ -41,8 +40,8 @@ export class StrandFrames {
   private readonly scene = new Scene();
   private readonly camera = new OrthographicCamera(-1, 1, 1, -1, 0, 1);
   private readonly bands: BufferGeometry;
-  /** Room for this many ranges' bands (grown when a pass needs more). */
-  private bandCorners = new Float32Array(64 * 9);
+  /** Room for this many ranges' slivers, three a range at most (grown when a pass needs more). */
+  private bandCorners = new Float32Array(64 * 27);
 
   constructor(ribbonUniforms: Record<string, IUniform>) {
     registerShaderChunks();
@@ -79,8 +78,8 @@ export class StrandFrames {
     this.target = this.makeTarget(rows);
   }
 
-  /** Recomputes the rows of `ranges` (all rows by default), in one pass. */
-  update(renderer: WebGLRenderer, ranges: readonly RowRange[] = [{ from: 0, to: this.target.height }]): void {
+  /** Recomputes the points of `ranges` (point indices; all of them by default), in one pass. */
+  update(renderer: WebGLRenderer, ranges: readonly RowRange[] = [{ from: 0, to: this.target.height * STRAND_TEXTURE_WIDTH }]): void {
     const vertices = this.setBands(ranges);
     if (vertices === 0) return;
     const previous = renderer.getRenderTarget();
@@ -98,44 +97,16 @@ export class StrandFrames {
     this.material.dispose();
   }
 
-  /**
-   * Writes one triangle over each range's rows (clip space); returns the
-   * vertices to draw. Each is a sliver: its bottom edge runs along the
-   * band's first row, its top from the band's last row at the left edge
-   * to a point far off to the right, so the clipped part (x ≤ 1) is the
-   * band, its top edge off by under a hundredth of a pixel over the 4096
-   * texels. Not two triangles: in software their shared diagonal crosses
-   * some two thousand 2x2 pixel quads, each shaded once for either side,
-   * about two rows of frames more per band (ten bands of four rows took
-   * 32 ms so in SwiftShader, 26 as slivers: as much as one band of forty).
-   */
+  /** Writes the slivers over the ranges' texels; returns the vertices to draw. */
   private setBands(ranges: readonly RowRange[]): number {
-    const rows = this.target.height;
-    if (this.bandCorners.length < ranges.length * 9) {
-      this.bandCorners = new Float32Array(ranges.length * 9 * 2);
+    if (this.bandCorners.length < ranges.length * 27) {
+      this.bandCorners = new Float32Array(ranges.length * 27 * 2);
       this.bands.setAttribute('position', new BufferAttribute(this.bandCorners, 3));
     }
-    const corners = this.bandCorners;
-    let v = 0;
-    for (const { from, to } of ranges) {
-      const lo = Math.max(0, from);
-      const hi = Math.min(rows, to);
-      if (hi <= lo) continue;
-      const y0 = (lo / rows) * 2 - 1;
-      const y1 = (hi / rows) * 2 - 1;
-      // (-1,y0) (FAR,y0) (-1,y1); z stays 0.
-      const o = v * 3;
-      corners[o] = -1;
-      corners[o + 1] = y0;
-      corners[o + 3] = FAR;
-      corners[o + 4] = y0;
-      corners[o + 6] = -1;
-      corners[o + 7] = y1;
-      v += 3;
-    }
-    this.bands.setDrawRange(0, v);
+    const vertices = frameSlivers(ranges, STRAND_TEXTURE_WIDTH, this.target.height, this.bandCorners);
+    this.bands.setDrawRange(0, vertices);
     this.bands.attributes.position!.needsUpdate = true;
-    return v;
+    return vertices;
   }
 
   private makeTarget(rows: number): WebGLRenderTarget {

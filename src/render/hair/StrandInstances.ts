@@ -1,8 +1,6 @@
 import { hash32 } from '../../geometry/random';
+import { PREVIEW_FRACTION } from '../../model/HairGenerator';
 import type { SlotRange } from './StrandSlots';
-
-/** Share of the strands drawn while the camera or an edit moves. */
-export const PREVIEW_FRACTION = 0.25;
 
 /** Where one wisp's strands sit in the instance lists: [start, start + count) of all, of the preview. */
 export interface InstanceSpan {
@@ -15,8 +13,10 @@ export interface InstanceSpan {
 /**
  * The per-instance lists the hair is drawn from: for every strand shown,
  * its slot in the strand texture and its row in the taper table, and the
- * same for the preview subset (the strands whose slot hashes below
- * PREVIEW_FRACTION, stable while slots stay). Each wisp's strands are one
+ * same for the preview subset: a grown wisp's leading strands (the
+ * generator puts its preview strands first, so a stroke grows and uploads
+ * only them), and of strands from elsewhere those whose slot hashes below
+ * PREVIEW_FRACTION, stable while slots stay. Each wisp's strands are one
  * run in each list, so a wisp that changes taper row is rewritten in place.
  * Pure bookkeeping (no GPU).
  */
@@ -30,7 +30,7 @@ export class StrandInstances<Key> {
   private readonly spans = new Map<Key, InstanceSpan>();
 
   /** Lists every shown wisp's strands again, in slot-map order. */
-  rebuild(ranges: Iterable<[Key, SlotRange]>, shown: (key: Key) => boolean, rowOf: (key: Key) => number): void {
+  rebuild(ranges: Iterable<[Key, SlotRange]>, shown: (key: Key) => boolean, rowOf: (key: Key) => number, leadingOf: (key: Key) => number | undefined = () => undefined): void {
     const entries = [...ranges].filter(([key]) => shown(key));
     let total = 0;
     for (const [, range] of entries) total += range.count;
@@ -48,11 +48,12 @@ export class StrandInstances<Key> {
       const row = rowOf(key);
       const start = n;
       const previewStart = k;
+      const leading = leadingOf(key);
       for (let s = 0; s < range.count; s++) {
         const slot = range.start + s;
         this.slots[n] = slot;
         this.tapers[n++] = row;
-        if (hash32(slot) / 4294967296 < PREVIEW_FRACTION) {
+        if (leading !== undefined ? s < leading : hash32(slot) / 4294967296 < PREVIEW_FRACTION) {
           this.previewSlots[k] = slot;
           this.previewTapers[k++] = row;
         }

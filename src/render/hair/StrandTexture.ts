@@ -15,6 +15,8 @@ export class StrandTexture {
   private data: Float32Array;
   private rows: number;
   private readonly dirty = new RowRanges();
+  /** The points written since the last upload (their rows go up whole; their frames are worked out point by point). */
+  private readonly written = new RowRanges();
   private fullUpload = true;
   /** Uploaded bytes since the last call to takeUploadedBytes(): tests check edits stay local. */
   private uploaded = 0;
@@ -58,6 +60,7 @@ export class StrandTexture {
     this.data.set(positions, first * 3);
     const points = positions.length / 3;
     if (points === 0) return;
+    this.written.add(first, first + points);
     this.dirty.add(Math.floor(first / STRAND_TEXTURE_WIDTH), Math.floor((first + points - 1) / STRAND_TEXTURE_WIDTH) + 1);
   }
 
@@ -73,16 +76,18 @@ export class StrandTexture {
 
   /**
    * Sends what changed to the GPU: the whole texture after a resize, else
-   * only the rows written, range by range. Returns the rows sent.
+   * only the rows written, range by range. Returns the points that changed
+   * (point indices [from, to)): all of them after a whole upload.
    */
   upload(renderer: WebGLRenderer): RowRange[] {
     const dirty = this.dirty.take();
+    const written = this.written.take();
     if (this.fullUpload) {
       this.texture.needsUpdate = true;
       renderer.initTexture(this.texture);
       this.uploaded += this.data.byteLength;
       this.fullUpload = false;
-      return [{ from: 0, to: this.rows }];
+      return [{ from: 0, to: this.capacity }];
     }
     if (dirty.length === 0) return dirty;
     for (const { from, to } of dirty) {
@@ -95,7 +100,7 @@ export class StrandTexture {
       renderer.copyTextureToTexture(source, this.texture, region, new Vector2(0, from));
       this.uploaded += (to - from) * STRAND_TEXTURE_WIDTH * 12;
     }
-    return dirty;
+    return written;
   }
 
   /** Bytes uploaded since the last call. */

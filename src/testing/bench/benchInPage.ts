@@ -44,7 +44,7 @@ export async function benchWispRoundtrip(head: HeadMesh, runs: number): Promise<
       const start = performance.now();
       const reply = await new Promise<HairReply>((resolve) => {
         replies.push(resolve);
-        post({ type: 'generate', requestId: i + 1, hair: style.hair, wisps: [style.wisps[0]!] });
+        post({ type: 'generate', requestId: i + 1, hair: style.hair, wisps: [style.wisps[0]!], part: 'all' });
       });
       if (reply.type !== 'wisp') throw new Error(`the worker answered ${reply.type}`);
       strands = reply.strandCount;

@@ -6,6 +6,8 @@ import { firePointer, scalpPixelToward } from './scalpPixel';
 /** What the brush benchmark measured: ms per dab, and what a dab changed. */
 export interface BrushDabRun {
   readonly times: number[];
+  /** ms per stroke's end: pointer-up to every strand of the wisps it changed grown in full and uploaded. */
+  readonly releases: number[];
   /** Wisps one dab changed (the last). */
   readonly wisps: number;
   /** m: the brush radius that touched them. */
@@ -25,7 +27,9 @@ const STROKE_PIXELS = 24;
  * client, worker and upload: a stroke begun (down, one move down the
  * screen: its first dab, untimed), then the next move down timed, from the
  * pointer event to every wisp that dab changed on the GPU (strands and
- * their per-point frames). Timing a dab inside the stroke, as nearly all of
+ * their per-point frames): the preview quarter a stroke draws, as for
+ * edit.update_ms; the release times the rest grown as the stroke ends.
+ * Timing a dab inside the stroke, as nearly all of
  * a stroke's dabs are, leaves out what only a stroke's start and end do
  * (Undo and Redo changing state, a page repaint each in software). Drawing
  * is left out, as for edit.update_ms: frames are held off and so are the
@@ -58,7 +62,7 @@ export async function benchBrushDab(studio: Studio, dabs: number): Promise<Brush
     return after.wisps.filter((w) => old.get(w.id) !== w).length;
   };
   // A dab as most of a stroke's dabs are: with the stroke under way.
-  const dab = async (): Promise<{ ms: number; wisps: number }> => {
+  const dab = async (): Promise<{ ms: number; wisps: number; release: number }> => {
     const start = studio.store.current;
     firePointer(studio, 'pointerdown', from, 13);
     firePointer(studio, 'pointermove', mid, 13);
@@ -69,12 +73,16 @@ export async function benchBrushDab(studio: Studio, dabs: number): Promise<Brush
     await uploaded();
     const ms = performance.now() - t0;
     const wisps = changedWisps(before, studio.store.current);
+    // The stroke ends: the strands a stroke does not draw (all but the preview's) grow now.
+    const r0 = performance.now();
     firePointer(studio, 'pointerup', to, 13);
+    await uploaded();
+    const release = performance.now() - r0;
     if (studio.store.current !== start) {
       studio.session.undo();
       await uploaded();
     }
-    return { ms, wisps };
+    return { ms, wisps, release };
   };
   try {
     gpuFinish(renderer);
@@ -88,12 +96,14 @@ export async function benchBrushDab(studio: Studio, dabs: number): Promise<Brush
     }
     if (wisps === 0) throw new Error('the comb changed nothing: the dab missed the hair');
     const times: number[] = [];
+    const releases: number[] = [];
     for (let i = 0; i < dabs; i++) {
       const run = await dab();
       times.push(run.ms);
+      releases.push(run.release);
       wisps = run.wisps;
     }
-    return { times, wisps, radius, strands: studio.hair.counts().strands };
+    return { times, releases, wisps, radius, strands: studio.hair.counts().strands };
   } finally {
     showPanels();
     viewport.frames.resume();

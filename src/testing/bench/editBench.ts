@@ -8,7 +8,8 @@ import { gpuFinish, hidePanels } from './gpu';
  * `edit.update_ms`: a control point of a 1,000-strand wisp dragged with
  * pointer events on the canvas, through the real tool, op, worker and
  * upload: from each pointer-move to that wisp's new strands on the GPU
- * (and their per-point frames worked out), drawing excluded: frames are
+ * (and their per-point frames worked out): the preview quarter a drag
+ * draws, its other strands growing when it ends. Drawing excluded: frames are
  * held off while it runs (in software WebGL the page composites each new
  * frame on the GPU thread after it is drawn, which a later wait for the GPU
  * would count), and so are the panels (see hidePanels).

@@ -37,6 +37,23 @@ describe('head records', () => {
     expect(read.ok).toBe(false);
   });
 
+  it('keeps a size and shift asked for: another head, named so, read back only within the limits and as its id says', () => {
+    const upright = tetrahedron();
+    const adjust = { size: 1.25, raise: -0.012, forward: 0.0035 };
+    const sized: HeadRecord = { ...upright, id: importedHeadId(upright, undefined, adjust), adjust };
+    expect(sized.id).toBe(`${upright.id}-a1250_-120_35`);
+    expect(importedHeadId(upright, undefined, { size: 1, raise: 0, forward: 0 })).toBe(upright.id);
+    expect(readHeadRecord(sized)).toEqual({ ok: true, record: sized });
+    for (const wrong of [{ size: 3, raise: 0, forward: 0 }, { size: 1, raise: 0.5, forward: 0 }, { size: Number.NaN, raise: 0, forward: 0 }, { size: '1', raise: 0, forward: 0 }, { size: 1.00001, raise: 0, forward: 0 }, null]) {
+      const read = readHeadRecord({ ...sized, adjust: wrong });
+      expect(read.ok, JSON.stringify(wrong)).toBe(false);
+      if (!read.ok) expect(read.message).toMatch(/size and shift are not numbers within their limits/);
+    }
+    const read = readHeadRecord({ ...sized, adjust: { ...adjust, size: 1.5 } });
+    expect(read.ok).toBe(false);
+    if (!read.ok) expect(read.message).toMatch(/does not match its id/);
+  });
+
   it('reads a good record back and refuses a changed or broken one with a reason', () => {
     const good = tetrahedron();
     expect(readHeadRecord(good)).toEqual({ ok: true, record: good });

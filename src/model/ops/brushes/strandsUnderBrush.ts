@@ -87,17 +87,32 @@ export function rootFalloff(curve: RootFalloff, s: number): number {
   return t * t * (3 - 2 * t);
 }
 
-/** The spline through `points` sampled about every SAMPLE_SPACING. */
-export function sampleStrand(points: readonly Vec3[]): StrandSamples {
-  return sampleCurve(centripetalCatmullRom(points.flat()), points);
+/**
+ * Per key strand (immutable, so kept by identity), its spline and its
+ * samples: a dab tests every wisp near the brush, twice in symmetry mode,
+ * and most of them are the same strands dab after dab.
+ */
+const curves = new WeakMap<readonly Vec3[], CatmullRomCurve>();
+const sampled = new WeakMap<readonly Vec3[], StrandSamples>();
+
+function curveOf(points: readonly Vec3[]): CatmullRomCurve {
+  let curve = curves.get(points);
+  if (!curve) curves.set(points, (curve = centripetalCatmullRom(points.flat())));
+  return curve;
 }
 
-/** `curve` (the spline through `points`) sampled about every SAMPLE_SPACING. */
-function sampleCurve(curve: CatmullRomCurve, points: readonly Vec3[]): StrandSamples {
-  // The count is set from the control polygon, which the spline's length is close to.
-  const count = Math.min(MAX_SAMPLES, Math.max(2, Math.ceil(polygonLength(points) / SAMPLE_SPACING) + 1));
-  const { positions, params, length } = sampleByArcLength(curve, count);
-  return { positions, params, knots: curve.knots.subarray(1, points.length + 1), count, length };
+/** The spline through `points` sampled about every SAMPLE_SPACING (the same object for the same points: read it, never write it). */
+export function sampleStrand(points: readonly Vec3[]): StrandSamples {
+  let samples = sampled.get(points);
+  if (!samples) {
+    const curve = curveOf(points);
+    // The count is set from the control polygon, which the spline's length is close to.
+    const count = Math.min(MAX_SAMPLES, Math.max(2, Math.ceil(polygonLength(points) / SAMPLE_SPACING) + 1));
+    const { positions, params, length } = sampleByArcLength(curve, count);
+    samples = { positions, params, knots: curve.knots.subarray(1, points.length + 1), count, length };
+    sampled.set(points, samples);
+  }
+  return samples;
 }
 
 /**
@@ -134,14 +149,14 @@ export function strandsUnderBrush(style: HairStyle, dab: BrushDab): StrandUnderB
   style.wisps.forEach((wisp, index) => {
     const spread = wispSpread(wisp.triangles, centroids);
     const wide = { ...c, radius: c.radius + spread, depth: c.depth + spread };
-    const curve = mayReach(wide, wisp.keyStrand) ? centripetalCatmullRom(wisp.keyStrand.flat()) : null;
+    const curve = mayReach(wide, wisp.keyStrand) ? curveOf(wisp.keyStrand) : null;
     const byStrand = curve !== null && splineMayReach(wide, curve);
     let rootWeight = 0;
     if (rootsMayReach(c, wisp.triangles, centroids)) {
       for (const t of wisp.triangles) rootWeight = Math.max(rootWeight, radialWeight(c, centroids[t * 3]!, centroids[t * 3 + 1]!, centroids[t * 3 + 2]!));
     }
     if (!byStrand && rootWeight === 0) return;
-    const samples = sampleCurve(curve ?? centripetalCatmullRom(wisp.keyStrand.flat()), wisp.keyStrand);
+    const samples = sampleStrand(wisp.keyStrand);
     let weight = 0;
     let nearest = 0;
     const p = samples.positions;
