@@ -142,6 +142,14 @@ test.describe('a head from a z-up tool', () => {
     expect([sized.head.triangles, sized.head.scalpTriangles]).toEqual([upright.head.triangles, upright.head.scalpTriangles]);
     sized.head.size.forEach((s, c) => expect(s / upright.head.size[c]!).toBeCloseTo(1.1, 3));
     await expect(number('Size (%)')).toHaveValue('110');
+
+    // With changes not saved to a file, another size asks first; kept, the studio stays and the panel shows the head it is on.
+    await page.evaluate(() => window.__hair!.setHair({ seed: 5 }));
+    await number('Size (%)').fill('120');
+    await number('Size (%)').press('Enter');
+    await page.getByRole('button', { name: 'Keep my style' }).click();
+    await expect(number('Size (%)')).toHaveValue('110');
+    expect((await studioState(page)).head.key).toBe(sized.head.key);
   });
 });
 
@@ -186,6 +194,15 @@ test.describe('a head and a groom from one scene', () => {
     await same.check();
     await idle(page);
     expect((await page.evaluate(() => window.__hair!.interchange.groom()))!.offset).toEqual(framed!.offset);
+    await expect(page.locator('#notice')).not.toHaveText(/do not seem to come from one scene/);
+
+    // A groom from elsewhere, fitted by guesses; put in the head's frame by hand, it may land far off, and the studio says so.
+    await dropFile(page, readFileSync(resolve(DATA, 'hair/Bangs_100.hair')), 'Bangs_100.hair');
+    await idle(page);
+    await expect(same).not.toBeChecked();
+    await same.check();
+    await idle(page);
+    await expect(page.locator('#notice')).toHaveText(/do not seem to come from one scene/);
   });
 });
 

@@ -45,7 +45,13 @@ async function presetOrEmpty(head: HeadMesh, presets: readonly PresetEntry[], id
   return entry ? loadPreset(entry, head) : emptyStyle(head, 'Untitled');
 }
 
-async function boot(): Promise<void> {
+/** What a studio built again on another head takes over from the one before: the view and the scalp tint. */
+interface CarriedOver {
+  readonly view: { readonly position: readonly [number, number, number]; readonly target: readonly [number, number, number] };
+  readonly tinted: boolean;
+}
+
+async function boot(carried?: CarriedOver): Promise<void> {
   const message = element('message');
   if (!supportsWebGL2()) {
     bootError = 'This browser cannot show the studio: it needs WebGL2.';
@@ -81,6 +87,12 @@ async function boot(): Promise<void> {
       { loaded, initial, presets, localStore: store, restored, restart: () => void restart() },
     );
     starts++;
+    if (carried) {
+      studio.viewport.setCameraState(carried.view);
+      if (carried.tinted) studio.setScalpTint(true);
+      // The new studio is there: the "Changing heads" message goes (one about this boot, shown since, would have replaced it).
+      if (message.dataset.changingHeads !== undefined) message.hidden = true;
+    }
     const { documents } = studio;
     if (loaded.problem) void showProblem('The head of your last session could not be loaded', `${loaded.problem} The studio starts on the mannequin.`);
     if (kept && !kept.ok) void showProblem('Your last session could not be restored', `${kept.error.message} It is kept in this browser, untouched; the studio starts afresh.`);
@@ -104,9 +116,14 @@ async function boot(): Promise<void> {
 async function restart(): Promise<void> {
   await Promise.resolve();
   const old = studio;
+  // The view and the scalp tint carry over: the person is looking at the same place on the new head.
+  const carried = old ? { view: old.viewport.cameraState(), tinted: old.scene.headModel.showsScalp } : undefined;
   studio = null;
   old?.dispose();
-  ready = boot();
+  const message = element('message');
+  showMessage(message, 'Changing heads', 'The studio is starting again on the head, with your work kept.');
+  message.dataset.changingHeads = '';
+  ready = boot(carried);
   await ready;
 }
 

@@ -1,6 +1,6 @@
 import type { HeadMesh } from '../geometry/head/HeadMesh';
 import { GROOM_LIMITS, grouped } from '../io/groom/Groom';
-import { GROOM_UNITS, fitGroomToHead, framePlacement, type GroomPlacement, type GroomUp, type PlacementTarget } from '../io/groom/groomPlacement';
+import { GROOM_UNITS, fitGroomToHead, framePlacement, sameFrameAsHead, type GroomPlacement, type GroomUp, type PlacementTarget } from '../io/groom/groomPlacement';
 import { showProblem } from '../ui/Dialogs';
 import { download } from '../ui/download';
 import { GroomPanel } from '../ui/GroomPanel';
@@ -167,8 +167,15 @@ export class GroomImport {
     const current = this.current;
     if (!current) return;
     const frame = this.host.headFrame;
-    if (on && frame) await this.place(framePlacement(frame, current.placement.unit));
-    else await this.place(fitGroomToHead(current.roots, current.summary.bounds, current.summary.hang, { scalp: scalpBounds(this.head), distance: this.head.distance }));
+    if (on && frame) {
+      await this.place(framePlacement(frame, current.placement.unit));
+      // Chosen by hand for a groom whose roots do not lie on the head in its frame: it lands wherever its file put it, maybe far off.
+      if (!sameFrameAsHead(current.roots, this.target())) {
+        this.host.notify(
+          'In the head’s frame this groom’s roots do not lie on the head: the two files do not seem to come from one scene, so the groom may be far from the head or out of view. Untick Same frame as the head to fit it by guesses again.',
+        );
+      }
+    } else await this.place(fitGroomToHead(current.roots, current.summary.bounds, current.summary.hang, { scalp: scalpBounds(this.head), distance: this.head.distance }));
     this.showPanel();
   }
 

@@ -51,22 +51,32 @@ export function showImportedHead(
       discard: () => mask.discard(),
       mannequin: () => void heads.moveTo(buildMannequinHead(), null, 'the mannequin'),
       orient: (orientation) =>
-        void import('./headImport').then(({ reorientedHead }) => {
-          const turned = reorientedHead(record, orientation);
-          return heads.moveTo(turned.head, turned.record, `${record.name} stood up on ${orientation.up}, turned ${orientation.turn}°`);
-        }).catch((error: unknown) => showProblem('The head could not be turned', `${error instanceof Error ? error.message : String(error)} Your style is unchanged.`)),
-      adjust: (wanted) => {
-        const adjust = checkedAdjust(wanted);
-        if (!adjust) return void showProblem('The head was not changed', 'Its size and shift must be numbers. Your style is unchanged.');
-        const now = record.adjust ?? UNADJUSTED;
-        if (adjust.size === now.size && adjust.raise === now.raise && adjust.forward === now.forward) return;
-        void import('./headImport')
-          .then(({ adjustedHead }) => {
-            const moved = adjustedHead(record, adjust);
-            const how = isUnadjusted(adjust) ? 'as placed from its shape' : `at ${(adjust.size * 100).toFixed(1)} %, raised ${(adjust.raise * 1000).toFixed(1)} mm, forward ${(adjust.forward * 1000).toFixed(1)} mm`;
-            return heads.moveTo(moved.head, moved.record, `${record.name} ${how}`);
+        import('./headImport')
+          .then(({ reorientedHead }) => {
+            const turned = reorientedHead(record, orientation);
+            return heads.moveTo(turned.head, turned.record, `${record.name} stood up on ${orientation.up}, turned ${orientation.turn}°`);
           })
-          .catch((error: unknown) => showProblem('The head could not be sized', `${error instanceof Error ? error.message : String(error)} Your style is unchanged.`));
+          .catch(async (error: unknown) => {
+            await showProblem('The head could not be turned', `${error instanceof Error ? error.message : String(error)} Your style is unchanged.`);
+            return false;
+          }),
+      adjust: async (wanted) => {
+        const adjust = checkedAdjust(wanted);
+        if (!adjust) {
+          await showProblem('The head was not changed', 'Its size and shift must be numbers. Your style is unchanged.');
+          return false;
+        }
+        const now = record.adjust ?? UNADJUSTED;
+        if (adjust.size === now.size && adjust.raise === now.raise && adjust.forward === now.forward) return false;
+        try {
+          const { adjustedHead } = await import('./headImport');
+          const moved = adjustedHead(record, adjust);
+          const how = isUnadjusted(adjust) ? 'as placed from its shape' : `at ${(adjust.size * 100).toFixed(1)} %, raised ${(adjust.raise * 1000).toFixed(1)} mm, forward ${(adjust.forward * 1000).toFixed(1)} mm`;
+          return await heads.moveTo(moved.head, moved.record, `${record.name} ${how}`);
+        } catch (error) {
+          await showProblem('The head could not be sized', `${error instanceof Error ? error.message : String(error)} Your style is unchanged.`);
+          return false;
+        }
       },
     },
   );

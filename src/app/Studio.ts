@@ -244,7 +244,7 @@ export class Studio {
     ]);
     showImportedHead(elements.panels, start.loaded, this.editor, this.heads, () => this.store.current, notify);
     new StatusBar(elements.status, {
-      text: () => statusText(this.editorState, this.store.current, this.hair.counts(), head),
+      text: () => statusText(this.editorState, this.store.current, this.hair.counts(), head, this.headRecord?.name ?? head.id),
       subscribe: (listener) => {
         const a = this.store.subscribe(listener);
         const b = this.editorState.subscribe(listener);

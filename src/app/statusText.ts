@@ -14,12 +14,15 @@ export function selectionSummary(s: EditorState): string {
   return parts.join(' · ');
 }
 
-/** The status line: the selection, the style, what is drawn and the head. */
-export function statusText(state: EditorState, style: HairStyle, counts: { strands: number; points: number }, head: HeadMesh): string {
+/**
+ * The status line: the selection, the style, what is drawn and the head
+ * (`headName`: the file an imported head came from, not its id).
+ */
+export function statusText(state: EditorState, style: HairStyle, counts: { strands: number; points: number }, head: HeadMesh, headName: string = head.id): string {
   const segments = counts.points - counts.strands;
   return (
-    `${selectionSummary(state)} — ${style.name || 'Untitled'} · ${style.wisps.length} wisps · ${counts.strands.toLocaleString('en')} strands, ` +
-    `${segments.toLocaleString('en')} segments · ${head.id}, ${(head.indices.length / 3).toLocaleString('en')} triangles`
+    `${selectionSummary(state)} — ${style.name || 'Untitled'} · ${style.wisps.length} wisps · ${counts.strands.toLocaleString('en')} strands drawn, ` +
+    `${segments.toLocaleString('en')} segments · ${headName}, ${(head.indices.length / 3).toLocaleString('en')} triangles`
   );
 }
 

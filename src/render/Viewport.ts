@@ -185,6 +185,15 @@ export class Viewport {
     this.frames.request();
   }
 
+  /** Puts the camera where `state` says (a studio built again on another head keeps the view it had). */
+  setCameraState(state: { readonly position: readonly [number, number, number]; readonly target: readonly [number, number, number] }): void {
+    this.controls.target.set(...state.target);
+    this.camera.position.set(...state.position);
+    this.camera.up.set(0, 1, 0);
+    this.controls.update();
+    this.frames.request();
+  }
+
   cameraState(): { position: [number, number, number]; target: [number, number, number] } {
     const p = this.camera.position;
     const t = this.controls.target;

@@ -60,9 +60,12 @@ export class GroomPanel {
     const place = (): void => actions.place(shown.scale, [shown.offsetX / 1000, shown.offsetY / 1000, shown.offsetZ / 1000]);
     // Scale per file unit, and offsets in millimetres: what a user nudges by hand.
     this.gui.add(shown, 'scale', shown.scale / 10, shown.scale * 10).name('Scale').onFinishChange(place);
-    this.gui.add(shown, 'offsetX', -300, 300, 0.5).name('Offset x (mm)').onFinishChange(place);
-    this.gui.add(shown, 'offsetY', -300, 300, 0.5).name('Offset y (mm)').onFinishChange(place);
-    this.gui.add(shown, 'offsetZ', -300, 300, 0.5).name('Offset z (mm)').onFinishChange(place);
+    // Shown to a tenth of a millimetre (not as 135.33662218651327); each slider reaches 300 mm either side of where the groom is.
+    for (const [key, axis] of [['offsetX', 'x'], ['offsetY', 'y'], ['offsetZ', 'z']] as const) {
+      shown[key] = Math.round(shown[key] * 10) / 10;
+      const reach = 300 + Math.ceil(Math.abs(shown[key]) / 100) * 100;
+      this.gui.add(shown, key, -reach, reach, 0.1).name(`Offset ${axis} (mm)`).onFinishChange(place);
+    }
     // A groom of fewer strands than a real head is drawn wider, so it covers like one (150 strands per cm²).
     const width = this.gui.add(shown, 'drawnWidth', 5, 8000, 1).name('Drawn width (µm)').onFinishChange((v: number) => actions.drawnWidth(v));
     width.domElement.title = `${shown.density.toFixed(1)} strands per cm² over the scalp its roots cover: drawn ${shown.drawnWidth} µm wide so that it covers like a real head's 150 per cm². The file's own widths are kept for export.`;

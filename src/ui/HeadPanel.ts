@@ -29,10 +29,10 @@ export interface HeadPanelActions {
   readonly apply: () => void;
   readonly discard: () => void;
   readonly mannequin: () => void;
-  /** Stands the file's axes up another way (another head: the studio moves to it). */
-  readonly orient: (orientation: HeadOrientation) => void;
-  /** Sizes or shifts the head (another head: the studio moves to it). */
-  readonly adjust: (adjust: HeadAdjust) => void;
+  /** Stands the file's axes up another way (another head: the studio moves to it); resolves whether it moved (not when the person kept their style). */
+  readonly orient: (orientation: HeadOrientation) => Promise<boolean>;
+  /** Sizes or shifts the head (another head: the studio moves to it); resolves whether it moved. */
+  readonly adjust: (adjust: HeadAdjust) => Promise<boolean>;
 }
 
 /** The imported head's panel (lil-gui): what it is, and painting its scalp. */
@@ -48,9 +48,18 @@ export class HeadPanel {
     this.model = { paint: source.painting(), radius: 12, erase: false, scalp: scalpText(info.scalpTriangles) };
     this.gui.add({ file: info.file }, 'file').name('Mesh').disable();
     this.gui.add({ size: `${info.triangles.toLocaleString('en')} triangles, × ${info.scale.toPrecision(3)} m/unit` }, 'size').name('Holds').disable();
+    // Near the top: below, the scalp painting and an imported groom's panel can push it out of view.
+    this.gui.add({ mannequin: actions.mannequin }, 'mannequin').name('Back to the mannequin');
     // The file's up axis and turn, found from its shape (crown, face, mirror plane): changed here when the guess is wrong.
     const orientation = { up: info.orientation.up, turn: String(info.orientation.turn) };
-    const orient = () => actions.orient({ up: orientation.up, turn: Number(orientation.turn) as HeadOrientation['turn'] });
+    // Where the studio did not move (the person kept their style, or it failed), the controls go back to the head shown.
+    const back = (values: Record<string, unknown>, was: Record<string, unknown>) => (moved: boolean) => {
+      if (moved) return;
+      Object.assign(values, was);
+      for (const controller of this.gui.controllersRecursive()) controller.updateDisplay();
+    };
+    const orient = () =>
+      void actions.orient({ up: orientation.up, turn: Number(orientation.turn) as HeadOrientation['turn'] }).then(back(orientation, { up: info.orientation.up, turn: String(info.orientation.turn) }));
     this.gui.add(orientation, 'up', SIGNED_AXES).name('Up axis (file)').onChange(orient);
     this.gui.add(orientation, 'turn', Object.fromEntries(TURNS.map((t) => [`${t}°`, String(t)]))).name('Turn').onChange(orient);
     // Size and shift on top of the fit found (cranium width, mirror plane): for a head placed too big, too low or too far back.
@@ -59,7 +68,8 @@ export class HeadPanel {
     // Shown on the steps kept (a tenth of a per cent, a tenth of a millimetre), not as 110.00000000000001.
     const tenths = (value: number): number => Math.round(value * 10) / 10;
     const placed = { size: tenths(info.adjust.size * 100), raise: tenths(info.adjust.raise * 1000), forward: tenths(info.adjust.forward * 1000) };
-    const adjust = () => actions.adjust({ size: placed.size / 100, raise: placed.raise / 1000, forward: placed.forward / 1000 });
+    const shownPlace = { ...placed };
+    const adjust = () => void actions.adjust({ size: placed.size / 100, raise: placed.raise / 1000, forward: placed.forward / 1000 }).then(back(placed, shownPlace));
     this.gui.add(placed, 'size', minSize * 100, maxSize * 100, 0.1).name('Size (%)').onFinishChange(adjust);
     this.gui.add(placed, 'raise', -maxShift * 1000, maxShift * 1000, 0.1).name('Raise (mm)').onFinishChange(adjust);
     this.gui.add(placed, 'forward', -maxShift * 1000, maxShift * 1000, 0.1).name('Forward (mm)').onFinishChange(adjust);
@@ -71,7 +81,6 @@ export class HeadPanel {
     this.gui.add(this.model, 'erase').name('Erase').onChange(() => actions.brush(this.model.radius, this.model.erase));
     this.gui.add({ apply: actions.apply }, 'apply').name('Apply the painted scalp');
     this.gui.add({ discard: actions.discard }, 'discard').name('Discard the painting');
-    this.gui.add({ mannequin: actions.mannequin }, 'mannequin').name('Back to the mannequin');
     // Another tool chosen by key, or a stroke painted: the panel follows.
     source.subscribe(() => {
       this.model.scalp = scalpText(source.scalpTriangles());
