@@ -153,6 +153,38 @@ test.describe('a head from a z-up tool', () => {
   });
 });
 
+test.describe('a head saved with another up axis', () => {
+  test.skip(!existsSync(HEAD), 'needs ../shared/data/heads/LeePerrySmith.glb');
+  test.use({ viewport: { width: 800, height: 600 } });
+
+  test('comes in upright at the same size, whichever of its axes is up, and says which', async ({ page }) => {
+    test.setTimeout(420_000);
+    const { readHeadFile } = await import('../src/io/head/readHeadFile');
+    const { orientationMatrix } = await import('../src/geometry/head/headOrientation');
+    const raw = await readHeadFile(new Uint8Array(readFileSync(HEAD)), 'LeePerrySmith.glb');
+    await openStudio(page, '/?style=empty');
+    await restarted(page, () => dropFile(page, readFileSync(HEAD), 'LeePerrySmith.glb'));
+    const upright = await studioState(page);
+    const control = page.locator('#head-panel .lil-controller').filter({ has: page.locator('.lil-name', { hasText: 'Up axis (file)' }) }).locator('select');
+    // +y is the file as it is, +z the Blender export above; here the other four, each written as a tool with that axis up would.
+    for (const up of ['+x', '-x', '-y', '-z'] as const) {
+      const r = orientationMatrix({ up, turn: 0 });
+      const lines: string[] = [];
+      for (let i = 0; i < raw.positions.length; i += 3) {
+        const [x, y, z] = [raw.positions[i]!, raw.positions[i + 1]!, raw.positions[i + 2]!];
+        // The file's coordinates: the inverse (the transpose) of the turn that stands it up.
+        lines.push(`v ${r[0]! * x + r[1]! * y + r[2]! * z} ${r[4]! * x + r[5]! * y + r[6]! * z} ${r[8]! * x + r[9]! * y + r[10]! * z}`);
+      }
+      for (let i = 0; i < raw.indices.length; i += 3) lines.push(`f ${raw.indices[i]! + 1} ${raw.indices[i + 1]! + 1} ${raw.indices[i + 2]! + 1}`);
+      await restarted(page, () => dropFile(page, new TextEncoder().encode(lines.join('\n')), `lee-${up}.obj`));
+      const stood = await studioState(page);
+      await expect(control, up).toHaveValue(up);
+      expect([stood.head.triangles, stood.head.scalpTriangles], up).toEqual([upright.head.triangles, upright.head.scalpTriangles]);
+      stood.head.size.forEach((s, c) => expect(Math.abs(s - upright.head.size[c]!), `${up}: extent ${c}`).toBeLessThan(1e-4));
+    }
+  });
+});
+
 test.describe('a head and a groom from one scene', () => {
   test.skip(!existsSync(HEAD), 'needs ../shared/data/heads/LeePerrySmith.glb');
   test.use({ viewport: { width: 800, height: 600 } });
