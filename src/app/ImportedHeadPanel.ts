@@ -80,5 +80,12 @@ export function showImportedHead(
       },
     },
   );
-  if (!report.symmetric && report.symmetryMessage) notify(report.symmetryMessage);
+  // Once a page per head: not again each time the studio is built on it anew (a size or a scalp applied).
+  if (!report.symmetric && report.symmetryMessage && !toldMirror.has(record.name)) {
+    toldMirror.add(record.name);
+    notify(report.symmetryMessage);
+  }
 }
+
+/** Head files whose mirror notice was shown on this page. */
+const toldMirror = new Set<string>();
