@@ -26,6 +26,19 @@ async function restarted(page: Page, action: () => Promise<unknown>): Promise<vo
   await idle(page);
 }
 
+/** The mesh as an OBJ file whose vertices are `place(x, y, z)` of the mesh's: the same head as another tool would write it. */
+function objFile(raw: { positions: Float32Array; indices: Uint32Array }, place: (x: number, y: number, z: number) => readonly number[]): Uint8Array {
+  const lines: string[] = [];
+  for (let i = 0; i < raw.positions.length; i += 3) lines.push(`v ${place(raw.positions[i]!, raw.positions[i + 1]!, raw.positions[i + 2]!).join(' ')}`);
+  for (let i = 0; i < raw.indices.length; i += 3) lines.push(`f ${raw.indices[i]! + 1} ${raw.indices[i + 1]! + 1} ${raw.indices[i + 2]! + 1}`);
+  return new TextEncoder().encode(lines.join('\n'));
+}
+
+/** The Head panel's control named `name`: its menu, or its number field. */
+function headControl(page: Page, name: string, kind: 'select' | 'input' = 'select') {
+  return page.locator('#head-panel .lil-controller').filter({ has: page.locator('.lil-name', { hasText: name }) }).locator(kind).first();
+}
+
 test.describe('your own head', () => {
   test.skip(!existsSync(HEAD), 'needs ../shared/data/heads/LeePerrySmith.glb');
   // Wide enough that the panels leave the middle of the view free to click.
@@ -111,15 +124,12 @@ test.describe('a head from a z-up tool', () => {
     // The same head as a Blender OBJ export writes it by default for z up: (x, y, z) → (x, −z, y), in centimetres.
     const { readHeadFile } = await import('../src/io/head/readHeadFile');
     const raw = await readHeadFile(new Uint8Array(readFileSync(HEAD)), 'LeePerrySmith.glb');
-    const lines: string[] = [];
-    for (let i = 0; i < raw.positions.length; i += 3) lines.push(`v ${raw.positions[i]! * 100} ${-raw.positions[i + 2]! * 100} ${raw.positions[i + 1]! * 100}`);
-    for (let i = 0; i < raw.indices.length; i += 3) lines.push(`f ${raw.indices[i]! + 1} ${raw.indices[i + 1]! + 1} ${raw.indices[i + 2]! + 1}`);
-    await restarted(page, () => dropFile(page, new TextEncoder().encode(lines.join('\n')), 'lee-z-up.obj'));
+    await restarted(page, () => dropFile(page, objFile(raw, (x, y, z) => [x * 100, -z * 100, y * 100]), 'lee-z-up.obj'));
     const stood = await studioState(page);
     expect(stood.head.key).toMatch(/^imported-[0-9a-f]{8}-pz0-1$/);
     // Placed as the upright file was: the same scalp guessed, triangle for triangle.
     expect([stood.head.triangles, stood.head.scalpTriangles]).toEqual([upright.head.triangles, upright.head.scalpTriangles]);
-    const control = (name: string) => page.locator('#head-panel .lil-controller').filter({ has: page.locator('.lil-name', { hasText: name }) }).locator('select');
+    const control = (name: string) => headControl(page, name);
     await expect(control('Up axis (file)')).toHaveValue('+z');
     // Turned by hand the wrong way, the head lies on its side and its scalp guess is another; turned back, it is the upright head again.
     await restarted(page, () => control('Turn').selectOption({ label: '90°' }));
@@ -131,7 +141,7 @@ test.describe('a head from a z-up tool', () => {
     expect((await studioState(page)).head.scalpTriangles).toBe(upright.head.scalpTriangles);
 
     // Sized by hand, a tenth bigger: another head, named so, its triangles and scalp as before and every extent a tenth longer.
-    const number = (name: string) => page.locator('#head-panel .lil-controller').filter({ has: page.locator('.lil-name', { hasText: name }) }).locator('input').first();
+    const number = (name: string) => headControl(page, name, 'input');
     await expect(number('Size (%)')).toHaveValue('100');
     await restarted(page, async () => {
       await number('Size (%)').fill('110');
@@ -165,18 +175,13 @@ test.describe('a head saved with another up axis', () => {
     await openStudio(page, '/?style=empty');
     await restarted(page, () => dropFile(page, readFileSync(HEAD), 'LeePerrySmith.glb'));
     const upright = await studioState(page);
-    const control = page.locator('#head-panel .lil-controller').filter({ has: page.locator('.lil-name', { hasText: 'Up axis (file)' }) }).locator('select');
+    const control = headControl(page, 'Up axis (file)');
     // +y is the file as it is, +z the Blender export above; here the other four, each written as a tool with that axis up would.
     for (const up of ['+x', '-x', '-y', '-z'] as const) {
       const r = orientationMatrix({ up, turn: 0 });
-      const lines: string[] = [];
-      for (let i = 0; i < raw.positions.length; i += 3) {
-        const [x, y, z] = [raw.positions[i]!, raw.positions[i + 1]!, raw.positions[i + 2]!];
-        // The file's coordinates: the inverse (the transpose) of the turn that stands it up.
-        lines.push(`v ${r[0]! * x + r[1]! * y + r[2]! * z} ${r[4]! * x + r[5]! * y + r[6]! * z} ${r[8]! * x + r[9]! * y + r[10]! * z}`);
-      }
-      for (let i = 0; i < raw.indices.length; i += 3) lines.push(`f ${raw.indices[i]! + 1} ${raw.indices[i + 1]! + 1} ${raw.indices[i + 2]! + 1}`);
-      await restarted(page, () => dropFile(page, new TextEncoder().encode(lines.join('\n')), `lee-${up}.obj`));
+      // The file's coordinates: the inverse (the transpose) of the turn that stands it up.
+      const file = objFile(raw, (x, y, z) => [r[0]! * x + r[1]! * y + r[2]! * z, r[4]! * x + r[5]! * y + r[6]! * z, r[8]! * x + r[9]! * y + r[10]! * z]);
+      await restarted(page, () => dropFile(page, file, `lee-${up}.obj`));
       const stood = await studioState(page);
       await expect(control, up).toHaveValue(up);
       expect([stood.head.triangles, stood.head.scalpTriangles], up).toEqual([upright.head.triangles, upright.head.scalpTriangles]);
@@ -196,9 +201,6 @@ test.describe('a head and a groom from one scene', () => {
     const raw = await readHeadFile(new Uint8Array(readFileSync(HEAD)), 'LeePerrySmith.glb');
     // Both files in one scene's frame: z up, centimetres, 40 cm off the origin.
     const toScene = (x: number, y: number, z: number) => [x * 100 + 40, -z * 100, y * 100];
-    const lines: string[] = [];
-    for (let i = 0; i < raw.positions.length; i += 3) lines.push(`v ${toScene(raw.positions[i]!, raw.positions[i + 1]!, raw.positions[i + 2]!).join(' ')}`);
-    for (let i = 0; i < raw.indices.length; i += 3) lines.push(`f ${raw.indices[i]! + 1} ${raw.indices[i + 1]! + 1} ${raw.indices[i + 2]! + 1}`);
     // Strands from the top of the head (its highest triangles), 3 cm straight up in the scene, rooted on the skin.
     const points: number[] = [];
     let [low, high] = [Infinity, -Infinity];
@@ -212,7 +214,7 @@ test.describe('a head and a groom from one scene', () => {
     const strands = points.length / 6;
     const hair = writeHair({ strandCount: strands, firstPoint: Uint32Array.from({ length: strands + 1 }, (_, s) => s * 2), points: Float32Array.from(points) });
     await openStudio(page, '/?style=empty');
-    await restarted(page, () => dropFile(page, new TextEncoder().encode(lines.join('\n')), 'scene-head.obj'));
+    await restarted(page, () => dropFile(page, objFile(raw, toScene), 'scene-head.obj'));
     await dropFile(page, hair, 'scene-groom.hair');
     await expect(page.locator('#notice')).toHaveText(/Imported scene-groom\.hair: .* placed in the head’s frame/);
     await idle(page);

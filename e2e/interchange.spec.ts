@@ -3,7 +3,7 @@ import { resolve } from 'node:path';
 import { expect, test, type Page } from '@playwright/test';
 import { PNG } from 'pngjs';
 import { readHair } from '../src/io/groom/readHair';
-import { canvasPixels, dropFile, idle, openPreset, openStudio, studioState, problemText } from './studio';
+import { canvasPixels, downloaded, dropFile, exported, idle, openPreset, openStudio, studioState, problemText } from './studio';
 
 const DATA = resolve(process.cwd(), '../shared/data');
 const HAVE_DATA = existsSync(DATA);
@@ -91,15 +91,7 @@ test('a broken strand file says what is wrong and leaves the studio as it was', 
 test('Export writes the generated strands as a .hair file a reader accepts', async ({ page }) => {
   await openPreset(page, 'short-crop', 0.05);
   const state = await studioState(page);
-  const downloading = page.waitForEvent('download');
-  await page.locator('button[data-command="export"]').click();
-  await page.getByTestId('export').getByRole('button', { name: 'Strands (.hair)' }).click();
-  const download = await downloading;
-  expect(download.suggestedFilename()).toBe('short-crop.hair');
-  const path = test.info().outputPath('short-crop.hair');
-  await download.saveAs(path);
-  const file = new Uint8Array(readFileSync(path));
-  const read = readHair(file);
+  const read = readHair(await exported(page, 'Strands (.hair)', 'short-crop.hair'));
   expect(read.strandCount).toBe(state.hair.strands);
   expect(read.points.length / 3).toBe(state.hair.points);
   expect(read.thickness?.length).toBe(state.hair.points);
@@ -118,13 +110,7 @@ test('Export → Picture downloads a PNG of the requested size', async ({ page }
   await dialog.getByLabel('Keep the view’s shape').uncheck();
   await dialog.getByRole('textbox', { name: 'Width' }).or(dialog.getByLabel('Width')).first().fill('400');
   await dialog.getByRole('textbox', { name: 'Height' }).or(dialog.getByLabel('Height')).first().fill('300');
-  const downloading = page.waitForEvent('download');
-  await dialog.getByRole('button', { name: 'Export' }).click();
-  const download = await downloading;
-  expect(download.suggestedFilename()).toBe('short-crop.png');
-  const path = test.info().outputPath('short-crop.png');
-  await download.saveAs(path);
-  const png = PNG.sync.read(readFileSync(path));
+  const png = PNG.sync.read(Buffer.from(await downloaded(page, () => dialog.getByRole('button', { name: 'Export' }).click(), 'short-crop.png')));
   expect([png.width, png.height]).toEqual([400, 300]);
   await idle(page);
   expect(await page.evaluate(() => window.__hair!.glError())).toBe(0);

@@ -3,7 +3,7 @@ import { createRequire } from 'node:module';
 import { dirname, join } from 'node:path';
 import { expect, test, type Page } from '@playwright/test';
 import { readUsda } from '../src/io/groom/readUsda';
-import { openPreset, studioState } from './studio';
+import { exported, openPreset, studioState } from './studio';
 
 /**
  * Export → USD and Alembic. The USD file is read by TinyUSDZ (the npm `tinyusdz` WASM
@@ -46,17 +46,8 @@ function printedNumbers(printed: string, prim: string, attribute: string): numbe
 test('Export → USD writes strands and guides that TinyUSDZ reads with our counts and points', async ({ page, context }) => {
   await openPreset(page, 'short-crop', 0.02);
   const state = await studioState(page);
-  await page.locator('button[data-command="export"]').click();
-  const dialog = page.getByTestId('export');
-  await dialog.getByLabel('Unit').selectOption('cm');
-  const downloading = page.waitForEvent('download');
-  await dialog.getByRole('button', { name: 'USD (.usda)' }).click();
-  const download = await downloading;
-  expect(download.suggestedFilename()).toBe('short-crop.usda');
-  const path = test.info().outputPath('short-crop.usda');
-  await download.saveAs(path);
+  const bytes = await exported(page, 'USD (.usda)', 'short-crop.usda', 'cm');
   await expect(page.locator('#notice')).toHaveText(new RegExp(`^Exported short-crop\\.usda: ${state.hair.strands.toLocaleString('en')} strands and their key strands as guides, in centimetres, [\\d.]+ MB\\.$`));
-  const bytes = new Uint8Array(readFileSync(path));
 
   // Our reader: the strands as drawn, in centimetres, and one guide per wisp.
   const ours = readUsda(bytes);
@@ -88,16 +79,7 @@ test('Export → Alembic writes the strands and guides in Unreal\'s groom schema
   const { readAlembic } = await import('../src/io/groom/readAlembic');
   await openPreset(page, 'short-crop', 0.02);
   const state = await studioState(page);
-  await page.locator('button[data-command="export"]').click();
-  const dialog = page.getByTestId('export');
-  await dialog.getByLabel('Unit').selectOption('m');
-  const downloading = page.waitForEvent('download');
-  await dialog.getByRole('button', { name: 'Alembic (.abc)' }).click();
-  const download = await downloading;
-  expect(download.suggestedFilename()).toBe('short-crop.abc');
-  const path = test.info().outputPath('short-crop.abc');
-  await download.saveAs(path);
-  const read = readAlembic(new Uint8Array(readFileSync(path)));
+  const read = readAlembic(await exported(page, 'Alembic (.abc)', 'short-crop.abc', 'm'));
   const guides = read.guide!.reduce((n, g) => n + g, 0);
   expect(guides).toBe(state.style.wisps);
   expect(read.strandCount - guides).toBe(state.hair.strands);

@@ -1,5 +1,5 @@
 import { readFileSync } from 'node:fs';
-import { expect, type Page } from '@playwright/test';
+import { expect, test, type Page } from '@playwright/test';
 import { PNG } from 'pngjs';
 import type { HairStyle } from '../src/model/HairStyle';
 
@@ -15,6 +15,28 @@ export async function openStudio(page: Page, path = '/'): Promise<{ errors: stri
   await page.evaluate(() => window.__hair!.ready);
   await idle(page);
   return { errors };
+}
+
+/**
+ * The file `click` makes the studio download: named `name`, kept in the
+ * test's output folder, and read back.
+ */
+export async function downloaded(page: Page, click: () => Promise<unknown>, name: string): Promise<Uint8Array> {
+  const downloading = page.waitForEvent('download');
+  await click();
+  const download = await downloading;
+  expect(download.suggestedFilename()).toBe(name);
+  const path = test.info().outputPath(name);
+  await download.saveAs(path);
+  return new Uint8Array(readFileSync(path));
+}
+
+/** Exports the style shown from the Export dialog by the button named `format`, in `unit` where given; resolves the file's bytes. */
+export async function exported(page: Page, format: string, name: string, unit?: 'cm' | 'm'): Promise<Uint8Array> {
+  await page.locator('button[data-command="export"]').click();
+  const dialog = page.getByTestId('export');
+  if (unit) await dialog.getByLabel('Unit').selectOption(unit);
+  return downloaded(page, () => dialog.getByRole('button', { name: format }).click(), name);
 }
 
 /** Waits for every pending frame, worker job and upload. */

@@ -49,6 +49,8 @@ async function presetOrEmpty(head: HeadMesh, presets: readonly PresetEntry[], id
 interface CarriedOver {
   readonly view: { readonly position: readonly [number, number, number]; readonly target: readonly [number, number, number] };
   readonly tinted: boolean;
+  /** The "Changing heads" message's heading while it shows (another message replaces it). */
+  readonly notice: Element | null;
 }
 
 async function boot(carried?: CarriedOver): Promise<void> {
@@ -90,8 +92,8 @@ async function boot(carried?: CarriedOver): Promise<void> {
     if (carried) {
       studio.viewport.setCameraState(carried.view);
       if (carried.tinted) studio.setScalpTint(true);
-      // The new studio is there: the "Changing heads" message goes (one about this boot, shown since, would have replaced it).
-      if (message.dataset.changingHeads !== undefined) message.hidden = true;
+      // The new studio is there: the "Changing heads" message goes, unless one about this boot has replaced it.
+      if (carried.notice !== null && message.firstElementChild === carried.notice) message.hidden = true;
     }
     const { documents } = studio;
     if (loaded.problem) void showProblem('The head of your last session could not be loaded', `${loaded.problem} The studio starts on the mannequin.`);
@@ -117,13 +119,12 @@ async function restart(): Promise<void> {
   await Promise.resolve();
   const old = studio;
   // The view and the scalp tint carry over: the person is looking at the same place on the new head.
-  const carried = old ? { view: old.viewport.cameraState(), tinted: old.scene.headModel.showsScalp } : undefined;
+  const view = old ? { view: old.viewport.cameraState(), tinted: old.scene.headModel.showsScalp } : undefined;
   studio = null;
   old?.dispose();
   const message = element('message');
   showMessage(message, 'Changing heads', 'The studio is starting again on the head, with your work kept.');
-  message.dataset.changingHeads = '';
-  ready = boot(carried);
+  ready = boot(view && { ...view, notice: message.firstElementChild });
   await ready;
 }
 

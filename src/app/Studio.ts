@@ -1,4 +1,5 @@
 import { headFingerprint } from '../geometry/head/headFingerprint';
+import { pointBounds } from '../io/groom/groomBounds';
 import { headKey, type HeadMesh } from '../geometry/head/HeadMesh';
 import type { HairStyle, WispId } from '../model/HairStyle';
 import type { HeadRecord } from '../io/head/headRecord';
@@ -320,7 +321,7 @@ export class Studio {
         vertices: this.head.positions.length / 3,
         triangles: this.head.indices.length / 3,
         scalpTriangles: this.head.scalpTriangles.length,
-        size: extent(this.head.positions),
+        size: headExtent(this.head.positions),
       },
       style: { name: this.store.current.name, wisps: this.store.current.wisps.length },
       hair: { ...counts, inWorker: this.hair.inWorker },
@@ -353,17 +354,8 @@ export class Studio {
   }
 }
 
-/** m: how far xyz points reach along each axis. */
-function extent(positions: Float32Array): [number, number, number] {
-  const out: [number, number, number] = [0, 0, 0];
-  for (let c = 0; c < 3; c++) {
-    let lo = Infinity;
-    let hi = -Infinity;
-    for (let i = c; i < positions.length; i += 3) {
-      lo = Math.min(lo, positions[i]!);
-      hi = Math.max(hi, positions[i]!);
-    }
-    out[c] = hi - lo;
-  }
-  return out;
+/** m: how far the head reaches along x, y and z. */
+function headExtent(positions: Float32Array): [number, number, number] {
+  const box = pointBounds(positions);
+  return box ? [box.max[0] - box.min[0], box.max[1] - box.min[1], box.max[2] - box.min[2]] : [0, 0, 0];
 }

@@ -161,30 +161,39 @@ export class HairGenerator {
     const { start, positions: points } = field;
     const pointsPerStrand = hair.pointsPerStrand;
     let all = 0;
+    for (const t of wisp.triangles) all += counts[t]!;
+    // Each root's part, hashed once: the preview roots are listed first, then the others.
+    const inPreview = new Uint8Array(all);
     let previewCount = 0;
+    let r = 0;
     for (const t of wisp.triangles) {
-      for (let j = 0; j < counts[t]!; j++) if (isPreviewRoot(rootId(t, j))) previewCount++;
-      all += counts[t]!;
+      for (let j = 0; j < counts[t]!; j++, r++) {
+        if (!isPreviewRoot(rootId(t, j))) continue;
+        inPreview[r] = 1;
+        previewCount++;
+      }
     }
     const count = part === 'preview' ? previewCount : all;
     const rootPositions = new Float32Array(count * 3);
     const rootIds = new Uint32Array(count);
     let m = 0;
-    for (const preview of part === 'preview' ? [true] : [true, false]) {
+    const take = (wanted: number): void => {
+      let k = 0;
       for (const t of wisp.triangles) {
         const first = start[t]!;
-        for (let j = 0; j < counts[t]!; j++) {
-          const id = rootId(t, j);
-          if (isPreviewRoot(id) !== preview) continue;
-          const r = first + j;
-          rootPositions[m * 3] = points[r * 3]!;
-          rootPositions[m * 3 + 1] = points[r * 3 + 1]!;
-          rootPositions[m * 3 + 2] = points[r * 3 + 2]!;
-          rootIds[m] = id;
+        for (let j = 0; j < counts[t]!; j++, k++) {
+          if (inPreview[k] !== wanted) continue;
+          const p = first + j;
+          rootPositions[m * 3] = points[p * 3]!;
+          rootPositions[m * 3 + 1] = points[p * 3 + 1]!;
+          rootPositions[m * 3 + 2] = points[p * 3 + 2]!;
+          rootIds[m] = rootId(t, j);
           m++;
         }
       }
-    }
+    };
+    take(1);
+    if (part === 'all') take(0);
     const positions = new Float32Array(count * pointsPerStrand * 3);
     const sampling = this.keySampling(wisp, pointsPerStrand);
     // The wisp's own draws come from its id, so reordering or editing other wisps never changes them.

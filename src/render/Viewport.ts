@@ -178,11 +178,7 @@ export class Viewport {
   /** Puts the camera at a named view around the orbit target. */
   setView(name: CameraViewName): void {
     const offset = CAMERA_VIEWS[name];
-    this.controls.target.set(...ORBIT_TARGET);
-    this.camera.position.set(ORBIT_TARGET[0] + offset[0], ORBIT_TARGET[1] + offset[1], ORBIT_TARGET[2] + offset[2]);
-    this.camera.up.set(0, 1, 0);
-    this.controls.update();
-    this.frames.request();
+    this.setCameraState({ target: ORBIT_TARGET, position: [ORBIT_TARGET[0] + offset[0], ORBIT_TARGET[1] + offset[1], ORBIT_TARGET[2] + offset[2]] });
   }
 
   /** Puts the camera where `state` says (a studio built again on another head keeps the view it had). */

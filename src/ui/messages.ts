@@ -6,6 +6,4 @@ export function showMessage(element: HTMLElement, title: string, text: string): 
   body.textContent = text;
   element.replaceChildren(heading, body);
   element.hidden = false;
-  // A message shown says what it says now: marks of the one before go (see main.ts).
-  delete element.dataset.changingHeads;
 }

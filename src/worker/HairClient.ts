@@ -49,9 +49,8 @@ export class HairClient {
   private nextRequestId = 1;
   /** Per wisp, the newest request for all its strands, and for its preview strands (only when newer than that). */
   private readonly newestFull = new Map<WispId, number>();
+  /** Its keys are the wisps whose preview strands were grown to a shape the rest have not been (endPreview grows them in full). */
   private readonly newestPreview = new Map<WispId, number>();
-  /** Wisps whose preview strands were grown to a shape the rest have not been. */
-  private readonly previewed = new Set<WispId>();
   private readonly pendingEnds = new Map<number, () => void>();
   private sentWisps = new Map<WispId, Wisp>();
   private sentRoots: RootSettings | null = null;
@@ -115,7 +114,6 @@ export class HairClient {
       if (current.has(id)) continue;
       this.newestFull.delete(id);
       this.newestPreview.delete(id);
-      this.previewed.delete(id);
       this.listener(id, null);
     }
     this.sentWisps = current;
@@ -132,7 +130,7 @@ export class HairClient {
    * every strand has its new shape.
    */
   endPreview(done: () => void = () => undefined): void {
-    const wisps = [...this.previewed].map((id) => this.sentWisps.get(id)).filter((w): w is Wisp => w !== undefined);
+    const wisps = [...this.newestPreview.keys()].map((id) => this.sentWisps.get(id)).filter((w): w is Wisp => w !== undefined);
     if (wisps.length === 0) return done();
     this.generate(wisps, 'all', done);
   }
@@ -210,10 +208,8 @@ export class HairClient {
       if (part === 'all') {
         this.newestFull.set(wisp.id, requestId);
         this.newestPreview.delete(wisp.id);
-        this.previewed.delete(wisp.id);
       } else {
         this.newestPreview.set(wisp.id, requestId);
-        this.previewed.add(wisp.id);
       }
     }
     const end = this.idle.begin();

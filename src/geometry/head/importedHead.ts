@@ -281,14 +281,11 @@ export function buildImportedHead(raw: RawMesh, options: ImportOptions): Importe
  * hair starts), facing away from the middle of the cranium (so no inner
  * surface, and nothing under a ledge, counts).
  */
-/** Points of a head sized and shifted by `adjust` where they were before it (see adjustMatrix). */
+/** Points of a head sized and shifted by `adjust` where they were before it: the inverse, itself a size about the same centre and a shift. */
 function unadjusted(points: Float64Array, adjust: HeadAdjust): Float64Array {
-  const out = new Float64Array(points.length);
-  const shift = [0, adjust.raise, adjust.forward];
-  for (let i = 0; i < points.length; i++) {
-    const c = i % 3;
-    out[i] = CRANIUM_CENTRE[c]! + (points[i]! - CRANIUM_CENTRE[c]! - shift[c]!) / adjust.size;
-  }
+  const out = Float64Array.from(points);
+  const k = adjust.size;
+  transformPoints(adjustMatrix({ size: 1 / k, raise: -adjust.raise / k, forward: -adjust.forward / k }, CRANIUM_CENTRE), out);
   return out;
 }
 
