@@ -114,6 +114,13 @@ test.describe('the hair renderer', () => {
     expect(maxDifference).toBeLessThan(1e-3 * maxValue + 1e-3);
   });
 
+  test('the shaders read the 16 layers from one volume, a layer a slice, exactly as rendered', async ({ page }) => {
+    await openPreset(page, 'curly-short', 0.15);
+    const { maxDifference, maxValue } = await page.evaluate(() => window.__hair!.render.compareShadowVolume());
+    expect(maxValue).toBeGreaterThan(0.5);
+    expect(maxDifference).toBe(0);
+  });
+
   test('camera moves reuse the shadow maps; hair edits rebuild them', async ({ page }) => {
     await openPreset(page, 'curly-short', 0.1);
     const rebuilds = () => page.evaluate(() => window.__hair!.render.shadowRebuilds());

@@ -1,7 +1,10 @@
 // hair_shadow: light reaching a point through the hair and past the head.
 // The hair's opacity from the 16 opacity-shadow-map layers by the paper's
 // branch-free formula (1):  Ω(z) = Σ Ω_i · max(0, 1 − |z − z_i| / dz),
-// transmittance exp(−κ Ω); the head's own shadow from its depth map.
+// transmittance exp(−κ Ω); the head's own shadow from its depth map. The
+// layers are the slices of one 3D texture (OpacityVolume), so the sum is
+// its trilinear filtering: the hat weights are linear interpolation between
+// the two slices either side of z, and one sample does what took four.
 // use: hair_shadow(world) -> 0 (dark) … 1 (lit)
 // options: HAIR_SHADOWS (else 1), OSM_DEEP, HEAD_SHADOW_SHARP (one bilinear
 //   comparison for the head's shadow instead of four: for strand points, which
@@ -10,10 +13,7 @@
 #define HAIR_SHADOW
 
 #ifdef HAIR_SHADOWS
-uniform highp sampler2D uOsm0;
-uniform highp sampler2D uOsm1;
-uniform highp sampler2D uOsm2;
-uniform highp sampler2D uOsm3;
+uniform highp sampler3D uOsmVolume;
 uniform highp sampler2D uHeadDepth;  // the head seen from the light
 uniform mat4 uLightViewProjection;
 uniform vec2 uLayers;                 // first layer depth, spacing (normalised light depth)
@@ -29,11 +29,8 @@ float hair_opacity(vec2 uv, float depth) {
   first = texture(uNearest, uv).r;
 #endif
   float s = clamp((depth - first) / uLayers.y, 0.0, 15.0);
-  vec4 index = vec4(0.0, 1.0, 2.0, 3.0);
-  return dot(texture(uOsm0, uv), max(vec4(0.0), 1.0 - abs(s - index)))
-       + dot(texture(uOsm1, uv), max(vec4(0.0), 1.0 - abs(s - index - 4.0)))
-       + dot(texture(uOsm2, uv), max(vec4(0.0), 1.0 - abs(s - index - 8.0)))
-       + dot(texture(uOsm3, uv), max(vec4(0.0), 1.0 - abs(s - index - 12.0)));
+  // Slice i's centre is at (i + 0.5) / 16.
+  return texture(uOsmVolume, vec3(uv, (s + 0.5) / 16.0)).r;
 }
 
 // Bilinear 2x2 comparisons against the head's depth.

@@ -34,6 +34,8 @@ export interface RenderTestHandle {
   shadowRebuilds(): number;
   /** The 16 layer maps of both builds, compared: the largest difference and the largest value. */
   compareShadowBuilds(): { maxDifference: number; maxValue: number };
+  /** The opacity volume the shaders sample against the 16 layers it is copied from: the largest difference and the largest value. */
+  compareShadowVolume(): { maxDifference: number; maxValue: number };
   /** Bytes uploaded to the strand texture since the last call. */
   takeUploadedBytes(): number;
   /** Hair GPU bytes per strand point. */
@@ -200,6 +202,31 @@ export function renderTestHandle(need: () => Studio): RenderTestHandle {
       }
       const l = maps.uniforms.uLayers.value;
       return { depth: p.z * 0.5 + 0.5, first: l.x, spacing: l.y, layers };
+    },
+    compareShadowVolume() {
+      const s = need();
+      const maps = s.scene.shadows;
+      const renderer = s.viewport.renderer;
+      const gl = renderer.getContext() as WebGL2RenderingContext;
+      const size = maps.size;
+      s.scene.rebuildShadows(renderer);
+      let maxDifference = 0;
+      let maxValue = 0;
+      for (let group = 0; group < 4; group++) {
+        const { target, attachment } = maps.layerTarget(group);
+        const layers = readFloats(renderer, target, attachment, 0, 0, size, size);
+        for (let channel = 0; channel < 4; channel++) {
+          const slice = new Float32Array(size * size * 4);
+          renderer.setRenderTarget(maps.volumeTarget, group * 4 + channel);
+          gl.readPixels(0, 0, size, size, gl.RGBA, gl.FLOAT, slice);
+          renderer.setRenderTarget(null);
+          for (let i = 0; i < size * size; i++) {
+            maxValue = Math.max(maxValue, layers[i * 4 + channel]!);
+            maxDifference = Math.max(maxDifference, Math.abs(slice[i * 4]! - layers[i * 4 + channel]!));
+          }
+        }
+      }
+      return { maxDifference, maxValue };
     },
     compareShadowBuilds() {
       const s = need();

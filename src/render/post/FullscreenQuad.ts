@@ -20,10 +20,10 @@ export class FullscreenQuad {
     this.scene.add(this.quad);
   }
 
-  /** Draws `material` into `into` (null: the canvas), inside `rect` only where given (drawing-buffer pixels). */
-  draw(renderer: WebGLRenderer, material: Material, into: WebGLRenderTarget | null, rect: PixelRect | null = null): void {
+  /** Draws `material` into `into` (null: the canvas; `layer`: the slice of a 3D target), inside `rect` only where given (drawing-buffer pixels). */
+  draw(renderer: WebGLRenderer, material: Material, into: WebGLRenderTarget | null, rect: PixelRect | null = null, layer = 0): void {
     this.quad.material = material;
-    renderer.setRenderTarget(into);
+    renderer.setRenderTarget(into, layer);
     const autoClear = renderer.autoClear;
     renderer.autoClear = false;
     if (rect) {

@@ -28,6 +28,7 @@ import osmFragment from '../../../shaders/osm.frag?raw';
 import osmVertex from '../../../shaders/osm.vert?raw';
 import { registerShaderChunks } from '../shaderChunks';
 import { STRAND_TEXTURE_WIDTH } from '../hair/StrandTexture';
+import { OpacityVolume } from './OpacityVolume';
 
 /** How the 16 layers are made: one pass into four targets at once (MRT), or four passes (the paper's baseline). */
 export type ShadowMapBuild = 'mrt' | 'four-pass';
@@ -44,10 +45,8 @@ const KAPPA = 1.4;
 
 /** The uniforms the hair and skin shaders read the maps through (shared by reference). */
 export interface ShadowUniforms {
-  readonly uOsm0: IUniform<Texture | null>;
-  readonly uOsm1: IUniform<Texture | null>;
-  readonly uOsm2: IUniform<Texture | null>;
-  readonly uOsm3: IUniform<Texture | null>;
+  /** The 16 layers as one 3D texture, a layer a slice (OpacityVolume). */
+  readonly uOsmVolume: IUniform<Texture | null>;
   readonly uNearest: IUniform<Texture | null>;
   readonly uHeadDepth: IUniform<Texture | null>;
   readonly uLightViewProjection: IUniform<Matrix4>;
@@ -77,6 +76,7 @@ export class OpacityShadowMaps {
   private readonly mrtTarget: WebGLRenderTarget;
   private passTargets: WebGLRenderTarget[] | null = null;
   private readonly headTarget: WebGLRenderTarget;
+  private readonly volume: OpacityVolume;
   private readonly nearestTarget: WebGLRenderTarget;
   private readonly hairProxy: Mesh<BufferGeometry, RawShaderMaterial>;
   private readonly headProxy: Mesh<BufferGeometry, MeshBasicMaterial>;
@@ -94,6 +94,7 @@ export class OpacityShadowMaps {
     registerShaderChunks();
     const half = { type: HalfFloatType, depthBuffer: false, minFilter: LinearFilter, magFilter: LinearFilter } as const;
     this.mrtTarget = new WebGLRenderTarget(size, size, { ...half, count: 4 });
+    this.volume = new OpacityVolume(size, LAYERS);
     this.headTarget = new WebGLRenderTarget(size, size, { depthBuffer: true, depthTexture: new DepthTexture(size, size) });
     this.headTarget.depthTexture!.minFilter = NearestFilter;
     this.headTarget.depthTexture!.magFilter = NearestFilter;
@@ -130,10 +131,7 @@ export class OpacityShadowMaps {
     this.scene.add(this.hairProxy, this.headProxy);
 
     this.uniforms = {
-      uOsm0: { value: this.mrtTarget.textures[0]! },
-      uOsm1: { value: this.mrtTarget.textures[1]! },
-      uOsm2: { value: this.mrtTarget.textures[2]! },
-      uOsm3: { value: this.mrtTarget.textures[3]! },
+      uOsmVolume: { value: this.volume.texture },
       uNearest: layerUniforms.uNearest,
       uHeadDepth: { value: this.headTarget.depthTexture },
       uLightViewProjection: layerUniforms.uLightViewProjection,
@@ -161,6 +159,11 @@ export class OpacityShadowMaps {
     return this.build === 'four-pass' && this.passTargets
       ? { target: this.passTargets[group]!, attachment: 0 }
       : { target: this.mrtTarget, attachment: group };
+  }
+
+  /** The 3D target whose slices the shaders read the layers from (for read-back in tests). */
+  get volumeTarget(): WebGLRenderTarget {
+    return this.volume.renderTarget;
   }
 
   /**
@@ -199,6 +202,7 @@ export class OpacityShadowMaps {
     }
 
     this.renderLayers(renderer);
+    this.volume.fill(renderer, this.layerTextures());
     this.headProxy.visible = true;
 
     renderer.setRenderTarget(previousTarget);
@@ -209,7 +213,8 @@ export class OpacityShadowMaps {
 
   /**
    * Only the 16 opacity layers, for the light as last fitted (the layer
-   * benchmarks time this: one MRT pass against four passes). Leaves the
+   * benchmarks time this: one MRT pass against four passes), not copied
+   * into the volume the shaders read: that is update's. Leaves the
    * head visible and the renderer's target and clear state as they were.
    */
   rebuildLayers(renderer: WebGLRenderer): void {
@@ -234,7 +239,6 @@ export class OpacityShadowMaps {
       renderer.setRenderTarget(this.mrtTarget);
       renderer.clear(true, false, false);
       renderer.render(this.scene, this.camera);
-      this.pointAt(this.mrtTarget.textures);
     } else {
       const half = { type: HalfFloatType, depthBuffer: false, minFilter: LinearFilter, magFilter: LinearFilter } as const;
       this.passTargets ??= Array.from({ length: 4 }, () => new WebGLRenderTarget(this.size, this.size, half));
@@ -245,26 +249,24 @@ export class OpacityShadowMaps {
         renderer.clear(true, false, false);
         renderer.render(this.scene, this.camera);
       }
-      this.pointAt(this.passTargets.map((t) => t.texture));
     }
+  }
+
+  /** The four targets' textures the layers were last rendered into. */
+  private layerTextures(): Texture[] {
+    return this.build === 'four-pass' && this.passTargets ? this.passTargets.map((t) => t.texture) : this.mrtTarget.textures;
   }
 
   dispose(): void {
     this.mrtTarget.dispose();
     this.headTarget.dispose();
+    this.volume.dispose();
     this.nearestTarget.dispose();
     for (const target of this.passTargets ?? []) target.dispose();
     this.mrtMaterial.dispose();
     this.passMaterial.dispose();
     this.nearestMaterial.dispose();
     this.headProxy.material.dispose();
-  }
-
-  private pointAt(textures: readonly Texture[]): void {
-    this.uniforms.uOsm0.value = textures[0]!;
-    this.uniforms.uOsm1.value = textures[1]!;
-    this.uniforms.uOsm2.value = textures[2]!;
-    this.uniforms.uOsm3.value = textures[3]!;
   }
 
   /** An orthographic light box around the scene; the layers across the hair's depth. */
