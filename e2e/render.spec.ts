@@ -121,6 +121,22 @@ test.describe('the hair renderer', () => {
     expect(maxDifference).toBe(0);
   });
 
+  test('the per-point frames pass writes exactly the points it is given, runs inside a band, across bands and whole bands', async ({ page }) => {
+    await openPreset(page, 'curly-short', 0.15);
+    // 4,096 pairs a band: a run inside one band, odd ends, one across three bands, one of whole bands.
+    const ranges = [
+      { from: 1001, to: 4467 },
+      { from: 9000, to: 9001 },
+      { from: 20000, to: 41111 },
+      { from: 2 * 8192, to: 2 * 8192 + 1 },
+      { from: 8192 * 5, to: 8192 * 7 },
+    ].sort((a, b) => a.from - b.from);
+    const { wrongInside, writtenOutside, written } = await page.evaluate((r) => window.__hair!.render.checkFrameRanges(r), ranges);
+    expect(written).toBeGreaterThan(30000);
+    expect(wrongInside).toBe(0);
+    expect(writtenOutside).toBe(0);
+  });
+
   test('camera moves reuse the shadow maps; hair edits rebuild them', async ({ page }) => {
     await openPreset(page, 'curly-short', 0.1);
     const rebuilds = () => page.evaluate(() => window.__hair!.render.shadowRebuilds());

@@ -1,8 +1,8 @@
-// One texel per strand point, in the strand texture's layout: the point's
+// One texel per strand point, in pairs (hair_frame_texel): the point's
 // unit tangent and the light reaching it through the hair and past the head,
 // packed in 32 bits (hair_frame unpacks them). Run for the rows a wisp upload touched and for every row after
 // the shadow maps are rebuilt, so ribbon vertices read one texel instead of
-// three points and twenty shadow-map samples, and both sides of a ribbon
+// three points and the shadow maps' samples, and both sides of a ribbon
 // share the work.
 precision highp float;
 precision highp int;
@@ -16,7 +16,7 @@ uniform int uPointsPerStrand;
 layout(location = 0) out uint frame;
 
 void main() {
-  int index = int(gl_FragCoord.y) * HAIR_TEXTURE_WIDTH + int(gl_FragCoord.x);
+  int index = hair_frame_index(ivec2(gl_FragCoord.xy));
   int P = uPointsPerStrand;
   int j = index % P;
   int base = index - j;

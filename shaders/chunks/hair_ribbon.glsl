@@ -46,7 +46,7 @@ uniform highp usampler2D uFrames;
 
 // The point's tangent (xyz) and light (w), as strand_frames.frag worked them out.
 vec4 hair_frame(int index) {
-  return hair_unpack_frame(texelFetch(uFrames, ivec2(index % HAIR_TEXTURE_WIDTH, index / HAIR_TEXTURE_WIDTH), 0).r);
+  return hair_unpack_frame(texelFetch(uFrames, hair_frame_texel(index), 0).r);
 }
 #endif
 

@@ -36,6 +36,13 @@ export interface RenderTestHandle {
   compareShadowBuilds(): { maxDifference: number; maxValue: number };
   /** The opacity volume the shaders sample against the 16 layers it is copied from: the largest difference and the largest value. */
   compareShadowVolume(): { maxDifference: number; maxValue: number };
+  /**
+   * Every point's frame worked out at once, then the target cleared and only
+   * `ranges` (point indices [from, to)) worked out again: the texels that
+   * differ from the first inside the ranges' points, the texels written
+   * outside them (but for the point paired with each end), and those written.
+   */
+  checkFrameRanges(ranges: readonly { from: number; to: number }[]): { wrongInside: number; writtenOutside: number; written: number };
   /** Bytes uploaded to the strand texture since the last call. */
   takeUploadedBytes(): number;
   /** Hair GPU bytes per strand point. */
@@ -202,6 +209,46 @@ export function renderTestHandle(need: () => Studio): RenderTestHandle {
       }
       const l = maps.uniforms.uLayers.value;
       return { depth: p.z * 0.5 + 0.5, first: l.x, spacing: l.y, layers };
+    },
+    checkFrameRanges(ranges) {
+      const s = need();
+      const renderer = s.viewport.renderer;
+      const gl = renderer.getContext() as WebGL2RenderingContext;
+      const frames = s.scene.hair.frames;
+      const target = frames.renderTarget;
+      const read = (): Uint32Array => {
+        const out = new Uint32Array(target.width * target.height * 4);
+        renderer.setRenderTarget(target);
+        gl.readPixels(0, 0, target.width, target.height, gl.RGBA_INTEGER, gl.UNSIGNED_INT, out);
+        renderer.setRenderTarget(null);
+        return out;
+      };
+      frames.update(renderer);
+      const all = read();
+      renderer.setRenderTarget(target);
+      gl.clearBufferuiv(gl.COLOR, 0, new Uint32Array(4));
+      renderer.setRenderTarget(null);
+      frames.update(renderer, ranges);
+      const some = read();
+      const width = target.width;
+      const wanted = new Uint8Array(target.width * target.height);
+      for (const { from, to } of ranges) {
+        for (let i = from - (from & 1); i < to + (to & 1); i++) {
+          const pair = i >> 1;
+          wanted[(2 * Math.floor(pair / width) + (i & 1)) * width + (pair % width)] = 1;
+        }
+      }
+      let wrongInside = 0;
+      let writtenOutside = 0;
+      let written = 0;
+      for (let t = 0; t < wanted.length; t++) {
+        const value = some[t * 4]!;
+        if (value !== 0) written++;
+        if (wanted[t]) wrongInside += value === all[t * 4] ? 0 : 1;
+        else if (value !== 0) writtenOutside++;
+      }
+      frames.update(renderer);
+      return { wrongInside, writtenOutside, written };
     },
     compareShadowVolume() {
       const s = need();

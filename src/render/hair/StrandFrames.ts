@@ -13,10 +13,10 @@ import {
   type IUniform,
   type WebGLRenderer,
 } from 'three';
-import fullscreenVertex from '../../../shaders/post/fullscreen.vert?raw';
 import framesFragment from '../../../shaders/strand_frames.frag?raw';
+import framesVertex from '../../../shaders/strand_frames.vert?raw';
 import { registerShaderChunks } from '../shaderChunks';
-import { frameSlivers } from './frameSlivers';
+import { frameRows, frameSlivers } from './frameSlivers';
 import type { RowRange } from './RowRanges';
 import { STRAND_TEXTURE_WIDTH } from './StrandTexture';
 
@@ -26,13 +26,14 @@ const BYTES_PER_POINT = 4;
 /**
  * Per strand point, worked out once rather than for every ribbon vertex that
  * uses it: the unit tangent and the light reaching the point through the
- * hair (strand_frames.frag), in a half-float texture laid out like the
- * strand texture. The points uploaded are recomputed, and all of them when
- * the shadow maps change: every range of points in one pass, as slivers
- * over exactly its texels (frameSlivers). A pass over a render target costs
- * about as much in software as some ten rows of frames, and a scissored
- * full-screen triangle pays for all the target's rows: a dab's eight wisps,
- * eight ranges apart, took 50 ms so, 20 as bands of whole rows.
+ * hair (strand_frames.frag), in a 32-bit texture, pairs of points one
+ * above the other (hair_frame_texel). The points uploaded are recomputed,
+ * and all of them when the shadow maps change: every range of points in one
+ * pass, as slivers over exactly its texels (frameSlivers). A pass over a
+ * render target costs about as much in software as some ten rows of
+ * frames, and a scissored full-screen triangle pays for all the target's
+ * rows: a dab's eight wisps, eight ranges apart, took 50 ms so, 20 as bands
+ * of whole rows; in pairs, ten runs of a row's length take 3 ms, not 5.
  */
 export class StrandFrames {
   readonly material: RawShaderMaterial;
@@ -45,10 +46,10 @@ export class StrandFrames {
 
   constructor(ribbonUniforms: Record<string, IUniform>) {
     registerShaderChunks();
-    this.target = this.makeTarget(1);
+    this.target = this.makeTarget(2);
     this.material = new RawShaderMaterial({
       glslVersion: GLSL3,
-      vertexShader: fullscreenVertex,
+      vertexShader: framesVertex,
       fragmentShader: framesFragment,
       defines: { HAIR_TEXTURE_WIDTH: STRAND_TEXTURE_WIDTH, HEAD_SHADOW_SHARP: 1 },
       uniforms: { uPoints: ribbonUniforms.uPoints!, uPointsPerStrand: ribbonUniforms.uPointsPerStrand! },
@@ -67,15 +68,21 @@ export class StrandFrames {
     return this.target.texture;
   }
 
+  /** The render target the frames are worked out into (read back in tests). */
+  get renderTarget(): WebGLRenderTarget {
+    return this.target;
+  }
+
   get bytes(): number {
     return this.target.width * this.target.height * BYTES_PER_POINT;
   }
 
-  /** Follows the strand texture's row count; a new target holds nothing until `update` fills it. */
+  /** Follows the strand texture's row count (the frames of its points take as many rows, rounded up to whole bands); a new target holds nothing until `update` fills it. */
   resize(rows: number): void {
-    if (this.target.height === rows) return;
+    const height = frameRows(rows * STRAND_TEXTURE_WIDTH, STRAND_TEXTURE_WIDTH);
+    if (this.target.height === height) return;
     this.target.dispose();
-    this.target = this.makeTarget(rows);
+    this.target = this.makeTarget(height);
   }
 
   /** Recomputes the points of `ranges` (point indices; all of them by default), in one pass. */
