@@ -210,17 +210,17 @@ test.describe('the hair renderer', () => {
     }
   });
 
-  test('an edit to one wisp uploads only that wisp’s rows of the strand texture', async ({ page }) => {
+  test('an edit to one wisp uploads only that wisp’s points of the strand texture', async ({ page }) => {
     await openPreset(page, 'curly-short', 0.1);
-    const total = await page.evaluate(() => window.__hair!.state()!.hair.points * 12);
     await page.evaluate(() => window.__hair!.render.takeUploadedBytes());
     const wisp = await page.evaluate(() => window.__hair!.style().wisps[17]!.id);
     await page.evaluate((id) => window.__hair!.setWispParams(id, { maxOffset: 0.006 }), wisp);
     await idle(page);
     const uploaded = await page.evaluate(() => window.__hair!.render.takeUploadedBytes());
-    expect(uploaded).toBeGreaterThan(0);
-    // One wisp of 240, padded to whole texture rows.
-    expect(uploaded).toBeLessThan(total / 20);
+    // One wisp of 240: its points alone, 12 bytes each (its strands keep their slots).
+    const points = await page.evaluate((id) => window.__hair!.wispPositions(id)!.length / 3, wisp);
+    expect(points).toBeGreaterThan(0);
+    expect(uploaded).toBe(points * 12);
   });
 
   test('holds at most 32 GPU bytes per strand point', async ({ page }) => {

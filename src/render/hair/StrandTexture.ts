@@ -8,14 +8,13 @@ export const STRAND_TEXTURE_WIDTH = 4096;
  * Every strand point of the hair in one RGB32F texture (12 bytes a point),
  * strand after strand, pulled by the vertex shader by index: no vertex
  * attributes are duplicated per ribbon vertex. A CPU mirror keeps what was
- * written; only the rows a wisp touched are uploaded again.
+ * written; only the points written are uploaded again.
  */
 export class StrandTexture {
   texture: DataTexture;
   private data: Float32Array;
   private rows: number;
-  private readonly dirty = new RowRanges();
-  /** The points written since the last upload (their rows go up whole; their frames are worked out point by point). */
+  /** The points written since the last upload (they go up, and their frames are worked out, point by point). */
   private readonly written = new RowRanges();
   private fullUpload = true;
   /** Uploaded bytes since the last call to takeUploadedBytes(): tests check edits stay local. */
@@ -61,7 +60,6 @@ export class StrandTexture {
     const points = positions.length / 3;
     if (points === 0) return;
     this.written.add(first, first + points);
-    this.dirty.add(Math.floor(first / STRAND_TEXTURE_WIDTH), Math.floor((first + points - 1) / STRAND_TEXTURE_WIDTH) + 1);
   }
 
   /** A copy of `count` points from point index `first` (from the CPU mirror). */
@@ -80,7 +78,6 @@ export class StrandTexture {
    * (point indices [from, to)): all of them after a whole upload.
    */
   upload(renderer: WebGLRenderer): RowRange[] {
-    const dirty = this.dirty.take();
     const written = this.written.take();
     if (this.fullUpload) {
       this.texture.needsUpdate = true;
@@ -89,18 +86,35 @@ export class StrandTexture {
       this.fullUpload = false;
       return [{ from: 0, to: this.capacity }];
     }
-    if (dirty.length === 0) return dirty;
-    for (const { from, to } of dirty) {
-      // A CPU-side view of just these rows, uploaded with texSubImage2D by
-      // copyTextureToTexture (the view itself is never a texture): the call
-      // is handed these rows' bytes, not the whole mirror and an offset.
-      const rows = this.data.subarray(from * STRAND_TEXTURE_WIDTH * 3, to * STRAND_TEXTURE_WIDTH * 3);
-      const source = new DataTexture(rows, STRAND_TEXTURE_WIDTH, to - from, RGBFormat, FloatType);
-      const region = new Box2(new Vector2(0, 0), new Vector2(STRAND_TEXTURE_WIDTH, to - from));
-      renderer.copyTextureToTexture(source, this.texture, region, new Vector2(0, from));
-      this.uploaded += (to - from) * STRAND_TEXTURE_WIDTH * 12;
+    // Each range as the part of its first row, its whole rows and the part
+    // of its last: a wisp's preview strands are about a row of points,
+    // which whole rows would send twice over.
+    for (const { from, to } of written) {
+      let at = from;
+      while (at < to) {
+        const row = Math.floor(at / STRAND_TEXTURE_WIDTH);
+        const column = at - row * STRAND_TEXTURE_WIDTH;
+        const rows = column === 0 ? Math.max(1, Math.floor((to - at) / STRAND_TEXTURE_WIDTH)) : 1;
+        const end = Math.min(to, column === 0 && rows > 1 ? at + rows * STRAND_TEXTURE_WIDTH : (row + 1) * STRAND_TEXTURE_WIDTH);
+        this.send(renderer, at, end, rows);
+        at = end;
+      }
     }
     return written;
+  }
+
+  /** Points [from, to): `rows` whole rows from a row's start, or else part of one row. */
+  private send(renderer: WebGLRenderer, from: number, to: number, rows: number): void {
+    const width = rows > 1 ? STRAND_TEXTURE_WIDTH : to - from;
+    // A CPU-side view of just these points, uploaded with texSubImage2D by
+    // copyTextureToTexture (the view itself is never a texture): the call
+    // is handed these points' bytes, not the whole mirror and an offset.
+    const source = new DataTexture(this.data.subarray(from * 3, to * 3), width, rows, RGBFormat, FloatType);
+    source.unpackAlignment = 4;
+    const region = new Box2(new Vector2(0, 0), new Vector2(width, rows));
+    const row = Math.floor(from / STRAND_TEXTURE_WIDTH);
+    renderer.copyTextureToTexture(source, this.texture, region, new Vector2(from - row * STRAND_TEXTURE_WIDTH, row));
+    this.uploaded += (to - from) * 12;
   }
 
   /** Bytes uploaded since the last call. */
