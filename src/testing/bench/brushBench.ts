@@ -1,6 +1,6 @@
 import type { Studio } from '../../app/Studio';
 import type { HairStyle } from '../../model/HairStyle';
-import { gpuFinish, hidePanels } from './gpu';
+import { gpuFinish, hidePanels, settle } from './gpu';
 import { firePointer, scalpPixelToward } from './scalpPixel';
 
 /** What the brush benchmark measured: ms per dab, and what a dab changed. */
@@ -31,7 +31,8 @@ const STROKE_PIXELS = 24;
  * edit.update_ms; the release times the rest grown as the stroke ends.
  * Timing a dab inside the stroke, as nearly all of
  * a stroke's dabs are, leaves out what only a stroke's start and end do
- * (Undo and Redo changing state, a page repaint each in software). Drawing
+ * (Undo and Redo changing state, a page repaint each in software, let
+ * finish before the timed move: see settle). Drawing
  * is left out, as for edit.update_ms: frames are held off and so are the
  * panels. Each stroke is undone, untimed, before the next. The tool is driven only by events, so the benchmark
  * follows whatever the Comb does inside.
@@ -68,6 +69,8 @@ export async function benchBrushDab(studio: Studio, dabs: number): Promise<Brush
     firePointer(studio, 'pointermove', mid, 13);
     await uploaded();
     const before = studio.store.current;
+    // The stroke's first dab enabled Undo: its repaint is no part of the next dab.
+    await settle(renderer);
     const t0 = performance.now();
     firePointer(studio, 'pointermove', to, 13);
     await uploaded();

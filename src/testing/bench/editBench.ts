@@ -2,7 +2,7 @@ import type { HeadMesh } from '../../geometry/head/HeadMesh';
 import { emptyStyle, type HairStyle } from '../../model/HairStyle';
 import { createWisp } from '../../model/ops';
 import type { Studio } from '../../app/Studio';
-import { gpuFinish, hidePanels } from './gpu';
+import { gpuFinish, hidePanels, settle } from './gpu';
 
 /**
  * `edit.update_ms`: a control point of a 1,000-strand wisp dragged with
@@ -48,6 +48,8 @@ export async function benchEditUpdate(studio: Studio, moves: number): Promise<{ 
         resolve();
       });
     });
+    // As for a brush dab: no repaint of the page left over from before (the first move enabled Undo).
+    await settle(renderer);
     const start = performance.now();
     fire('pointermove', at.x + 3 + i, at.y - 3 - 2 * i);
     await arrived;

@@ -17,6 +17,19 @@ export function gpuFinish(renderer: WebGLRenderer): void {
 }
 
 /**
+ * Lets the page's own repaint of what changed before (a toolbar button
+ * enabled by an edit, a title) run to the end, then waits for the GPU: in
+ * software WebGL the browser composites the page on the same GPU thread
+ * as our WebGL, so a repaint still queued when a timing starts lands in it
+ * (5 to 15 ms a time, now and then). Two animation frames: the one that
+ * paints, and the next, by which that paint was handed on and drawn.
+ */
+export async function settle(renderer: WebGLRenderer): Promise<void> {
+  await new Promise<void>((resolve) => requestAnimationFrame(() => requestAnimationFrame(() => resolve())));
+  gpuFinish(renderer);
+}
+
+/**
  * Hides the studio's bars and panels while an edit is timed; returns what
  * shows them again. In software WebGL the page's own repaint after each
  * change (the status line, the panel's values) shares the GPU thread,
