@@ -3,7 +3,7 @@ import { centripetalCatmullRom } from '../../geometry/spline/catmullRom';
 import { sampleByArcLength } from '../../geometry/spline/sampleByArcLength';
 import { deepFreeze } from '../deepFreeze';
 import type { HairStyle, Vec3, Wisp, WispId } from '../HairStyle';
-import { evenlyAlong, traceStrandPath } from '../presets/traceStrandPath';
+import { evenlyAlong, StrandTracer } from '../presets/traceStrandPath';
 import { anchorNormal } from '../scalpAnchor';
 import { OpError } from './OpError';
 import { requireSpacing } from './opChecks';
@@ -18,25 +18,49 @@ export function keyStrandLength(points: readonly Vec3[]): number {
   return sampleByArcLength(centripetalCatmullRom(points.flat()), 2).length;
 }
 
-/** A traced path measured once: each step's length and the running arc length at each point. */
-interface MeasuredPath {
-  readonly points: readonly Vec3[];
+/**
+ * A comb's path, traced only as far as asked and measured as it goes: each
+ * step's length and the running arc length at each point, summed in the
+ * order a path traced at once would be, so a prefix of it is the same
+ * numbers however far it has been traced.
+ */
+class MeasuredPath {
   /** steps[i]: from point i − 1 to point i (steps[0] = 0). */
-  readonly steps: Float64Array;
+  readonly steps: number[] = [0];
   /** Arc length from the root to point i, summed step by step. */
-  readonly along: Float64Array;
-}
+  readonly along: number[] = [0];
+  constructor(
+    private readonly tracer: StrandTracer,
+    /** How far the path may be traced at most, m. */
+    private readonly limit: number,
+  ) {}
 
-function measure(points: readonly Vec3[]): MeasuredPath {
-  const steps = new Float64Array(points.length);
-  const along = new Float64Array(points.length);
-  for (let i = 1; i < points.length; i++) {
-    const a = points[i - 1]!;
-    const b = points[i]!;
-    steps[i] = Math.hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
-    along[i] = along[i - 1]! + steps[i]!;
+  get points(): readonly Vec3[] {
+    return this.tracer.points;
   }
-  return { points, steps, along };
+
+  /** Traces on until the path is at least `length` long along itself, or as long as it may be. */
+  reach(length: number): void {
+    const { tracer } = this;
+    this.measure();
+    while (!tracer.reached(this.limit) && !(this.along[this.along.length - 1]! >= length)) {
+      const short = length - this.along[this.along.length - 1]!;
+      tracer.extend(Math.min(this.limit, tracer.traced + 1.25 * short + 0.005));
+      this.measure();
+    }
+  }
+
+  /** Measures the points traced since last time. */
+  private measure(): void {
+    const points = this.tracer.points;
+    for (let i = this.along.length; i < points.length; i++) {
+      const a = points[i - 1]!;
+      const b = points[i]!;
+      const step = Math.hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
+      this.steps.push(step);
+      this.along.push(this.along[i - 1]! + step);
+    }
+  }
 }
 
 /**
@@ -47,6 +71,7 @@ function measure(points: readonly Vec3[]): MeasuredPath {
  * comb's length fit.
  */
 function evenlyAlongPrefix(path: MeasuredPath, length: number, count: number): Vec3[] {
+  path.reach(length);
   const { points, steps, along } = path;
   for (let i = 1; i < points.length; i++) {
     if (!(along[i]! >= length)) continue;
@@ -57,11 +82,11 @@ function evenlyAlongPrefix(path: MeasuredPath, length: number, count: number): V
     const cut: Vec3 = [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])];
     const prefix = points.slice(0, i);
     prefix.push(cut);
-    const lengths = Array.from(along.subarray(0, i));
+    const lengths = along.slice(0, i);
     lengths.push(along[i - 1]! + Math.hypot(cut[0] - a[0], cut[1] - a[1], cut[2] - a[2]));
     return evenlyAlong(prefix, lengths, count);
   }
-  return evenlyAlong(points, Array.from(along), count);
+  return evenlyAlong(points, along, count);
 }
 
 /** Relative error in length a comb may leave: a hundred strokes stay well inside a per cent. */
@@ -81,9 +106,12 @@ export function combKeyStrand(head: HeadMesh, wisp: Wisp, direction: Vec3, targe
   const root = wisp.keyStrand[0]!;
   const count = wisp.keyStrand.length;
   // A traced path does not depend on how long it is traced (a longer one only goes on), so it is
-  // traced once with room to spare, and the share of it the control points span is fitted so that
-  // the spline through them is as long as the strand was.
-  const path = measure(traceStrandPath(head.distance, root, anchorNormal(head, wisp.triangles[0]!), { length: target * 1.5 + 0.01, lift: COMB_LIFT, comb: () => direction }));
+  // traced as far as the fit needs, up to half as long again as the strand, and the share of it
+  // the control points span is fitted so that the spline through them is as long as the strand was.
+  const tracer = new StrandTracer(head.distance, root, anchorNormal(head, wisp.triangles[0]!), { lift: COMB_LIFT, comb: () => direction });
+  const limit = target * 1.5 + 0.01;
+  tracer.extend(Math.min(limit, target * 1.15 + 0.01));
+  const path = new MeasuredPath(tracer, limit);
   const along = (span: number): Vec3[] => {
     const points = evenlyAlongPrefix(path, span, count);
     points[0] = root;

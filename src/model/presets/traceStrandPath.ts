@@ -45,76 +45,128 @@ const _m = new Float64Array(3);
  * skin's tangent plane while close to the head), rises to `lift` above the
  * skin and never sinks below it — the way brushed hair rests on a head —
  * and falls under gravity once it has left the head.
+ */
+export function traceStrandPath(grid: DistanceGrid, root: Vec3, normal: Vec3, options: TraceOptions): Vec3[] {
+  const tracer = new StrandTracer(grid, root, normal, options);
+  tracer.extend(options.length);
+  return tracer.points;
+}
+
+/**
+ * traceStrandPath, a step at a time: `extend` traces on to a length, and a
+ * path traced on in pieces is the one traced at once (each step depends
+ * only on the steps before it and how far it is from the root), so the
+ * comb can trace only as far as its length fit turns out to need.
  *
  * In plain numbers rather than a vector per step: the comb brush traces a
  * path for every wisp under every dab.
  */
-export function traceStrandPath(grid: DistanceGrid, root: Vec3, normal: Vec3, options: TraceOptions): Vec3[] {
-  const stiffness = options.stiffness ?? 60;
-  const path: Vec3[] = [root];
-  let p: Vec3 = root;
-  let [dx, dy, dz] = normal;
-  const n = _n;
-  const m = _m;
+export class StrandTracer {
+  /** The path so far, from the root. */
+  readonly points: Vec3[];
+  private readonly stiffness: number;
+  private p: Vec3;
+  private dx: number;
+  private dy: number;
+  private dz: number;
   // Combed hair lies on the head until the head curves away beneath it
   // (the skin faces downward); from there it hangs free under gravity.
-  let resting = true;
-  const steps = Math.ceil(options.length / STEP);
-  for (let i = 1; i <= steps; i++) {
-    const travelled = i * STEP;
-    gradientInto(grid, p[0], p[1], p[2], n);
-    if (resting && n[1]! < -0.2 && options.hang !== false) resting = false;
-    // Where it wants to go: the comb's way while resting, straight down once hanging.
-    let [wx, wy, wz] = resting ? options.comb(p, root) : DOWN;
-    // Along the skin, never into it.
-    const into = wx * n[0]! + wy * n[1]! + wz * n[2]!;
-    if (resting || into < 0) {
-      wx -= into * n[0]!;
-      wy -= into * n[1]!;
-      wz -= into * n[2]!;
-    }
-    const wl = Math.hypot(wx, wy, wz) || 1;
-    wx /= wl;
-    wy /= wl;
-    wz /= wl;
-    // Leave the root along the normal for the first few millimetres.
-    const turn = Math.min(1, stiffness * STEP) * (travelled < 0.006 ? 0.25 : 1);
-    dx += turn * (wx - dx);
-    dy += turn * (wy - dy);
-    dz += turn * (wz - dz);
-    const dl = Math.hypot(dx, dy, dz) || 1;
-    dx /= dl;
-    dy /= dl;
-    dz /= dl;
-    let nx = p[0] + dx * STEP;
-    let ny = p[1] + dy * STEP;
-    let nz = p[2] + dz * STEP;
-    // Height above the skin: `lift` once clear of the root (reached gradually);
-    // resting hair is held at it, hanging hair only kept from sinking below.
-    const height = Math.min(options.lift, travelled * 0.5);
-    const skin = distanceAt(grid, nx, ny, nz);
-    if (skin < height || (resting && travelled > 0.006)) {
-      gradientInto(grid, nx, ny, nz, m);
-      const push = height - skin;
-      nx += m[0]! * push;
-      ny += m[1]! * push;
-      nz += m[2]! * push;
-      const inward = dx * m[0]! + dy * m[1]! + dz * m[2]!;
-      if (inward < 0 || resting) {
-        dx -= inward * m[0]!;
-        dy -= inward * m[1]!;
-        dz -= inward * m[2]!;
-        const l = Math.hypot(dx, dy, dz) || 1;
-        dx /= l;
-        dy /= l;
-        dz /= l;
-      }
-    }
-    p = [nx, ny, nz];
-    path.push(p);
-    if (options.hemY !== undefined && p[1] < options.hemY && travelled > 0.03) break;
+  private resting = true;
+  private steps = 0;
+  private stopped = false;
+
+  constructor(
+    private readonly grid: DistanceGrid,
+    private readonly root: Vec3,
+    normal: Vec3,
+    private readonly options: Omit<TraceOptions, 'length'>,
+  ) {
+    this.stiffness = options.stiffness ?? 60;
+    this.points = [root];
+    this.p = root;
+    [this.dx, this.dy, this.dz] = normal;
   }
-  return path;
+
+  /** Steps taken so far, STEP metres each. */
+  get traced(): number {
+    return this.steps * STEP;
+  }
+
+  /** Whether extend(length) would trace no further: it has been traced that far, or ended at its hem. */
+  reached(length: number): boolean {
+    return this.stopped || this.steps >= Math.ceil(length / STEP);
+  }
+
+  /** Traces on until the path is `length` metres from the root in steps (or reaches its hem). */
+  extend(length: number): void {
+    const { grid, options, root } = this;
+    const n = _n;
+    const m = _m;
+    let p = this.p;
+    let { dx, dy, dz, resting } = this;
+    const steps = Math.ceil(length / STEP);
+    let i = this.steps + 1;
+    for (; i <= steps && !this.stopped; i++) {
+      const travelled = i * STEP;
+      gradientInto(grid, p[0], p[1], p[2], n);
+      if (resting && n[1]! < -0.2 && options.hang !== false) resting = false;
+      // Where it wants to go: the comb's way while resting, straight down once hanging.
+      let [wx, wy, wz] = resting ? options.comb(p, root) : DOWN;
+      // Along the skin, never into it.
+      const into = wx * n[0]! + wy * n[1]! + wz * n[2]!;
+      if (resting || into < 0) {
+        wx -= into * n[0]!;
+        wy -= into * n[1]!;
+        wz -= into * n[2]!;
+      }
+      const wl = Math.hypot(wx, wy, wz) || 1;
+      wx /= wl;
+      wy /= wl;
+      wz /= wl;
+      // Leave the root along the normal for the first few millimetres.
+      const turn = Math.min(1, this.stiffness * STEP) * (travelled < 0.006 ? 0.25 : 1);
+      dx += turn * (wx - dx);
+      dy += turn * (wy - dy);
+      dz += turn * (wz - dz);
+      const dl = Math.hypot(dx, dy, dz) || 1;
+      dx /= dl;
+      dy /= dl;
+      dz /= dl;
+      let nx = p[0] + dx * STEP;
+      let ny = p[1] + dy * STEP;
+      let nz = p[2] + dz * STEP;
+      // Height above the skin: `lift` once clear of the root (reached gradually);
+      // resting hair is held at it, hanging hair only kept from sinking below.
+      const height = Math.min(options.lift, travelled * 0.5);
+      const skin = distanceAt(grid, nx, ny, nz);
+      if (skin < height || (resting && travelled > 0.006)) {
+        gradientInto(grid, nx, ny, nz, m);
+        const push = height - skin;
+        nx += m[0]! * push;
+        ny += m[1]! * push;
+        nz += m[2]! * push;
+        const inward = dx * m[0]! + dy * m[1]! + dz * m[2]!;
+        if (inward < 0 || resting) {
+          dx -= inward * m[0]!;
+          dy -= inward * m[1]!;
+          dz -= inward * m[2]!;
+          const l = Math.hypot(dx, dy, dz) || 1;
+          dx /= l;
+          dy /= l;
+          dz /= l;
+        }
+      }
+      p = [nx, ny, nz];
+      this.points.push(p);
+      if (options.hemY !== undefined && p[1] < options.hemY && travelled > 0.03) this.stopped = true;
+    }
+    this.steps = i - 1;
+    this.p = p;
+    this.dx = dx;
+    this.dy = dy;
+    this.dz = dz;
+    this.resting = resting;
+  }
 }
 
 /** `count` points at even arc length along a polyline, ends included: the key strand's control points. */
