@@ -1,4 +1,4 @@
-import { Matrix4, type PerspectiveCamera } from 'three';
+import { Matrix4, Vector3, type PerspectiveCamera } from 'three';
 import { centripetalCatmullRom } from '../geometry/spline/catmullRom';
 import { sampleByArcLength } from '../geometry/spline/sampleByArcLength';
 import type { Vec3, Wisp } from '../model/HairStyle';
@@ -6,19 +6,39 @@ import type { Vec3, Wisp } from '../model/HairStyle';
 /** Samples along each key strand that picking looks at: a few per centimetre of a typical strand. */
 const SAMPLES = 24;
 
-/** Spline samples of a key strand, kept while the key strand (an immutable array) lives. */
-const samplesOf = new WeakMap<readonly Vec3[], Float64Array>();
+/** A key strand's spline samples (xyz), and a ball around them all. */
+interface StrandSamples {
+  readonly points: Float64Array;
+  readonly x: number;
+  readonly y: number;
+  readonly z: number;
+  readonly r: number;
+}
 
-function keyStrandSamples(keyStrand: readonly Vec3[]): Float64Array {
+/** Spline samples of a key strand, kept while the key strand (an immutable array) lives. */
+const samplesOf = new WeakMap<readonly Vec3[], StrandSamples>();
+
+function keyStrandSamples(keyStrand: readonly Vec3[]): StrandSamples {
   let samples = samplesOf.get(keyStrand);
   if (!samples) {
-    samples = sampleByArcLength(centripetalCatmullRom(keyStrand.flat()), SAMPLES).positions.slice();
+    const points = sampleByArcLength(centripetalCatmullRom(keyStrand.flat()), SAMPLES).positions.slice();
+    let [x, y, z] = [0, 0, 0];
+    const n = points.length / 3;
+    for (let i = 0; i < points.length; i += 3) {
+      x += points[i]! / n;
+      y += points[i + 1]! / n;
+      z += points[i + 2]! / n;
+    }
+    let r2 = 0;
+    for (let i = 0; i < points.length; i += 3) r2 = Math.max(r2, (points[i]! - x) ** 2 + (points[i + 1]! - y) ** 2 + (points[i + 2]! - z) ** 2);
+    samples = { points, x, y, z, r: Math.sqrt(r2) * (1 + 1e-9) + 1e-9 };
     samplesOf.set(keyStrand, samples);
   }
   return samples;
 }
 
 const viewProjection = new Matrix4();
+const pointerRay = new Vector3();
 
 /**
  * How far from the camera the nearest hair under a brush at (x, y) CSS
@@ -36,10 +56,16 @@ export function hairDepthUnder(camera: PerspectiveCamera, width: number, height:
   const [cx, cy, cz] = [camera.position.x, camera.position.y, camera.position.z];
   // CSS px a metre spans at unit depth.
   const focal = height / 2 / Math.tan((camera.fov * Math.PI) / 360);
+  const p = camera.projectionMatrix.elements;
+  // CSS px a radian spans at least, anywhere in view: the projection never shrinks angles below this (its scale grows off the axis).
+  const leastFocal = 0.5 * Math.min(width * p[0]!, height * p[5]!);
+  const ray = pointerRay.set((x / width) * 2 - 1, 1 - (y / height) * 2, 0.5).unproject(camera).sub(camera.position).normalize();
   let best: number | null = null;
   for (const wisp of wisps) {
-    const s = keyStrandSamples(wisp.keyStrand);
+    const samples = keyStrandSamples(wisp.keyStrand);
     const around = spread(wisp) * focal;
+    if (missed(samples, cx, cy, cz, ray, leastFocal, reach, around)) continue;
+    const s = samples.points;
     for (let i = 0; i < s.length; i += 3) {
       const px = s[i]!;
       const py = s[i + 1]!;
@@ -55,4 +81,25 @@ export function hairDepthUnder(camera: PerspectiveCamera, width: number, height:
     }
   }
   return best;
+}
+
+/**
+ * Whether no sample in the ball can be under the ring: a wisp far from the
+ * pointer is passed over without projecting its samples. The angle from
+ * the pointer's ray to the ball, times the least CSS px a radian spans,
+ * is no more than how far on screen any sample in the ball lands from the
+ * pointer; the ring is widest at the ball's nearest depth (reach and the
+ * spread's share both shrink with depth). A pixel to spare.
+ */
+function missed(ball: StrandSamples, cx: number, cy: number, cz: number, ray: Vector3, leastFocal: number, reach: (depth: number) => number, around: number): boolean {
+  const vx = ball.x - cx;
+  const vy = ball.y - cy;
+  const vz = ball.z - cz;
+  const distance = Math.hypot(vx, vy, vz);
+  if (!(distance > 2 * ball.r)) return false;
+  const cos = Math.min(1, Math.max(-1, (vx * ray.x + vy * ray.y + vz * ray.z) / distance));
+  const apart = Math.acos(cos) - Math.asin(ball.r / distance);
+  if (!(apart > 0) || apart >= Math.PI / 2) return false;
+  const nearest = distance - ball.r;
+  return leastFocal * apart > reach(nearest) + around / nearest + 1;
 }
