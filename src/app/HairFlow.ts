@@ -146,10 +146,11 @@ export class HairFlow implements ExtraStrands {
   }
 
   private show(style: HairStyle): void {
+    // The workers first: they grow the hair while the rest of the change is seen to here.
+    this.client.update(style, this.previewing);
     this.hair.setColour(style.hair.colour);
     this.hair.setStrandWidth(style.hair.strandWidth);
     this.showTapers(style);
-    this.client.update(style, this.previewing);
     this.requestFrame();
   }
 
