@@ -29,6 +29,14 @@ export interface ArcLengthSamples {
 
 let cubicScratch = new Float64Array(12 * 16);
 
+/** The curve's arc length, metres: sampleByArcLength's `length`, without placing samples (the comb's length fit measures a spline several times a strand). */
+export function splineLength(curve: CatmullRomCurve): number {
+  const segments = curve.count - 1;
+  if (cubicScratch.length < segments * 12) cubicScratch = new Float64Array(segments * 12);
+  writeSegmentCubics(curve, cubicScratch);
+  return buildArcLengthTable(cubicScratch, segments).total;
+}
+
 /** `count` ≥ 2 samples at even arc length (metres) from the first control point to the last. */
 export function sampleByArcLength(curve: CatmullRomCurve, count: number): ArcLengthSamples {
   if (!Number.isInteger(count) || count < 2) throw new RangeError(`need an integer count ≥ 2, got ${count}`);

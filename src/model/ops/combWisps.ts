@@ -1,6 +1,6 @@
 import type { HeadMesh } from '../../geometry/head/HeadMesh';
 import { centripetalCatmullRom } from '../../geometry/spline/catmullRom';
-import { sampleByArcLength } from '../../geometry/spline/sampleByArcLength';
+import { splineLength } from '../../geometry/spline/sampleByArcLength';
 import { deepFreeze } from '../deepFreeze';
 import type { HairStyle, Vec3, Wisp, WispId } from '../HairStyle';
 import { evenlyAlong, StrandTracer } from '../presets/traceStrandPath';
@@ -15,7 +15,7 @@ export const COMB_LIFT = 0.004;
 
 /** Arc length of a key strand as it is drawn: along its spline, not its control polygon. */
 export function keyStrandLength(points: readonly Vec3[]): number {
-  return sampleByArcLength(centripetalCatmullRom(points.flat()), 2).length;
+  return splineLength(centripetalCatmullRom(points.flat()));
 }
 
 /**
