@@ -2,17 +2,14 @@ import { Matrix4, Vector3, type PerspectiveCamera } from 'three';
 import { centripetalCatmullRom } from '../geometry/spline/catmullRom';
 import { sampleByArcLength } from '../geometry/spline/sampleByArcLength';
 import type { Vec3, Wisp } from '../model/HairStyle';
+import { ballOf, type Ball } from '../model/ops/brushes/brushReach';
 
 /** Samples along each key strand that picking looks at: a few per centimetre of a typical strand. */
 const SAMPLES = 24;
 
 /** A key strand's spline samples (xyz), and a ball around them all. */
-interface StrandSamples {
+interface StrandSamples extends Ball {
   readonly points: Float64Array;
-  readonly x: number;
-  readonly y: number;
-  readonly z: number;
-  readonly r: number;
 }
 
 /** Spline samples of a key strand, kept while the key strand (an immutable array) lives. */
@@ -22,16 +19,9 @@ function keyStrandSamples(keyStrand: readonly Vec3[]): StrandSamples {
   let samples = samplesOf.get(keyStrand);
   if (!samples) {
     const points = sampleByArcLength(centripetalCatmullRom(keyStrand.flat()), SAMPLES).positions.slice();
-    let [x, y, z] = [0, 0, 0];
-    const n = points.length / 3;
-    for (let i = 0; i < points.length; i += 3) {
-      x += points[i]! / n;
-      y += points[i + 1]! / n;
-      z += points[i + 2]! / n;
-    }
-    let r2 = 0;
-    for (let i = 0; i < points.length; i += 3) r2 = Math.max(r2, (points[i]! - x) ** 2 + (points[i + 1]! - y) ** 2 + (points[i + 2]! - z) ** 2);
-    samples = { points, x, y, z, r: Math.sqrt(r2) * (1 + 1e-9) + 1e-9 };
+    const { x, y, z, r } = ballOf(points.length / 3, (i, axis) => points[i * 3 + axis]!);
+    // Rounding to spare: the ball must hold every sample.
+    samples = { points, x, y, z, r: r * (1 + 1e-9) + 1e-9 };
     samplesOf.set(keyStrand, samples);
   }
   return samples;

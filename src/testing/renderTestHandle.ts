@@ -1,6 +1,7 @@
 import { Vector3, type WebGLRenderer, type WebGLRenderTarget } from 'three';
 import type { WispId } from '../model/HairStyle';
 import type { StrandPrimitive } from '../render/hair/StrandGeometry';
+import { frameTexel } from '../render/hair/frameSlivers';
 import type { RenderSettings } from '../render/StudioScene';
 import { encodePng, renderViewPixels } from '../render/exportPng';
 import type { PngBackground } from '../io/pngExport';
@@ -233,10 +234,7 @@ export function renderTestHandle(need: () => Studio): RenderTestHandle {
       const width = target.width;
       const wanted = new Uint8Array(target.width * target.height);
       for (const { from, to } of ranges) {
-        for (let i = from - (from & 1); i < to + (to & 1); i++) {
-          const pair = i >> 1;
-          wanted[(2 * Math.floor(pair / width) + (i & 1)) * width + (pair % width)] = 1;
-        }
+        for (let i = from - (from & 1); i < to + (to & 1); i++) wanted[frameTexel(i, width)] = 1;
       }
       let wrongInside = 0;
       let writtenOutside = 0;

@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { frameSlivers } from '../../src/render/hair/frameSlivers';
+import { frameSlivers, frameTexel } from '../../src/render/hair/frameSlivers';
 import { runs } from '../fuzzSettings';
 import type { RowRange } from '../../src/render/hair/RowRanges';
 
@@ -31,18 +31,11 @@ function coverage(corners: Float32Array, count: number, width: number, rows: num
   return hits;
 }
 
-/** Where point `index`'s frame is kept (hair_frame_texel): pairs of points one above the other, `width` pairs a band. */
-function texelOf(index: number, width: number): number {
-  const pair = index >> 1;
-  const row = 2 * Math.floor(pair / width) + (index & 1);
-  return row * width + (pair % width);
-}
-
 /** Each texel of the ranges' points, and of the points paired with them, once. */
 function expected(ranges: readonly RowRange[], width: number, rows: number): number[] {
   const out = new Array<number>(width * rows).fill(0);
   for (const { from, to } of ranges) {
-    for (let i = Math.max(0, from - (from & 1)); i < Math.min(width * rows, to + (to & 1)); i++) out[texelOf(i, width)] = 1;
+    for (let i = Math.max(0, from - (from & 1)); i < Math.min(width * rows, to + (to & 1)); i++) out[frameTexel(i, width)] = 1;
   }
   return out;
 }

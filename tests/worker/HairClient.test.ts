@@ -26,6 +26,16 @@ function client() {
   return { c, idle, arrived };
 }
 
+/** A client that has grown the whole style (its arrivals then cleared), and the style with wisp 1's third control point moved. */
+async function grownThenReshaped() {
+  const grown = client();
+  grown.c.update(style);
+  await grown.idle.whenIdle();
+  grown.arrived.length = 0;
+  const w = style.wisps[1]!;
+  return { ...grown, w, moved: moveControlPoint(style, { wispId: w.id, index: 2, position: [0.01, 0.12, -0.02] }) };
+}
+
 /** A client whose transport keeps every request and answers none. */
 function recording() {
   const sent: HairRequest[] = [];
@@ -48,12 +58,7 @@ describe('the hair client', () => {
   });
 
   it('asks again only for the wisps whose objects changed', async () => {
-    const { c, idle, arrived } = client();
-    c.update(style);
-    await idle.whenIdle();
-    arrived.length = 0;
-    const w = style.wisps[1]!;
-    const moved = moveControlPoint(style, { wispId: w.id, index: 2, position: [0.01, 0.12, -0.02] });
+    const { c, idle, arrived, w, moved } = await grownThenReshaped();
     c.update(moved);
     await idle.whenIdle();
     expect(arrived.map(([id]) => id)).toEqual([w.id]);
@@ -167,12 +172,7 @@ describe('the hair client', () => {
   });
 
   it('while the preview is drawn asks for only the preview strands of a reshaped wisp, and for its others when the preview ends', async () => {
-    const { c, idle, arrived } = client();
-    c.update(style);
-    await idle.whenIdle();
-    arrived.length = 0;
-    const w = style.wisps[1]!;
-    const moved = moveControlPoint(style, { wispId: w.id, index: 2, position: [0.01, 0.12, -0.02] });
+    const { c, idle, arrived, w, moved } = await grownThenReshaped();
     c.update(moved, true);
     await idle.whenIdle();
     const fresh = new HairGenerator(head);

@@ -16,7 +16,7 @@ import {
 import framesFragment from '../../../shaders/strand_frames.frag?raw';
 import framesVertex from '../../../shaders/strand_frames.vert?raw';
 import { registerShaderChunks } from '../shaderChunks';
-import { frameRows, frameSlivers } from './frameSlivers';
+import { frameSlivers } from './frameSlivers';
 import type { RowRange } from './RowRanges';
 import { STRAND_TEXTURE_WIDTH } from './StrandTexture';
 
@@ -79,7 +79,7 @@ export class StrandFrames {
 
   /** Follows the strand texture's row count (the frames of its points take as many rows, rounded up to whole bands); a new target holds nothing until `update` fills it. */
   resize(rows: number): void {
-    const height = frameRows(rows * STRAND_TEXTURE_WIDTH, STRAND_TEXTURE_WIDTH);
+    const height = 2 * Math.ceil(rows / 2);
     if (this.target.height === height) return;
     this.target.dispose();
     this.target = this.makeTarget(height);

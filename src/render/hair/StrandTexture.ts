@@ -4,6 +4,12 @@ import { RowRanges, type RowRange } from './RowRanges';
 /** Texels per row: within every WebGL2's MAX_TEXTURE_SIZE (8192 on SwiftShader). */
 export const STRAND_TEXTURE_WIDTH = 4096;
 
+/** What StrandTexture.upload hands copyTextureToTexture, piece by piece: its image is set to each piece's points. */
+const piece = new DataTexture(null, 1, 1, RGBFormat, FloatType);
+piece.unpackAlignment = 4;
+const pieceRegion = new Box2(new Vector2(0, 0), new Vector2());
+const piecePosition = new Vector2();
+
 /**
  * Every strand point of the hair in one RGB32F texture (12 bytes a point),
  * strand after strand, pulled by the vertex shader by index: no vertex
@@ -90,31 +96,30 @@ export class StrandTexture {
     // of its last: a wisp's preview strands are about a row of points,
     // which whole rows would send twice over.
     for (const { from, to } of written) {
-      let at = from;
-      while (at < to) {
+      for (let at = from; at < to; ) {
         const row = Math.floor(at / STRAND_TEXTURE_WIDTH);
         const column = at - row * STRAND_TEXTURE_WIDTH;
-        const rows = column === 0 ? Math.max(1, Math.floor((to - at) / STRAND_TEXTURE_WIDTH)) : 1;
-        const end = Math.min(to, column === 0 && rows > 1 ? at + rows * STRAND_TEXTURE_WIDTH : (row + 1) * STRAND_TEXTURE_WIDTH);
-        this.send(renderer, at, end, rows);
-        at = end;
+        const whole = column === 0 ? Math.floor((to - at) / STRAND_TEXTURE_WIDTH) : 0;
+        const width = whole > 0 ? STRAND_TEXTURE_WIDTH : Math.min(to, (row + 1) * STRAND_TEXTURE_WIDTH) - at;
+        const rows = Math.max(1, whole);
+        this.send(renderer, at, width, rows);
+        at += width * rows;
       }
     }
     return written;
   }
 
-  /** Points [from, to): `rows` whole rows from a row's start, or else part of one row. */
-  private send(renderer: WebGLRenderer, from: number, to: number, rows: number): void {
-    const width = rows > 1 ? STRAND_TEXTURE_WIDTH : to - from;
+  /** The `rows` × `width` points from point `from` (one row's part, or whole rows from a row's start). */
+  private send(renderer: WebGLRenderer, from: number, width: number, rows: number): void {
     // A CPU-side view of just these points, uploaded with texSubImage2D by
-    // copyTextureToTexture (the view itself is never a texture): the call
-    // is handed these points' bytes, not the whole mirror and an offset.
-    const source = new DataTexture(this.data.subarray(from * 3, to * 3), width, rows, RGBFormat, FloatType);
-    source.unpackAlignment = 4;
-    const region = new Box2(new Vector2(0, 0), new Vector2(width, rows));
+    // copyTextureToTexture (the view itself is never a texture, so one
+    // serves every piece): the call is handed these points' bytes, not the
+    // whole mirror and an offset.
+    piece.image = { data: this.data.subarray(from * 3, (from + width * rows) * 3), width, height: rows };
+    pieceRegion.max.set(width, rows);
     const row = Math.floor(from / STRAND_TEXTURE_WIDTH);
-    renderer.copyTextureToTexture(source, this.texture, region, new Vector2(from - row * STRAND_TEXTURE_WIDTH, row));
-    this.uploaded += (to - from) * 12;
+    renderer.copyTextureToTexture(piece, this.texture, pieceRegion, piecePosition.set(from - row * STRAND_TEXTURE_WIDTH, row));
+    this.uploaded += width * rows * 12;
   }
 
   /** Bytes uploaded since the last call. */

@@ -76,7 +76,8 @@ export function frameSlivers(ranges: readonly RowRange[], width: number, rows: n
   return v;
 }
 
-/** Rows the frames of `points` points take: whole bands of `width` pairs, two rows each. */
-export function frameRows(points: number, width: number): number {
-  return 2 * Math.max(1, Math.ceil(points / (2 * width)));
+/** Texel (row × `width` + column) where point `index`'s frame is kept: hair_frame_texel in hair_frame.glsl, for the tests that read frames back. */
+export function frameTexel(index: number, width: number): number {
+  const pair = index >> 1;
+  return (2 * Math.floor(pair / width) + (index & 1)) * width + (pair % width);
 }

@@ -201,8 +201,7 @@ export class OpacityShadowMaps {
       renderer.render(this.scene, this.camera);
     }
 
-    this.renderLayers(renderer);
-    this.volume.fill(renderer, this.layerTextures());
+    this.volume.fill(renderer, this.renderLayers(renderer));
     this.headProxy.visible = true;
 
     renderer.setRenderTarget(previousTarget);
@@ -232,29 +231,26 @@ export class OpacityShadowMaps {
     renderer.autoClear = previousAutoClear;
   }
 
-  private renderLayers(renderer: WebGLRenderer): void {
+  /** Renders the 16 layers; returns the four textures they are in, four a texture. */
+  private renderLayers(renderer: WebGLRenderer): readonly Texture[] {
     renderer.setClearColor(0x000000, 0);
     if (this.build === 'mrt') {
       this.hairProxy.material = this.mrtMaterial;
       renderer.setRenderTarget(this.mrtTarget);
       renderer.clear(true, false, false);
       renderer.render(this.scene, this.camera);
-    } else {
-      const half = { type: HalfFloatType, depthBuffer: false, minFilter: LinearFilter, magFilter: LinearFilter } as const;
-      this.passTargets ??= Array.from({ length: 4 }, () => new WebGLRenderTarget(this.size, this.size, half));
-      this.hairProxy.material = this.passMaterial;
-      for (let group = 0; group < 4; group++) {
-        this.passMaterial.uniforms.uGroup!.value = group;
-        renderer.setRenderTarget(this.passTargets[group]!);
-        renderer.clear(true, false, false);
-        renderer.render(this.scene, this.camera);
-      }
+      return this.mrtTarget.textures;
     }
-  }
-
-  /** The four targets' textures the layers were last rendered into. */
-  private layerTextures(): Texture[] {
-    return this.build === 'four-pass' && this.passTargets ? this.passTargets.map((t) => t.texture) : this.mrtTarget.textures;
+    const half = { type: HalfFloatType, depthBuffer: false, minFilter: LinearFilter, magFilter: LinearFilter } as const;
+    const targets = (this.passTargets ??= Array.from({ length: 4 }, () => new WebGLRenderTarget(this.size, this.size, half)));
+    this.hairProxy.material = this.passMaterial;
+    for (let group = 0; group < 4; group++) {
+      this.passMaterial.uniforms.uGroup!.value = group;
+      renderer.setRenderTarget(targets[group]!);
+      renderer.clear(true, false, false);
+      renderer.render(this.scene, this.camera);
+    }
+    return targets.map((t) => t.texture);
   }
 
   dispose(): void {

@@ -17,8 +17,9 @@ let cubics = new Float64Array(12 * 16);
  * samples lie on the curve. The old bound (every control point within
  * radius + the longest span) let some 70 of a full head's 160 wisps
  * through a 25 mm dab that touched ten, each then sampled every millimetre.
+ * `widen`: the brush taken as that much wider and deeper (a wisp's spread).
  */
-export function splineMayReach(c: BrushCylinder, curve: CatmullRomCurve): boolean {
+export function splineMayReach(c: BrushCylinder, curve: CatmullRomCurve, widen = 0): boolean {
   const segments = curve.count - 1;
   if (cubics.length < segments * 12) cubics = new Float64Array(segments * 12);
   writeSegmentCubics(curve, cubics);
@@ -39,7 +40,7 @@ export function splineMayReach(c: BrushCylinder, curve: CatmullRomCurve): boolea
       bezier(o, i);
       r2 = Math.max(r2, (_b[0]! - mx) ** 2 + (_b[1]! - my) ** 2 + (_b[2]! - mz) ** 2);
     }
-    if (ballMayReach(c, mx, my, mz, Math.sqrt(r2) + SLACK)) return true;
+    if (ballMayReach(c, mx, my, mz, Math.sqrt(r2) + SLACK + widen)) return true;
   }
   return false;
 }
@@ -58,7 +59,7 @@ function bezier(o: number, i: number): void {
 }
 
 /** A ball holding points: centre and radius, m. */
-interface Ball {
+export interface Ball {
   readonly x: number;
   readonly y: number;
   readonly z: number;
@@ -103,16 +104,21 @@ function rootBall(triangles: readonly number[], centroids: Float64Array): Ball {
 }
 
 function ballAround(triangles: readonly number[], centroids: Float64Array): Ball {
+  return ballOf(triangles.length, (i, axis) => centroids[triangles[i]! * 3 + axis]!);
+}
+
+/** The ball around `count` points' mean that holds them all; `coordinate(i, axis)` is point i's x, y or z. */
+export function ballOf(count: number, coordinate: (i: number, axis: number) => number): Ball {
   let x = 0;
   let y = 0;
   let z = 0;
-  for (const t of triangles) {
-    x += centroids[t * 3]! / triangles.length;
-    y += centroids[t * 3 + 1]! / triangles.length;
-    z += centroids[t * 3 + 2]! / triangles.length;
+  for (let i = 0; i < count; i++) {
+    x += coordinate(i, 0) / count;
+    y += coordinate(i, 1) / count;
+    z += coordinate(i, 2) / count;
   }
   let r2 = 0;
-  for (const t of triangles) r2 = Math.max(r2, (centroids[t * 3]! - x) ** 2 + (centroids[t * 3 + 1]! - y) ** 2 + (centroids[t * 3 + 2]! - z) ** 2);
+  for (let i = 0; i < count; i++) r2 = Math.max(r2, (coordinate(i, 0) - x) ** 2 + (coordinate(i, 1) - y) ** 2 + (coordinate(i, 2) - z) ** 2);
   return { x, y, z, r: Math.sqrt(r2) };
 }
 

@@ -148,9 +148,9 @@ export function strandsUnderBrush(style: HairStyle, dab: BrushDab): StrandUnderB
   const centroids = dab.head.topology.centroids;
   style.wisps.forEach((wisp, index) => {
     const spread = wispSpread(wisp.triangles, centroids);
-    const wide = { ...c, radius: c.radius + spread, depth: c.depth + spread };
-    const curve = mayReach(wide, wisp.keyStrand) ? curveOf(wisp.keyStrand) : null;
-    const byStrand = curve !== null && splineMayReach(wide, curve);
+    // The brush widened by the spread: a ball that reaches radius + spread of the line, and depth + spread behind it.
+    const curve = mayReach(c, wisp.keyStrand, spread) ? curveOf(wisp.keyStrand) : null;
+    const byStrand = curve !== null && splineMayReach(c, curve, spread);
     let rootWeight = 0;
     if (rootsMayReach(c, wisp.triangles, centroids)) {
       for (const t of wisp.triangles) rootWeight = Math.max(rootWeight, radialWeight(c, centroids[t * 3]!, centroids[t * 3 + 1]!, centroids[t * 3 + 2]!));
@@ -175,13 +175,13 @@ export function strandsUnderBrush(style: HairStyle, dab: BrushDab): StrandUnderB
 /**
  * The cheapest test, before the curve is even built: a spline span stays
  * within its chord's length of its ends, so a strand none of whose control
- * points comes within radius + its longest span of the line cannot be under
- * the brush. What passes is tested again, tighter, by splineMayReach.
+ * points comes within radius + `widen` + its longest span of the line cannot
+ * be under the brush. What passes is tested again, tighter, by splineMayReach.
  */
-function mayReach(c: BrushCylinder, points: readonly Vec3[]): boolean {
+function mayReach(c: BrushCylinder, points: readonly Vec3[], widen: number): boolean {
   let span = 0;
   for (let i = 1; i < points.length; i++) span = Math.max(span, distance(points[i - 1]!, points[i]!));
-  const reach = (c.radius + span) ** 2;
+  const reach = (c.radius + widen + span) ** 2;
   return points.some(([x, y, z]) => {
     const dx = x - c.cx;
     const dy = y - c.cy;
