@@ -1,5 +1,5 @@
 import type { Studio } from '../../app/Studio';
-import type { HairStyle } from '../../model/HairStyle';
+import type { HairStyle, WispId } from '../../model/HairStyle';
 import { gpuFinish, hidePanels, settle } from './gpu';
 import { firePointer, scalpPixelToward } from './scalpPixel';
 
@@ -28,7 +28,9 @@ const STROKE_PIXELS = 24;
  * screen: its first dab, untimed), then the next move down timed, from the
  * pointer event to every wisp that dab changed on the GPU (strands and
  * their per-point frames): the preview quarter a stroke draws, as for
- * edit.update_ms; the release times the rest grown as the stroke ends.
+ * edit.update_ms, and like it timed to those strands' arrival, not to the
+ * studio's going idle after (the workers' "done" and a task of waiting);
+ * the release times the rest grown as the stroke ends.
  * Timing a dab inside the stroke, as nearly all of
  * a stroke's dabs are, leaves out what only a stroke's start and end do
  * (Undo and Redo changing state, a page repaint each in software, let
@@ -58,9 +60,22 @@ export async function benchBrushDab(studio: Studio, dabs: number): Promise<Brush
     studio.scene.hair.prepare(renderer);
     gpuFinish(renderer);
   };
-  const changedWisps = (before: HairStyle, after: HairStyle): number => {
+  const changedWisps = (before: HairStyle, after: HairStyle): WispId[] => {
     const old = new Map(before.wisps.map((w) => [w.id, w]));
-    return after.wisps.filter((w) => old.get(w.id) !== w).length;
+    return after.wisps.filter((w) => old.get(w.id) !== w).map((w) => w.id);
+  };
+  /** Resolves once the strands of every wisp in `ids` have reached the renderer (as edit.update_ms waits for its wisp's). */
+  const arrivalOf = (ids: readonly WispId[]): Promise<void> => {
+    const waiting = new Set(ids);
+    if (waiting.size === 0) return Promise.resolve();
+    return new Promise<void>((resolve) => {
+      const off = studio.hair.onStrands((id) => {
+        waiting.delete(id);
+        if (waiting.size > 0) return;
+        off();
+        resolve();
+      });
+    });
   };
   // A dab as most of a stroke's dabs are: with the stroke under way.
   const dab = async (): Promise<{ ms: number; wisps: number; release: number }> => {
@@ -73,9 +88,14 @@ export async function benchBrushDab(studio: Studio, dabs: number): Promise<Brush
     await settle(renderer);
     const t0 = performance.now();
     firePointer(studio, 'pointermove', to, 13);
-    await uploaded();
+    // The op ran in the event: what it changed is known now, and none of it can have arrived yet.
+    const changed = changedWisps(before, studio.store.current);
+    await arrivalOf(changed);
+    studio.scene.hair.prepare(renderer);
+    gpuFinish(renderer);
     const ms = performance.now() - t0;
-    const wisps = changedWisps(before, studio.store.current);
+    await uploaded();
+    const wisps = changed.length;
     // The stroke ends: the strands a stroke does not draw (all but the preview's) grow now.
     const r0 = performance.now();
     firePointer(studio, 'pointerup', to, 13);
