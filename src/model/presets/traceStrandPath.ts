@@ -19,26 +19,6 @@ export interface TraceOptions {
    * curves away beneath it (short hair does not hang free). Default true.
    */
   readonly hang?: boolean;
-  /**
-   * true: where the way it is combed has (almost) no part along the skin,
-   * or turns it back on itself (combed into the head, or toward a point the
-   * comb converges on, as "up" does at the crown), the strand hangs free
-   * from there instead of resting: resting, it wandered to and fro within a
-   * few centimetres, and a comb fitted its length to that pile (long hair
-   * combed up came out a tenth as long). Default false (the presets).
-   */
-  readonly leaveAtSinks?: boolean;
-}
-
-/** Of the way it is combed, the share along the skin below which a strand resting there (leaveAtSinks) hangs instead. */
-const ALONG_SKIN = 0.2;
-/** The cosine between that way and the strand's heading below which it turns it back (leaveAtSinks). */
-const TURNS_BACK = -0.2;
-
-/** Whether a strand heading (dx, dy, dz) lies along the skin of normal n, within 30°: it has left the root and lain down (leaveAtSinks only asks then). */
-function lyingDown(dx: number, dy: number, dz: number, n: Float64Array): boolean {
-  const up = dx * n[0]! + dy * n[1]! + dz * n[2]!;
-  return up * up < 0.25;
 }
 
 const STEP = 0.002;
@@ -134,25 +114,12 @@ export class StrandTracer {
       let [wx, wy, wz] = resting ? options.comb(p, root) : DOWN;
       // Along the skin, never into it.
       const into = wx * n[0]! + wy * n[1]! + wz * n[2]!;
-      const whole = options.leaveAtSinks && resting ? Math.hypot(wx, wy, wz) : 0;
       if (resting || into < 0) {
         wx -= into * n[0]!;
         wy -= into * n[1]!;
         wz -= into * n[2]!;
       }
-      let wl = Math.hypot(wx, wy, wz) || 1;
-      if (whole > 0 && lyingDown(dx, dy, dz, n) && (wl < ALONG_SKIN * whole || wx * dx + wy * dy + wz * dz < TURNS_BACK * wl)) {
-        // No way on along the skin: from here it hangs, as combed hair does past where the comb can take it.
-        resting = false;
-        [wx, wy, wz] = DOWN;
-        const down = wx * n[0]! + wy * n[1]! + wz * n[2]!;
-        if (down < 0) {
-          wx -= down * n[0]!;
-          wy -= down * n[1]!;
-          wz -= down * n[2]!;
-        }
-        wl = Math.hypot(wx, wy, wz) || 1;
-      }
+      const wl = Math.hypot(wx, wy, wz) || 1;
       wx /= wl;
       wy /= wl;
       wz /= wl;
