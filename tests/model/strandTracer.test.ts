@@ -16,11 +16,12 @@ describe('StrandTracer', () => {
         fc.tuple(fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true })),
         fc.array(fc.double({ min: 0.001, max: 0.12, noNaN: true }), { minLength: 1, maxLength: 5 }),
         fc.boolean(),
-        (index, comb, pieces, hem) => {
+        fc.boolean(),
+        (index, comb, pieces, hem, leaveAtSinks) => {
           const t = head.scalpTriangles[index]!;
           const c = head.topology.centroids;
           const root: Vec3 = [c[t * 3]!, c[t * 3 + 1]!, c[t * 3 + 2]!];
-          const options = { lift: 0.004, comb: () => comb as Vec3, hemY: hem ? root[1] - 0.05 : undefined };
+          const options = { lift: 0.004, comb: () => comb as Vec3, hemY: hem ? root[1] - 0.05 : undefined, leaveAtSinks };
           const total = pieces.reduce((a, b) => a + b, 0);
           const tracer = new StrandTracer(head.distance, root, anchorNormal(head, t), options);
           let length = 0;

@@ -108,7 +108,7 @@ export function combKeyStrand(head: HeadMesh, wisp: Wisp, direction: Vec3, targe
   // A traced path does not depend on how long it is traced (a longer one only goes on), so it is
   // traced as far as the fit needs, up to half as long again as the strand, and the share of it
   // the control points span is fitted so that the spline through them is as long as the strand was.
-  const tracer = new StrandTracer(head.distance, root, anchorNormal(head, wisp.triangles[0]!), { lift: COMB_LIFT, comb: () => direction });
+  const tracer = new StrandTracer(head.distance, root, anchorNormal(head, wisp.triangles[0]!), { lift: COMB_LIFT, comb: () => direction, leaveAtSinks: true });
   const limit = target * 1.5 + 0.01;
   tracer.extend(Math.min(limit, target * 1.15 + 0.01));
   const path = new MeasuredPath(tracer, limit);

@@ -19,6 +19,30 @@ export interface TraceOptions {
    * curves away beneath it (short hair does not hang free). Default true.
    */
   readonly hang?: boolean;
+  /**
+   * true: where the way it is combed has (almost) no part along the skin,
+   * or turns it back on itself (combed into the head, or toward a point the
+   * comb converges on, as "up" does at the crown), the strand leaves the
+   * skin there and hangs free: resting, it wandered to and fro within a
+   * few centimetres, and a comb fitted its length to that pile (long hair
+   * combed up came out a tenth as long). Combed upward and out of the skin
+   * there, it stands up the comb's way instead (hair combed up stays up).
+   * Default false (the presets).
+   */
+  readonly leaveAtSinks?: boolean;
+}
+
+/** Of the way it is combed, the share along the skin below which a strand resting there (leaveAtSinks) hangs instead. */
+const ALONG_SKIN = 0.2;
+/** The share of the way it is combed that must point up for a strand with no way on along the skin to stand up it rather than hang (leaveAtSinks). */
+const UPWARD = 0.3;
+/** The cosine between that way and the strand's heading below which it turns it back (leaveAtSinks). */
+const TURNS_BACK = -0.2;
+
+/** Whether a strand heading (dx, dy, dz) lies along the skin of normal n, within 30°: it has left the root and lain down (leaveAtSinks only asks then). */
+function lyingDown(dx: number, dy: number, dz: number, n: Float64Array): boolean {
+  const up = dx * n[0]! + dy * n[1]! + dz * n[2]!;
+  return up * up < 0.25;
 }
 
 const STEP = 0.002;
@@ -72,6 +96,8 @@ export class StrandTracer {
   // Combed hair lies on the head until the head curves away beneath it
   // (the skin faces downward); from there it hangs free under gravity.
   private resting = true;
+  /** Combed upward off the skin where the comb had no way on along it (leaveAtSinks): it goes the comb's way into the air. */
+  private standing = false;
   private steps = 0;
   private stopped = false;
 
@@ -103,23 +129,38 @@ export class StrandTracer {
     const n = _n;
     const m = _m;
     let p = this.p;
-    let { dx, dy, dz, resting } = this;
+    let { dx, dy, dz, resting, standing } = this;
     const steps = Math.ceil(length / STEP);
     let i = this.steps + 1;
     for (; i <= steps && !this.stopped; i++) {
       const travelled = i * STEP;
       gradientInto(grid, p[0], p[1], p[2], n);
       if (resting && n[1]! < -0.2 && options.hang !== false) resting = false;
-      // Where it wants to go: the comb's way while resting, straight down once hanging.
-      let [wx, wy, wz] = resting ? options.comb(p, root) : DOWN;
+      // Where it wants to go: the comb's way while resting (or standing), straight down once hanging.
+      let [wx, wy, wz] = resting || standing ? options.comb(p, root) : DOWN;
       // Along the skin, never into it.
       const into = wx * n[0]! + wy * n[1]! + wz * n[2]!;
+      const whole = options.leaveAtSinks && resting ? Math.hypot(wx, wy, wz) : 0;
       if (resting || into < 0) {
         wx -= into * n[0]!;
         wy -= into * n[1]!;
         wz -= into * n[2]!;
       }
-      const wl = Math.hypot(wx, wy, wz) || 1;
+      let wl = Math.hypot(wx, wy, wz) || 1;
+      if (whole > 0 && lyingDown(dx, dy, dz, n) && (wl < ALONG_SKIN * whole || wx * dx + wy * dy + wz * dz < TURNS_BACK * wl)) {
+        // No way on along the skin. Combed upward and out of it, the strand stands up the comb's way; otherwise it hangs from here.
+        resting = false;
+        [wx, wy, wz] = options.comb(p, root);
+        standing = wy > UPWARD * whole && into > 0;
+        if (!standing) [wx, wy, wz] = DOWN;
+        const toward = wx * n[0]! + wy * n[1]! + wz * n[2]!;
+        if (toward < 0) {
+          wx -= toward * n[0]!;
+          wy -= toward * n[1]!;
+          wz -= toward * n[2]!;
+        }
+        wl = Math.hypot(wx, wy, wz) || 1;
+      }
       wx /= wl;
       wy /= wl;
       wz /= wl;
@@ -166,6 +207,7 @@ export class StrandTracer {
     this.dy = dy;
     this.dz = dz;
     this.resting = resting;
+    this.standing = standing;
   }
 }
 

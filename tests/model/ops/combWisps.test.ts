@@ -6,6 +6,7 @@ import { buildMannequinHead } from '../../../src/geometry/head/mannequin';
 import { emptyStyle, type HairStyle, type Vec3 } from '../../../src/model/HairStyle';
 import { combWisps, createWisp, OpError } from '../../../src/model/ops';
 import { keyStrandLength } from '../../../src/model/ops/combWisps';
+import { PRESETS } from '../../../src/model/presets/presetStyles';
 import { runs, scaledTimeout } from '../../fuzzSettings';
 import { validateStyle } from '../../../src/model/validateStyle';
 import { extremeScalpTriangle, id, isFrozenAll } from '../styleFixtures';
@@ -65,6 +66,25 @@ describe('combWisps', () => {
       }),
       { numRuns: runs(3) },
     );
+  }, scaledTimeout(60_000));
+
+  it('keeps long hair its length where the comb can take it no further along the skin (up over the crown, back into the head, forward into the face): it stands up where combed upward and hangs otherwise', () => {
+    // Resting on the skin there, a strand wandered to and fro and the fitted key strand came out up to 88 % short.
+    const long = PRESETS['long-straight'].build(head);
+    const wisps = long.wisps.filter((_, i) => i % 6 === 0);
+    for (const direction of [[0, 1, 0], [0, 0.2, -1], [0, 0, 1]] as Vec3[]) {
+      const next = combWisps(long, { head, wispIds: wisps.map((w) => w.id), direction });
+      for (const wisp of wisps) {
+        const combed = next.wisps.find((w) => w.id === wisp.id)!;
+        expect(Math.abs(keyStrandLength(combed.keyStrand) / keyStrandLength(wisp.keyStrand) - 1), `${wisp.id} combed ${direction.join(',')}`).toBeLessThan(0.01);
+      }
+    }
+    // Combed up, hair on the crown stands up the way it is combed; combed back over the back of the head, it hangs down it.
+    const top = wisps.reduce((a, b) => (b.keyStrand[0]![1] > a.keyStrand[0]![1] ? b : a));
+    const up = combWisps(long, { head, wispIds: [top.id], direction: [0, 1, 0] }).wisps.find((w) => w.id === top.id)!;
+    expect(up.keyStrand.at(-1)![1]).toBeGreaterThan(top.keyStrand[0]![1] + 0.1);
+    const back = combWisps(long, { head, wispIds: [top.id], direction: [0, 0.2, -1] }).wisps.find((w) => w.id === top.id)!;
+    expect(back.keyStrand.at(-1)![1]).toBeLessThan(top.keyStrand[0]![1] - 0.1);
   }, scaledTimeout(60_000));
 
   it('no wisps named: the same document', () => {
