@@ -39,6 +39,20 @@ const UPWARD = 0.3;
 /** The cosine between that way and the strand's heading below which it turns it back (leaveAtSinks). */
 const TURNS_BACK = -0.2;
 
+/**
+ * Whether the way a strand resting on the skin is combed, (wx, wy, wz) with
+ * `into` = its part along the normal n, leaves it no way on along the skin
+ * (leaveAtSinks): its part along the skin is (almost) nothing, or turns the
+ * heading (dx, dy, dz) back on itself.
+ */
+function noWayOn(wx: number, wy: number, wz: number, into: number, n: Float64Array, dx: number, dy: number, dz: number): boolean {
+  const ax = wx - into * n[0]!;
+  const ay = wy - into * n[1]!;
+  const az = wz - into * n[2]!;
+  const along = Math.hypot(ax, ay, az) || 1;
+  return along < ALONG_SKIN * Math.hypot(wx, wy, wz) || ax * dx + ay * dy + az * dz < TURNS_BACK * along;
+}
+
 /** Whether a strand heading (dx, dy, dz) lies along the skin of normal n, within 30°: it has left the root and lain down (leaveAtSinks only asks then). */
 function lyingDown(dx: number, dy: number, dz: number, n: Float64Array): boolean {
   const up = dx * n[0]! + dy * n[1]! + dz * n[2]!;
@@ -138,29 +152,23 @@ export class StrandTracer {
       if (resting && n[1]! < -0.2 && options.hang !== false) resting = false;
       // Where it wants to go: the comb's way while resting (or standing), straight down once hanging.
       let [wx, wy, wz] = resting || standing ? options.comb(p, root) : DOWN;
+      let into = wx * n[0]! + wy * n[1]! + wz * n[2]!;
+      if (options.leaveAtSinks && resting && lyingDown(dx, dy, dz, n) && noWayOn(wx, wy, wz, into, n, dx, dy, dz)) {
+        // Combed upward and out of the skin, the strand stands up the comb's way; otherwise it hangs from here.
+        resting = false;
+        standing = wy > UPWARD * Math.hypot(wx, wy, wz) && into > 0;
+        if (!standing) {
+          [wx, wy, wz] = DOWN;
+          into = wx * n[0]! + wy * n[1]! + wz * n[2]!;
+        }
+      }
       // Along the skin, never into it.
-      const into = wx * n[0]! + wy * n[1]! + wz * n[2]!;
-      const whole = options.leaveAtSinks && resting ? Math.hypot(wx, wy, wz) : 0;
       if (resting || into < 0) {
         wx -= into * n[0]!;
         wy -= into * n[1]!;
         wz -= into * n[2]!;
       }
-      let wl = Math.hypot(wx, wy, wz) || 1;
-      if (whole > 0 && lyingDown(dx, dy, dz, n) && (wl < ALONG_SKIN * whole || wx * dx + wy * dy + wz * dz < TURNS_BACK * wl)) {
-        // No way on along the skin. Combed upward and out of it, the strand stands up the comb's way; otherwise it hangs from here.
-        resting = false;
-        [wx, wy, wz] = options.comb(p, root);
-        standing = wy > UPWARD * whole && into > 0;
-        if (!standing) [wx, wy, wz] = DOWN;
-        const toward = wx * n[0]! + wy * n[1]! + wz * n[2]!;
-        if (toward < 0) {
-          wx -= toward * n[0]!;
-          wy -= toward * n[1]!;
-          wz -= toward * n[2]!;
-        }
-        wl = Math.hypot(wx, wy, wz) || 1;
-      }
+      const wl = Math.hypot(wx, wy, wz) || 1;
       wx /= wl;
       wy /= wl;
       wz /= wl;

@@ -1,5 +1,6 @@
 import type { Studio } from '../../app/Studio';
 import type { HairStyle, WispId } from '../../model/HairStyle';
+import { strandsArrived } from './arrivals';
 import { gpuFinish, hidePanels, settle } from './gpu';
 import { firePointer, scalpPixelToward } from './scalpPixel';
 
@@ -64,19 +65,6 @@ export async function benchBrushDab(studio: Studio, dabs: number): Promise<Brush
     const old = new Map(before.wisps.map((w) => [w.id, w]));
     return after.wisps.filter((w) => old.get(w.id) !== w).map((w) => w.id);
   };
-  /** Resolves once the strands of every wisp in `ids` have reached the renderer (as edit.update_ms waits for its wisp's). */
-  const arrivalOf = (ids: readonly WispId[]): Promise<void> => {
-    const waiting = new Set(ids);
-    if (waiting.size === 0) return Promise.resolve();
-    return new Promise<void>((resolve) => {
-      const off = studio.hair.onStrands((id) => {
-        waiting.delete(id);
-        if (waiting.size > 0) return;
-        off();
-        resolve();
-      });
-    });
-  };
   // A dab as most of a stroke's dabs are: with the stroke under way.
   const dab = async (): Promise<{ ms: number; wisps: number; release: number }> => {
     const start = studio.store.current;
@@ -90,7 +78,7 @@ export async function benchBrushDab(studio: Studio, dabs: number): Promise<Brush
     firePointer(studio, 'pointermove', to, 13);
     // The op ran in the event: what it changed is known now, and none of it can have arrived yet.
     const changed = changedWisps(before, studio.store.current);
-    await arrivalOf(changed);
+    await strandsArrived(studio, changed);
     studio.scene.hair.prepare(renderer);
     gpuFinish(renderer);
     const ms = performance.now() - t0;

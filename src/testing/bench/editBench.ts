@@ -2,6 +2,7 @@ import type { HeadMesh } from '../../geometry/head/HeadMesh';
 import { emptyStyle, type HairStyle } from '../../model/HairStyle';
 import { createWisp } from '../../model/ops';
 import type { Studio } from '../../app/Studio';
+import { strandsArrived } from './arrivals';
 import { gpuFinish, hidePanels, settle } from './gpu';
 
 /**
@@ -41,13 +42,7 @@ export async function benchEditUpdate(studio: Studio, moves: number): Promise<{ 
   // Software WebGL runs behind the page: let the frames drawn so far finish first.
   gpuFinish(renderer);
   for (let i = 1; i <= moves; i++) {
-    const arrived = new Promise<void>((resolve) => {
-      const off = studio.hair.onStrands((id) => {
-        if (id !== wispId) return;
-        off();
-        resolve();
-      });
-    });
+    const arrived = strandsArrived(studio, [wispId]);
     // As for a brush dab: no repaint of the page left over from before (the first move enabled Undo).
     await settle(renderer);
     const start = performance.now();

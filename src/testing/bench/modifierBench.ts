@@ -2,6 +2,7 @@ import type { Studio } from '../../app/Studio';
 import { defaultModifier } from '../../model/modifiers';
 import { addModifier } from '../../model/ops';
 import { benchWispStyle } from './editBench';
+import { strandsArrived } from './arrivals';
 import { gpuFinish, hidePanels } from './gpu';
 
 /**
@@ -42,13 +43,7 @@ export async function benchModifierDrag(studio: Studio, moves: number): Promise<
     await studio.idle.whenIdle();
     gpuFinish(renderer);
     for (let i = 1; i <= moves; i++) {
-      const arrived = new Promise<void>((resolve) => {
-        const off = studio.hair.onStrands((id) => {
-          if (id !== wispId) return;
-          off();
-          resolve();
-        });
-      });
+      const arrived = strandsArrived(studio, [wispId]);
       const start = performance.now();
       fire('mousemove', window, from + i);
       await arrived;
