@@ -1,4 +1,5 @@
 import { distanceAt, type DistanceGrid } from '../../geometry/head/DistanceGrid';
+import { orientationMatrix } from '../../geometry/head/headOrientation';
 import type { Bounds } from './groomBounds';
 
 /** The units a groom file may have been written in, as metres per file unit. */
@@ -11,20 +12,16 @@ export const GROOM_UPS: readonly GroomUp[] = ['+y', '+z', '+x', '-y', '-z', '-x'
 
 /**
  * The rotation (row-major 3x3) that turns the file's `up` axis to the head's
- * +y and then the whole groom by `turn` degrees about it. With +y up the file's
- * +z faces forward (y-up tools); with +z up its −y does (z-up tools).
+ * +y and then the whole groom by `turn` degrees about it. At no turn the
+ * file's axes stand up as an imported head's do (orientationMatrix): with +y
+ * up its +z faces forward (y-up tools), with +z up its −y does (z-up tools),
+ * and a groom and a head from one scene, given the same up and turn, face
+ * the same way.
  */
 export function orientation(up: GroomUp, turn: number): number[] {
-  // Rows: where the head's x, y, z come from in file coordinates.
-  const basis: Record<GroomUp, number[]> = {
-    '+y': [1, 0, 0, 0, 1, 0, 0, 0, 1],
-    '-y': [1, 0, 0, 0, -1, 0, 0, 0, -1],
-    '+z': [1, 0, 0, 0, 0, 1, 0, -1, 0],
-    '-z': [1, 0, 0, 0, 0, -1, 0, 1, 0],
-    '+x': [0, -1, 0, 1, 0, 0, 0, 0, 1],
-    '-x': [0, 1, 0, -1, 0, 0, 0, 0, 1],
-  };
-  const b = basis[up];
+  const h = orientationMatrix({ up, turn: 0 });
+  // Rows: where the head's x, y, z come from in file coordinates (the affine is column-major).
+  const b = [h[0]!, h[4]!, h[8]!, h[1]!, h[5]!, h[9]!, h[2]!, h[6]!, h[10]!];
   const a = (turn * Math.PI) / 180;
   const c = Math.cos(a);
   const s = Math.sin(a);

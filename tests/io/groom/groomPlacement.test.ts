@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { buildMannequinHead } from '../../../src/geometry/head/mannequin';
 import { distanceAt } from '../../../src/geometry/head/DistanceGrid';
 import { fitGroomToHead, guessUnit, guessUp, orientation, sameFrameAsHead, GROOM_UPS } from '../../../src/io/groom/groomPlacement';
-import { detectHeadOrientation } from '../../../src/geometry/head/headOrientation';
+import { detectHeadOrientation, orientationMatrix, TURNS } from '../../../src/geometry/head/headOrientation';
 import { buildImportedHead } from '../../../src/geometry/head/importedHead';
 import { resampleGroom } from '../../../src/io/groom/resampleGroom';
 
@@ -44,6 +44,17 @@ describe('groom placement', () => {
         expect(y[2]).toBeCloseTo(0, 9);
         const det = m[0]! * (m[4]! * m[8]! - m[5]! * m[7]!) - m[1]! * (m[3]! * m[8]! - m[5]! * m[6]!) + m[2]! * (m[3]! * m[7]! - m[4]! * m[6]!);
         expect(det).toBeCloseTo(1, 9);
+      }
+    }
+  });
+
+  it('stands a groom up as it stands up a head from the same scene, for every up and turn', () => {
+    // A groom set to the up and turn its head was read with must face the way that head does (−x up once faced the back).
+    for (const up of GROOM_UPS) {
+      for (const turn of TURNS) {
+        const h = orientationMatrix({ up, turn });
+        const head = [h[0]!, h[4]!, h[8]!, h[1]!, h[5]!, h[9]!, h[2]!, h[6]!, h[10]!];
+        orientation(up, turn).forEach((v, i) => expect(v, `${up} turned ${turn}: entry ${i}`).toBeCloseTo(head[i]!, 9));
       }
     }
   });
