@@ -7,6 +7,7 @@ import type { LocalStore } from '../io/localStore';
 import type { PresetEntry } from '../io/presets';
 import type { SavedSession } from '../io/savedSession';
 import type { CameraViewName } from '../render/cameraViews';
+import { NO_FLOAT_TARGETS } from '../render/colourTargets';
 import { EditorOverlay } from '../render/EditorOverlay';
 import { loadRenderPreferences, saveRenderPreferences } from '../render/renderPreferences';
 import { StudioScene, type RenderSettings } from '../render/StudioScene';
@@ -239,7 +240,13 @@ export class Studio {
     const stylingBar = new Toolbar(elements.tools, 'Styling', editCommands(this.editor, () => help.toggle(), notify), changes, signal);
 
     keepWheelForScrolling(elements.panels);
-    new RenderPanel(elements.panels, this.scene.settings, { read: () => this.renderStats(), subscribe: (listener) => this.onFrame(listener) }, (c) => this.setRenderSettings(c));
+    new RenderPanel(
+      elements.panels,
+      this.scene.settings,
+      { read: () => this.renderStats(), subscribe: (listener) => this.onFrame(listener) },
+      (c) => this.setRenderSettings(c),
+      this.scene.shadowsAvailable ? null : NO_FLOAT_TARGETS,
+    );
     new WispPanel(elements.panels, wispPanelSource(this.session, this.editorState), wispPanelActions(this.session, this.editorState, head), [
       (folder) => new ModifierStackPanel(folder, modifierPanelSource(this.session, this.editorState), modifierPanelActions(this.session, this.editorState, this.editor, notify)),
     ]);

@@ -6,6 +6,7 @@ import type { StrandPrimitive } from './hair/StrandGeometry';
 import { HeadModel } from './HeadModel';
 import { DEFAULT_KEY_LIGHT, StudioLighting, type KeyLightAngles } from './lighting/StudioLighting';
 import { ANTI_ALIASING, type AntiAliasing } from './post/FramePipeline';
+import { drawsIntoHalfFloat } from './colourTargets';
 import { screenRect } from './post/screenRect';
 import { OpacityShadowMaps, type LayerPlacement, type ShadowMapBuild } from './shadows/OpacityShadowMaps';
 import type { OffscreenFrame, Viewport } from './Viewport';
@@ -48,6 +49,8 @@ export class StudioScene {
   readonly headModel: HeadModel;
   readonly hair: HairStrands;
   readonly shadows: OpacityShadowMaps;
+  /** Whether the GPU can draw the opacity maps (half-float targets): without, the hair is drawn unshadowed whatever the settings say. */
+  readonly shadowsAvailable: boolean;
   private current: RenderSettings = DEFAULT_RENDER_SETTINGS;
   private builtFor = '';
   /** The points' light was worked out without the maps (shadows were off): look it up again. */
@@ -62,6 +65,7 @@ export class StudioScene {
     private readonly viewport: Viewport,
     head: HeadMesh,
   ) {
+    this.shadowsAvailable = drawsIntoHalfFloat(viewport.renderer);
     this.hair = new HairStrands(this.lighting.uniforms);
     this.headModel = new HeadModel(head, this.lighting.uniforms);
     this.shadows = new OpacityShadowMaps(SHADOW_MAP_SIZE, this.hair.mesh.geometry, this.hair.ribbonUniforms, this.headModel.mesh.geometry);
@@ -115,7 +119,7 @@ export class StudioScene {
     if (shadowsChanged) {
       this.relightPending = true;
       for (const material of [...this.hair.materials, this.headModel.mesh.material, this.hair.frames.material]) {
-        if (next.shadows) material.defines.HAIR_SHADOWS = 1;
+        if (this.shadowed(next)) material.defines.HAIR_SHADOWS = 1;
         else delete material.defines.HAIR_SHADOWS;
         if (next.placement === 'deep') material.defines.OSM_DEEP = 1;
         else delete material.defines.OSM_DEEP;
@@ -123,6 +127,11 @@ export class StudioScene {
       }
     }
     this.viewport.frames.request();
+  }
+
+  /** Whether the hair is drawn shadowed: asked for, and possible here. */
+  private shadowed(settings: RenderSettings): boolean {
+    return settings.shadows && this.shadowsAvailable;
   }
 
   /** Preview quality while something moves (camera, edit); full quality when it stops (and nothing holds the preview). */
@@ -222,7 +231,7 @@ export class StudioScene {
     this.hair.prepare(renderer);
     // While something moves the maps wait; they depend on the hair, the light
     // and how they are made, not on the camera.
-    if (!this.current.shadows || this.hair.previewing) return;
+    if (!this.shadowed(this.current) || this.hair.previewing) return;
     // Hidden hair casts no shadow on the skin.
     this.shadows.hairCasts = this.hair.visible;
     const key = `${this.hair.version}|${this.lighting.version}|${this.current.build}|${this.current.placement}|${this.hair.visible}`;

@@ -1,4 +1,5 @@
-import { Color, HalfFloatType, LinearFilter, NearestFilter, UnsignedByteType, WebGLRenderTarget } from 'three';
+import { Color, LinearFilter, NearestFilter, UnsignedByteType, WebGLRenderTarget } from 'three';
+import { frameTargetType } from './colourTargets';
 import { checkExportSize, EXPORT_SUPERSAMPLE, EXPORT_TILE_LIMIT, exportLayout } from './exportTiles';
 import { SCREEN_ONLY, type Viewport } from './Viewport';
 import type { PngExportRequest } from '../io/pngExport';
@@ -48,7 +49,7 @@ export function renderViewPixels(viewport: Viewport, options: PngExportOptions):
   const sceneHeight = layout.tileHeight * f;
   const tiled = layout.tiles.length > 1;
 
-  const raster = new WebGLRenderTarget(sceneWidth, sceneHeight, { type: HalfFloatType, depthBuffer: true, minFilter: LinearFilter, magFilter: LinearFilter });
+  const raster = new WebGLRenderTarget(sceneWidth, sceneHeight, { type: frameTargetType(renderer), depthBuffer: true, minFilter: LinearFilter, magFilter: LinearFilter });
   const resolved = new WebGLRenderTarget(layout.tileWidth, layout.tileHeight, { type: UnsignedByteType, depthBuffer: false, minFilter: NearestFilter, magFilter: NearestFilter });
   const rgba = new Uint8Array(width * height * 4);
   const readback = new Uint8Array(layout.tileWidth * layout.tileHeight * 4);

@@ -61,14 +61,21 @@ export class RenderPanel {
   private readonly stats: RenderStats = { strands: '', segments: '', drawnAs: '', gpuMemory: '', timing: '' };
   private readonly statControllers: Array<{ updateDisplay(): unknown }> = [];
 
-  constructor(container: HTMLElement, settings: RenderPanelSettings, stats: RenderStatsSource, onChange: (changes: Partial<RenderPanelSettings>) => void) {
+  /** `shadowsUnavailable`: why this GPU draws no shadows (null where it does): the shadow controls are then shown off and disabled, with the reason. */
+  constructor(
+    container: HTMLElement,
+    settings: RenderPanelSettings,
+    stats: RenderStatsSource,
+    onChange: (changes: Partial<RenderPanelSettings>) => void,
+    shadowsUnavailable: string | null = null,
+  ) {
     this.gui = new GUI({ container, title: 'Render' });
     this.gui.domElement.id = 'render-panel';
     // On a narrow window the panel starts folded, leaving the view to the head.
     if (window.innerWidth < 800) this.gui.close();
     this.model = {
       shading: settings.shading,
-      shadows: settings.shadows,
+      shadows: settings.shadows && shadowsUnavailable === null,
       placement: settings.placement,
       build: settings.build,
       antiAliasing: settings.antiAliasing,
@@ -83,15 +90,24 @@ export class RenderPanel {
       .onChange((v: RenderPanelSettings['shading']) => onChange({ shading: v }));
     this.gui.add(this.model, 'antiAliasing', AA_LABELS).name('Anti-aliasing').onChange((v: AntiAliasing) => onChange({ antiAliasing: v }));
     const shadowFolder = this.gui.addFolder('Shadows');
-    shadowFolder.add(this.model, 'shadows').name('Self-shadowing').onChange((v: boolean) => onChange({ shadows: v }));
-    shadowFolder
-      .add(this.model, 'placement', { 'Opacity maps': 'uniform', 'Deep opacity maps': 'deep' })
-      .name('Layers')
-      .onChange((v: RenderPanelSettings['placement']) => onChange({ placement: v }));
-    shadowFolder
-      .add(this.model, 'build', { 'One pass (MRT)': 'mrt', 'Four passes': 'four-pass' })
-      .name('16 layers in')
-      .onChange((v: RenderPanelSettings['build']) => onChange({ build: v }));
+    const shadowControls = [
+      shadowFolder.add(this.model, 'shadows').name('Self-shadowing').onChange((v: boolean) => onChange({ shadows: v })),
+      shadowFolder
+        .add(this.model, 'placement', { 'Opacity maps': 'uniform', 'Deep opacity maps': 'deep' })
+        .name('Layers')
+        .onChange((v: RenderPanelSettings['placement']) => onChange({ placement: v })),
+      shadowFolder
+        .add(this.model, 'build', { 'One pass (MRT)': 'mrt', 'Four passes': 'four-pass' })
+        .name('16 layers in')
+        .onChange((v: RenderPanelSettings['build']) => onChange({ build: v })),
+    ];
+    if (shadowsUnavailable !== null) {
+      for (const control of shadowControls) control.disable();
+      const note = document.createElement('p');
+      note.className = 'panel-note';
+      note.textContent = shadowsUnavailable;
+      shadowFolder.$children.prepend(note);
+    }
     const lightFolder = this.gui.addFolder('Key light');
     lightFolder.add(this.model, 'azimuth', -180, 180, 1).name('Around (°)').onChange(light);
     lightFolder.add(this.model, 'elevation', -30, 89, 1).name('Height (°)').onChange(light);

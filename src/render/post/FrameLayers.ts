@@ -1,6 +1,7 @@
-import { Color, DepthTexture, GLSL3, HalfFloatType, LinearFilter, NoBlending, RawShaderMaterial, WebGLRenderTarget, type Camera, type Object3D, type Scene, type Texture, type WebGLRenderer } from 'three';
+import { Color, DepthTexture, GLSL3, LinearFilter, NoBlending, RawShaderMaterial, WebGLRenderTarget, type Camera, type Object3D, type Scene, type Texture, type WebGLRenderer } from 'three';
 import fullscreenVertex from '../../../shaders/post/fullscreen.vert?raw';
 import layersFragment from '../../../shaders/post/layers.frag?raw';
+import { frameTargetType } from '../colourTargets';
 import type { FrameRedraw } from '../FrameChanges';
 import { FullscreenQuad } from './FullscreenQuad';
 
@@ -69,7 +70,7 @@ export class FrameLayers {
    * Returns the frame's texture, linear, for the output pass.
    */
   render(renderer: WebGLRenderer, parts: FrameParts, camera: Camera, width: number, height: number, redraw: FrameRedraw, run: (name: string, pass: () => void) => void): Texture {
-    if (this.resize(width, height)) redraw = 'all';
+    if (this.resize(renderer, width, height)) redraw = 'all';
     const head = this.head!;
     const hair = this.hair!;
     const frame = this.frame!;
@@ -153,13 +154,14 @@ export class FrameLayers {
   }
 
   /** Makes the targets for this size if they are not; whether it did. */
-  private resize(width: number, height: number): boolean {
+  private resize(renderer: WebGLRenderer, width: number, height: number): boolean {
     const key = `${width}x${height}`;
     if (this.key === key && this.frame) return false;
     this.dispose();
     const depth = new DepthTexture(width, height);
+    const type = frameTargetType(renderer);
     const layer = (): WebGLRenderTarget =>
-      new WebGLRenderTarget(width, height, { type: HalfFloatType, depthBuffer: true, depthTexture: depth, minFilter: LinearFilter, magFilter: LinearFilter });
+      new WebGLRenderTarget(width, height, { type, depthBuffer: true, depthTexture: depth, minFilter: LinearFilter, magFilter: LinearFilter });
     this.depth = depth;
     this.head = layer();
     this.hair = layer();

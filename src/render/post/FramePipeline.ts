@@ -1,6 +1,5 @@
 import {
   GLSL3,
-  HalfFloatType,
   LinearFilter,
   RawShaderMaterial,
   Vector2,
@@ -11,6 +10,7 @@ import {
 } from 'three';
 import fullscreenVertex from '../../../shaders/post/fullscreen.vert?raw';
 import outputFragment from '../../../shaders/post/output.frag?raw';
+import { frameTargetType } from '../colourTargets';
 import type { FrameRedraw } from '../FrameChanges';
 import type { PassTimer } from '../PassTimer';
 import { FrameLayers, type FrameParts, type LayerDraws } from './FrameLayers';
@@ -96,7 +96,7 @@ export class FramePipeline {
     let source: Texture;
     if (this.mode === 'msaa4') {
       this.layers.dispose();
-      const target = this.multisampledTargetFor(width, height);
+      const target = this.multisampledTargetFor(renderer, width, height);
       run('scene', () => {
         renderer.setRenderTarget(target);
         renderer.render(parts.scene, camera);
@@ -188,12 +188,12 @@ export class FramePipeline {
     this.quad.draw(renderer, material, into, rect);
   }
 
-  private multisampledTargetFor(width: number, height: number): WebGLRenderTarget {
+  private multisampledTargetFor(renderer: WebGLRenderer, width: number, height: number): WebGLRenderTarget {
     const key = `${width}x${height}`;
     if (!this.multisampled || this.multisampledKey !== key) {
       this.multisampled?.dispose();
       this.multisampled = new WebGLRenderTarget(width, height, {
-        type: HalfFloatType,
+        type: frameTargetType(renderer),
         samples: 4,
         depthBuffer: true,
         minFilter: LinearFilter,
