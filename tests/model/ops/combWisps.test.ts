@@ -87,6 +87,25 @@ describe('combWisps', () => {
     expect(back.keyStrand.at(-1)![1]).toBeLessThan(top.keyStrand[0]![1] - 0.1);
   }, scaledTimeout(60_000));
 
+  it('keeps long hair its length within 1 % over a hundred random strokes, each combing some of six wisps from crown to nape', () => {
+    // Long strands reach the places short ones never do: over the crown, round the back, into the face and shoulders.
+    const long = PRESETS['long-straight'].build(head);
+    const byHeight = [...long.wisps].sort((a, b) => b.keyStrand[0]![1] - a.keyStrand[0]![1]);
+    const picked = [0, 1, 2, 3, 4, 5].map((k) => byHeight[Math.floor((k * (byHeight.length - 1)) / 5)]!);
+    const doc0 = { ...long, wisps: picked };
+    const before = picked.map((w) => keyStrandLength(w.keyStrand));
+    const direction = fc.tuple(fc.integer({ min: -100, max: 100 }), fc.integer({ min: -100, max: 100 }), fc.integer({ min: -100, max: 100 })).filter(([x, y, z]) => Math.hypot(x, y, z) > 10);
+    const stroke = fc.record({ direction, wisps: fc.subarray([0, 1, 2, 3, 4, 5], { minLength: 1 }) });
+    fc.assert(
+      fc.property(fc.array(stroke, { minLength: 100, maxLength: 100 }), (strokes) => {
+        let doc = doc0;
+        for (const { direction: [x, y, z], wisps } of strokes) doc = combWisps(doc, { head, wispIds: wisps.map((i) => doc.wisps[i]!.id), direction: [x, y, z] });
+        doc.wisps.forEach((w, i) => expect(Math.abs(keyStrandLength(w.keyStrand) / before[i]! - 1), `${w.id}`).toBeLessThan(0.01));
+      }),
+      { numRuns: runs(1) },
+    );
+  }, scaledTimeout(120_000));
+
   it('no wisps named: the same document', () => {
     expect(combWisps(style, { head, wispIds: [], direction: [0, -1, 0] })).toBe(style);
   });
