@@ -92,7 +92,7 @@ describe('combWisps', () => {
     const long = PRESETS['long-straight'].build(head);
     const byHeight = [...long.wisps].sort((a, b) => b.keyStrand[0]![1] - a.keyStrand[0]![1]);
     const picked = [0, 1, 2, 3, 4, 5].map((k) => byHeight[Math.floor((k * (byHeight.length - 1)) / 5)]!);
-    const doc0 = { ...long, wisps: picked };
+    const doc0: HairStyle = { ...long, wisps: picked };
     const before = picked.map((w) => keyStrandLength(w.keyStrand));
     const direction = fc.tuple(fc.integer({ min: -100, max: 100 }), fc.integer({ min: -100, max: 100 }), fc.integer({ min: -100, max: 100 })).filter(([x, y, z]) => Math.hypot(x, y, z) > 10);
     const stroke = fc.record({ direction, wisps: fc.subarray([0, 1, 2, 3, 4, 5], { minLength: 1 }) });
