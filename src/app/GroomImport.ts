@@ -10,6 +10,8 @@ import { coveringWidthScale, rootDensity } from '../io/groom/groomCoverage';
 import type { HairStyle, Vec3 } from '../model/HairStyle';
 import { followGuides } from '../model/ops';
 import { GROOM_KEY } from './groomFiles';
+import type { KeptGroomFile, KeptGroomView } from '../io/groom/keptGroom';
+import type { GroomKeeping } from './GroomKeeper';
 import type { ExtraStrands } from './HairFlow';
 import type { IdleTracker } from './IdleTracker';
 import type { StyleStore } from './StyleStore';
@@ -30,6 +32,8 @@ export interface GroomImportHost {
   readonly applyEdit: (label: string, edit: (style: HairStyle) => HairStyle) => boolean;
   /** cm²: the Fill size, which wisps grown from the groom take. */
   readonly wispArea: () => number;
+  /** Where the groom is kept for the next visit (absent: it is not kept). */
+  readonly keeping?: GroomKeeping;
 }
 
 /** What is imported now, for the test handle and the panel. */
@@ -95,6 +99,7 @@ export class GroomImport {
       if (!read.ok) return this.refuse(read.message);
       const placement = fitGroomToHead(read.roots, read.summary.bounds, read.summary.hang, this.target());
       this.current = { file: file.name, summary: read.summary, roots: read.roots, placement, styledShown: true, density: 0, widthScale: 1, widthChosen: false };
+      this.host.keeping?.keepFile(file);
       await this.place(placement, progress);
       this.showPanel();
       const unit = placement.frame ? 'placed in the head’s frame (both files come from one scene)' : placement.unit === 'fitted' ? `scaled by ${placement.scale.toPrecision(3)} to a head's size` : `read in ${placement.unit}`;
@@ -136,6 +141,7 @@ export class GroomImport {
         this.host.hair.draw(GROOM_KEY, placed);
         this.placed = placed;
         this.coverScalp(placed.positions, placed.pointsPerStrand);
+        this.keep();
       } catch (error) {
         this.host.notify(`The groom could not be drawn: ${error instanceof Error ? error.message : String(error)}`);
       } finally {
@@ -184,6 +190,7 @@ export class GroomImport {
     if (!this.current) return;
     this.current = { ...this.current, styledShown: on };
     this.host.hair.showOnly(on ? null : GROOM_KEY);
+    this.keep();
   }
 
   /** Downloads the groom as `.hair`, written from the file's own numbers (not the placed ones). */
@@ -252,10 +259,12 @@ export class GroomImport {
     const widthScale = Math.min(100, Math.max(0.05, (micrometres * 1e-6) / this.host.store.current.hair.strandWidth));
     this.current = { ...current, widthScale, widthChosen: true };
     this.host.hair.setWidthScale(GROOM_KEY, widthScale);
+    this.keep();
   }
 
   remove(): void {
     if (!this.current) return;
+    this.host.keeping?.forget();
     this.current = null;
     this.placed = null;
     this.host.hair.showOnly(null);
@@ -263,6 +272,48 @@ export class GroomImport {
     this.host.hair.draw(GROOM_KEY, null);
     this.panel?.dispose();
     this.panel = null;
+  }
+
+  /**
+   * Brings back the groom kept from the last visit, shown as it was left
+   * (on another head, fitted to this one afresh); resolves whether it was
+   * shown. A kept file that no longer reads is let go, with a message: the
+   * style is untouched either way.
+   */
+  async restore(kept: KeptGroomFile, view: KeptGroomView | null): Promise<boolean> {
+    const end = this.host.idle.begin();
+    const letGo = (why: string): false => {
+      this.host.keeping?.forget();
+      this.host.notify(`The groom ${kept.name} kept from your last visit could not be shown again (${why}); it is no longer kept. Your style is unchanged.`);
+      return false;
+    };
+    try {
+      const bytes = new Uint8Array(await kept.blob.arrayBuffer());
+      const read = await this.client.read(bytes, kept.name);
+      if (!read.ok) return letGo(read.message);
+      const here = view !== null && view.headId === this.head.id;
+      const placement = here ? view.placement : fitGroomToHead(read.roots, read.summary.bounds, read.summary.hang, this.target());
+      const styledShown = view?.styledShown ?? true;
+      this.current = { file: kept.name, summary: read.summary, roots: read.roots, placement, styledShown, density: 0, widthScale: view?.widthScale ?? 1, widthChosen: view?.widthChosen ?? false };
+      await this.place(placement);
+      if (this.current?.file !== kept.name || !this.placed) return false;
+      this.showPanel();
+      if (!styledShown) this.host.hair.showOnly(GROOM_KEY);
+      this.host.notify(`Brought back the groom ${kept.name} from your last visit${here ? '' : ', fitted to this head'}.`);
+      return true;
+    } catch (error) {
+      return letGo(error instanceof Error ? error.message : String(error));
+    } finally {
+      end();
+    }
+  }
+
+  /** Tells the keeper how the groom is shown now. */
+  private keep(): void {
+    const current = this.current;
+    if (!current) return;
+    const { placement, widthScale, widthChosen, styledShown } = current;
+    this.host.keeping?.keepView({ headId: this.head.id, placement, widthScale, widthChosen, styledShown });
   }
 
   private target(): PlacementTarget {

@@ -8,6 +8,7 @@ import { showProblem } from '../ui/Dialogs';
 import { download } from '../ui/download';
 import type { ToolbarItem } from '../ui/Toolbar';
 import type { GroomImport, GroomImportHost, ImportedGroomState } from './GroomImport';
+import type { KeptGroom } from './GroomKeeper';
 import { GROOM_EXTENSIONS, GROOM_FORMATS_TEXT, isGroomFile, plyHoldsStrands } from './groomFiles';
 import type { ExtraStrands } from './HairFlow';
 import { HEAD_FILE_EXTENSIONS, isHeadFile } from './HeadLibrary';
@@ -61,6 +62,27 @@ export class Interchange {
   grooms(): Promise<GroomImport> {
     this.groomImport ??= import('./GroomImport').then(({ GroomImport }) => (this.loadedGroom = new GroomImport(this.host)));
     return this.groomImport;
+  }
+
+  /**
+   * Shows again the groom kept from the last visit, if there is one (the
+   * groom import loads only then); the studio counts as busy until it is
+   * drawn or has said why it is not.
+   */
+  async restoreKeptGroom(kept: Promise<KeptGroom>): Promise<void> {
+    const end = this.host.idle.begin();
+    try {
+      const found = await kept;
+      if (found === null) return;
+      if ('problem' in found) {
+        this.host.keeping?.forget();
+        this.host.notify(`The groom kept from your last visit could not be read (${found.problem}); it is no longer kept. Your style is unchanged.`);
+        return;
+      }
+      await (await this.grooms()).restore(found.file, found.view);
+    } finally {
+      end();
+    }
   }
 
   /** Whether this file is one Import takes (the rest are styles). */

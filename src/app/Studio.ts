@@ -8,6 +8,7 @@ import type { PresetEntry } from '../io/presets';
 import type { SavedSession } from '../io/savedSession';
 import type { CameraViewName } from '../render/cameraViews';
 import { NO_FLOAT_TARGETS } from '../render/colourTargets';
+import { GroomKeeper } from './GroomKeeper';
 import { EditorOverlay } from '../render/EditorOverlay';
 import { loadRenderPreferences, saveRenderPreferences } from '../render/renderPreferences';
 import { StudioScene, type RenderSettings } from '../render/StudioScene';
@@ -201,8 +202,11 @@ export class Studio {
       canvasSize: () => ({ width: canvas.width, height: canvas.height }),
       renderPng: async (request) => (await import('../render/exportPng')).renderViewToPng(this.viewport, request),
       switchHead: (imported) => this.heads.moveTo(imported.head, imported.record, imported.record.name),
+      keeping: new GroomKeeper(start.localStore, notify, this.idle),
     });
     const interchange = this.interchange;
+    // The groom imported on the last visit comes back with the work.
+    void interchange.restoreKeptGroom(GroomKeeper.load(start.localStore));
     new FileDrop(
       elements.root,
       [

@@ -1,5 +1,5 @@
 /**
- * A few named strings kept in the browser's IndexedDB (no size limit worth
+ * A few named records kept in the browser's IndexedDB (no size limit worth
  * the name, unlike localStorage's 5 MB, and writes do not block the page).
  */
 const DATABASE = 'hair-studio';
@@ -42,10 +42,21 @@ export class LocalStore {
     const db = await this.open();
     const tx = db.transaction(STORE, 'readwrite');
     tx.objectStore(STORE).put(value, key);
-    await new Promise<void>((resolve, reject) => {
-      tx.oncomplete = () => resolve();
-      tx.onerror = () => reject(tx.error ?? new Error('the browser storage refused the write'));
-      tx.onabort = () => reject(tx.error ?? new Error('the browser storage refused the write (it may be full)'));
-    });
+    await committed(tx);
   }
+
+  async delete(key: string): Promise<void> {
+    const db = await this.open();
+    const tx = db.transaction(STORE, 'readwrite');
+    tx.objectStore(STORE).delete(key);
+    await committed(tx);
+  }
+}
+
+function committed(tx: IDBTransaction): Promise<void> {
+  return new Promise<void>((resolve, reject) => {
+    tx.oncomplete = () => resolve();
+    tx.onerror = () => reject(tx.error ?? new Error('the browser storage refused the write'));
+    tx.onabort = () => reject(tx.error ?? new Error('the browser storage refused the write (it may be full)'));
+  });
 }
