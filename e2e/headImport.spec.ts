@@ -2,37 +2,12 @@ import { existsSync, readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { expect, test, type Page } from '@playwright/test';
 import { drag, growWispAt, press } from './editing';
-import { canvasPixels, dropFile, idle, meanColour, openStudio, studioState } from './studio';
+import { canvasPixels, dropFile, idle, meanColour, objFile, openStudio, restarted, studioState } from './studio';
 
 const DATA = resolve(process.cwd(), '../shared/data');
 const HEAD = resolve(DATA, 'heads/LeePerrySmith.glb');
 if (!existsSync(HEAD)) console.log(`head import tests with the scanned head skip: ${HEAD} is absent`);
 
-
-/**
- * Runs `action`, which moves the studio to another head or scalp, and waits
- * for the new studio to start on the same page (no page load: a mark left
- * on the window is still there) and go quiet.
- */
-async function restarted(page: Page, action: () => Promise<unknown>): Promise<void> {
-  const before = await page.evaluate(() => {
-    (window as unknown as { samePage: boolean }).samePage = true;
-    return window.__hair!.starts;
-  });
-  await action();
-  await page.waitForFunction((n) => window.__hair!.starts > n, before);
-  await page.evaluate(() => window.__hair!.ready);
-  expect(await page.evaluate(() => (window as unknown as { samePage?: boolean }).samePage)).toBe(true);
-  await idle(page);
-}
-
-/** The mesh as an OBJ file whose vertices are `place(x, y, z)` of the mesh's: the same head as another tool would write it. */
-function objFile(raw: { positions: Float32Array; indices: Uint32Array }, place: (x: number, y: number, z: number) => readonly number[]): Uint8Array {
-  const lines: string[] = [];
-  for (let i = 0; i < raw.positions.length; i += 3) lines.push(`v ${place(raw.positions[i]!, raw.positions[i + 1]!, raw.positions[i + 2]!).join(' ')}`);
-  for (let i = 0; i < raw.indices.length; i += 3) lines.push(`f ${raw.indices[i]! + 1} ${raw.indices[i + 1]! + 1} ${raw.indices[i + 2]! + 1}`);
-  return new TextEncoder().encode(lines.join('\n'));
-}
 
 /** The Head panel's control named `name`: its menu, or its number field. */
 function headControl(page: Page, name: string, kind: 'select' | 'input' = 'select') {

@@ -1,6 +1,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import { writeHair } from '../src/io/groom/writeHair';
-import { dropFile, idle, studioState } from './studio';
+import { buildMannequinHead } from '../src/geometry/head/mannequin';
+import { dropFile, idle, objFile, restarted, studioState } from './studio';
 
 /** A cap of 300 strands, 20 cm long, hanging from around the crown (metres, y up): a groom of the kind other tools write. */
 function capGroom(): Uint8Array {
@@ -98,4 +99,29 @@ test('a kept groom that no longer reads is let go with a message, and the studio
   // Let go: the next visit does not try again.
   await openAgain(page);
   await expect(page.locator('#notice')).not.toContainText('broken.hair');
+});
+
+test('moving to another head brings the groom along, fitted to the new head', async ({ page }) => {
+  test.setTimeout(240_000);
+  await page.goto('/?style=empty');
+  await page.waitForFunction(() => window.__hair !== undefined);
+  await page.evaluate(() => window.__hair!.ready);
+  await idle(page);
+  await dropFile(page, capGroom(), 'cap.hair');
+  await expect.poll(() => groom(page)).not.toBeNull();
+  await idle(page);
+  const fitted = (await groom(page))!;
+  // Moved 2 cm up by hand: on this head. On another, the groom is fitted to it afresh.
+  await page.evaluate(([sc, o]) => window.__hair!.interchange.placeGroom(sc, o), [fitted.scale, [fitted.offset[0], fitted.offset[1] + 0.02, fitted.offset[2]]] as const);
+  await idle(page);
+  // The mannequin as another tool would write it: a head of its own, imported.
+  const mannequin = buildMannequinHead();
+  await restarted(page, () => dropFile(page, objFile(mannequin, (x, y, z) => [x, y, z]), 'same-shape.obj'));
+  expect((await studioState(page)).head.key).not.toBe('mannequin');
+  const after = await groom(page);
+  expect(after, 'the groom came along').not.toBeNull();
+  expect(after!).toMatchObject({ file: 'cap.hair', strands: 300, drawnStrands: 300 });
+  await expect(page.locator('#notice')).toContainText('Brought back the groom cap.hair from your last visit, fitted to this head');
+  // A head of the same shape: fitted where it was first fitted, not where the hand put it on the old one.
+  expect(Math.abs(after!.offset[1] - fitted.offset[1]), 'fitted afresh').toBeLessThan(0.005);
 });
