@@ -1,7 +1,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import { writeHair } from '../src/io/groom/writeHair';
 import { buildMannequinHead } from '../src/geometry/head/mannequin';
-import { dropFile, idle, objFile, restarted, studioState } from './studio';
+import { dropFile, idle, objFile, openStudio, restarted, studioState } from './studio';
 
 /** A cap of 300 strands, 20 cm long, hanging from around the crown (metres, y up): a groom of the kind other tools write. */
 function capGroom(): Uint8Array {
@@ -29,6 +29,15 @@ async function groom(page: Page) {
   return page.evaluate(() => window.__hair!.interchange.groom());
 }
 
+/** A bald head with the cap imported on it; resolves the groom as drawn. */
+async function capImported(page: Page) {
+  await openStudio(page, '/?style=empty');
+  await dropFile(page, capGroom(), 'cap.hair');
+  await expect.poll(() => groom(page)).not.toBeNull();
+  await idle(page);
+  return (await groom(page))!;
+}
+
 async function openAgain(page: Page): Promise<void> {
   await page.reload();
   await page.waitForFunction(() => window.__hair !== undefined);
@@ -37,14 +46,7 @@ async function openAgain(page: Page): Promise<void> {
 }
 
 test('an imported groom comes back after a reload, placed and shown as it was left, until it is removed', async ({ page }) => {
-  await page.goto('/?style=empty');
-  await page.waitForFunction(() => window.__hair !== undefined);
-  await page.evaluate(() => window.__hair!.ready);
-  await idle(page);
-  await dropFile(page, capGroom(), 'cap.hair');
-  await expect.poll(() => groom(page)).not.toBeNull();
-  await idle(page);
-  const imported = (await groom(page))!;
+  const imported = await capImported(page);
   expect(imported).toMatchObject({ file: 'cap.hair', strands: 300, drawnStrands: 300, styledShown: true });
   // Moved by hand, and shown alone: what a reload used to throw away.
   const offset: [number, number, number] = [imported.offset[0] + 0.004, imported.offset[1] + 0.01, imported.offset[2] - 0.003];
@@ -74,10 +76,7 @@ test('an imported groom comes back after a reload, placed and shown as it was le
 });
 
 test('a kept groom that no longer reads is let go with a message, and the studio starts as usual', async ({ page }) => {
-  await page.goto('/?style=empty');
-  await page.waitForFunction(() => window.__hair !== undefined);
-  await page.evaluate(() => window.__hair!.ready);
-  await idle(page);
+  await openStudio(page, '/?style=empty');
   // What another version, or a damaged disk, might leave: a file record whose bytes are not a groom.
   await page.evaluate(async () => {
     const db = await new Promise<IDBDatabase>((resolve, reject) => {
@@ -103,14 +102,7 @@ test('a kept groom that no longer reads is let go with a message, and the studio
 
 test('moving to another head brings the groom along, fitted to the new head', async ({ page }) => {
   test.setTimeout(240_000);
-  await page.goto('/?style=empty');
-  await page.waitForFunction(() => window.__hair !== undefined);
-  await page.evaluate(() => window.__hair!.ready);
-  await idle(page);
-  await dropFile(page, capGroom(), 'cap.hair');
-  await expect.poll(() => groom(page)).not.toBeNull();
-  await idle(page);
-  const fitted = (await groom(page))!;
+  const fitted = await capImported(page);
   // Moved 2 cm up by hand: on this head. On another, the groom is fitted to it afresh.
   await page.evaluate(([sc, o]) => window.__hair!.interchange.placeGroom(sc, o), [fitted.scale, [fitted.offset[0], fitted.offset[1] + 0.02, fitted.offset[2]]] as const);
   await idle(page);

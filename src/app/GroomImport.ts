@@ -6,7 +6,7 @@ import { download } from '../ui/download';
 import { GroomPanel } from '../ui/GroomPanel';
 import { GroomClient } from '../worker/GroomClient';
 import type { GroomSummary } from '../worker/groomProtocol';
-import { coveringWidthScale, rootDensity } from '../io/groom/groomCoverage';
+import { coveringWidthScale, DRAWN_WIDTH_SCALE, rootDensity } from '../io/groom/groomCoverage';
 import type { HairStyle, Vec3 } from '../model/HairStyle';
 import { followGuides } from '../model/ops';
 import { GROOM_KEY } from './groomFiles';
@@ -59,6 +59,9 @@ export interface ImportedGroomState {
  * file's own numbers are what export writes. A bad file says what is wrong
  * and leaves the studio as it was.
  */
+/** A groom file as the worker read it. */
+type ReadGroom = { readonly summary: GroomSummary; readonly roots: Float32Array };
+
 /** Strands of a groom that Grow follow hairs shapes wisps from, at most (an even sample of a bigger groom). */
 const MAX_GUIDES = 4000;
 
@@ -97,11 +100,8 @@ export class GroomImport {
       const bytes = new Uint8Array(await file.arrayBuffer());
       const read = await this.client.read(bytes, file.name, progress);
       if (!read.ok) return this.refuse(read.message);
-      const placement = fitGroomToHead(read.roots, read.summary.bounds, read.summary.hang, this.target());
-      this.current = { file: file.name, summary: read.summary, roots: read.roots, placement, styledShown: true, density: 0, widthScale: 1, widthChosen: false };
       this.host.keeping?.keepFile(file);
-      await this.place(placement, progress);
-      this.showPanel();
+      const { placement } = await this.show(file.name, read, null, progress);
       const unit = placement.frame ? 'placed in the head’s frame (both files come from one scene)' : placement.unit === 'fitted' ? `scaled by ${placement.scale.toPrecision(3)} to a head's size` : `read in ${placement.unit}`;
       const drawn = this.current;
       const wider = drawn && drawn.widthScale > 1 ? `; ${drawn.density.toFixed(1)} strands per cm², so drawn ${drawn.widthScale.toFixed(1)} times as wide to cover like a full head (Drawn width in the Groom panel)` : '';
@@ -256,7 +256,8 @@ export class GroomImport {
   setDrawnWidth(micrometres: number): void {
     const current = this.current;
     if (!current || !(micrometres > 0)) return;
-    const widthScale = Math.min(100, Math.max(0.05, (micrometres * 1e-6) / this.host.store.current.hair.strandWidth));
+    const [least, most] = DRAWN_WIDTH_SCALE;
+    const widthScale = Math.min(most, Math.max(least, (micrometres * 1e-6) / this.host.store.current.hair.strandWidth));
     this.current = { ...current, widthScale, widthChosen: true };
     this.host.hair.setWidthScale(GROOM_KEY, widthScale);
     this.keep();
@@ -291,14 +292,8 @@ export class GroomImport {
       const bytes = new Uint8Array(await kept.blob.arrayBuffer());
       const read = await this.client.read(bytes, kept.name);
       if (!read.ok) return letGo(read.message);
-      const here = view !== null && view.headId === this.head.id;
-      const placement = here ? view.placement : fitGroomToHead(read.roots, read.summary.bounds, read.summary.hang, this.target());
-      const styledShown = view?.styledShown ?? true;
-      this.current = { file: kept.name, summary: read.summary, roots: read.roots, placement, styledShown, density: 0, widthScale: view?.widthScale ?? 1, widthChosen: view?.widthChosen ?? false };
-      await this.place(placement);
+      const { here } = await this.show(kept.name, read, view);
       if (this.current?.file !== kept.name || !this.placed) return false;
-      this.showPanel();
-      if (!styledShown) this.host.hair.showOnly(GROOM_KEY);
       this.host.notify(`Brought back the groom ${kept.name} from your last visit${here ? '' : ', fitted to this head'}.`);
       return true;
     } catch (error) {
@@ -306,6 +301,24 @@ export class GroomImport {
     } finally {
       end();
     }
+  }
+
+  /**
+   * Shows a groom just read: placed and viewed as `view` left it where that
+   * was on this head, else fitted to the head and shown beside the style;
+   * drawn, with its panel. Resolves the placement and whether it is `view`'s.
+   */
+  private async show(file: string, read: ReadGroom, view: KeptGroomView | null, progress?: (stage: string, fraction: number) => void): Promise<{ placement: GroomPlacement; here: boolean }> {
+    const here = view !== null && view.headId === this.head.id;
+    const placement = here ? view.placement : fitGroomToHead(read.roots, read.summary.bounds, read.summary.hang, this.target());
+    const styledShown = view?.styledShown ?? true;
+    this.current = { file, summary: read.summary, roots: read.roots, placement, styledShown, density: 0, widthScale: view?.widthScale ?? 1, widthChosen: view?.widthChosen ?? false };
+    await this.place(placement, progress);
+    if (this.current?.file === file) {
+      this.showPanel();
+      if (!styledShown) this.host.hair.showOnly(GROOM_KEY);
+    }
+    return { placement, here };
   }
 
   /** Tells the keeper how the groom is shown now. */

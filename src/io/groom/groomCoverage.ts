@@ -11,6 +11,8 @@
 export const REAL_SCALP_DENSITY = 150;
 /** The widest a groom is drawn, as a multiple of the style's strand width: past this, a sparse groom (guides alone) wants members grown, not wider strands. */
 export const MAX_WIDTH_SCALE = 20;
+/** The drawn width a user may choose, as a multiple of the style's strand width: least and most. */
+export const DRAWN_WIDTH_SCALE = [0.05, 100] as const;
 /** Cell sides tried for the root area, metres: the first whose occupied cells hold enough roots each to outline the area. */
 const CELLS = [0.005, 0.01, 0.02, 0.04] as const;
 /** Roots an occupied cell holds on average before its area is trusted: fewer, and the cells trace the roots rather than the patch they grow from. */

@@ -1,5 +1,6 @@
 import { isPlainObject } from '../../model/isPlainObject';
 import { GROOM_LIMITS } from './Groom';
+import { DRAWN_WIDTH_SCALE } from './groomCoverage';
 import { GROOM_UNITS, GROOM_UPS, type GroomPlacement, type GroomUnit, type GroomUp } from './groomPlacement';
 
 /**
@@ -15,8 +16,6 @@ export const KEPT_GROOM_VIEW_KEY = 'groom-view';
 const MAX_NAME = 255;
 /** |value| at most for a placement's numbers: far beyond any head, short of overflow in the maths after. */
 const MAX_PLACEMENT = 1e6;
-/** The drawn width's scale, as the groom panel bounds it. */
-const WIDTH_SCALE = [0.05, 100] as const;
 
 export interface KeptGroomFile {
   readonly name: string;
@@ -50,7 +49,7 @@ export function readKeptGroomView(input: unknown): KeptRead<KeptGroomView> {
   if (!isPlainObject(input)) return fail('the kept groom view is not a record');
   const { headId, placement, widthScale, widthChosen, styledShown } = input;
   if (typeof headId !== 'string' || headId.length === 0 || headId.length > MAX_NAME) return fail('the kept groom view names no head');
-  if (typeof widthScale !== 'number' || !(widthScale >= WIDTH_SCALE[0] && widthScale <= WIDTH_SCALE[1])) return fail(`the kept groom's width scale must be ${WIDTH_SCALE[0]} to ${WIDTH_SCALE[1]}`);
+  if (typeof widthScale !== 'number' || !(widthScale >= DRAWN_WIDTH_SCALE[0] && widthScale <= DRAWN_WIDTH_SCALE[1])) return fail(`the kept groom's width scale must be ${DRAWN_WIDTH_SCALE[0]} to ${DRAWN_WIDTH_SCALE[1]}`);
   if (typeof widthChosen !== 'boolean' || typeof styledShown !== 'boolean') return fail('the kept groom view has no width choice or style view');
   const read = readPlacement(placement);
   if (!read.ok) return read;
