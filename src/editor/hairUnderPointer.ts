@@ -27,6 +27,11 @@ function keyStrandSamples(keyStrand: readonly Vec3[]): StrandSamples {
   return samples;
 }
 
+/** Samples the key strands `strands` for picking ahead of the pointer move that will look at them (see sampleAhead). */
+export function samplePickingAhead(strands: Iterable<readonly Vec3[]>): void {
+  for (const keyStrand of strands) keyStrandSamples(keyStrand);
+}
+
 const viewProjection = new Matrix4();
 const pointerRay = new Vector3();
 

@@ -13,6 +13,7 @@ import {
   onSymmetryPlane,
   pinchStrands,
   puffStrands,
+  sampleAhead,
   slideRoots,
   smoothStrands,
   snakeHookStrands,
@@ -20,6 +21,7 @@ import {
 } from '../../model/ops';
 import { DAB_SPACING, type StrokeDab } from '../../model/ops/brushes/BrushDab';
 import type { BrushName } from '../EditorState';
+import { samplePickingAhead } from '../hairUnderPointer';
 import { BrushTool, withMirrorTwins, type BrushHit } from './BrushTool';
 import type { ToolContext } from './Tool';
 
@@ -112,14 +114,40 @@ function strandBrush(c: ToolContext, label: string, op: StrandOp, moves = false,
       // A brush that moves hair along the stroke has no direction before its second dab.
       if (moves && !previous) return;
       const here = dabAt(c, hit, previous);
+      const before = c.session.current;
       if (!c.state.symmetry) {
         c.session.accumulate((doc) => op(doc, here, stroke.shift, hit), 'changed');
-        return;
+      } else {
+        const there = mirroredHit(c, hit);
+        // Shaped wisps [] : the mirrored dab is the symmetry, so the session copies nothing across.
+        c.session.accumulate((doc) => op(op(doc, here, stroke.shift, hit), mirroredDab(here), stroke.shift, there), []);
       }
-      const there = mirroredHit(c, hit);
-      // Shaped wisps [] : the mirrored dab is the symmetry, so the session copies nothing across.
-      c.session.accumulate((doc) => op(op(doc, here, stroke.shift, hit), mirroredDab(here), stroke.shift, there), []);
+      sampleReshapedWhenIdle(c, before);
     },
+  });
+}
+
+/** Runs `task` once the page is idle (soon after, where the browser cannot say when it is). */
+const whenIdle: (task: () => void) => void =
+  typeof requestIdleCallback === 'function' ? (task) => void requestIdleCallback(() => task()) : (task) => void setTimeout(task, 0);
+
+/**
+ * The key strands a dab reshaped, sampled while the page waits for their
+ * hair, for the brush's reach and for picking the hair under the pointer
+ * (see sampleAhead): the stroke's next dab tests them first of all, and the
+ * ones still in the document by then are ready for it.
+ */
+function sampleReshapedWhenIdle(c: ToolContext, before: HairStyle): void {
+  const after = c.session.current;
+  if (after === before) return;
+  const old = new Set(before.wisps);
+  const reshaped = after.wisps.filter((w) => !old.has(w));
+  if (reshaped.length === 0) return;
+  whenIdle(() => {
+    const current = new Set(c.session.current.wisps);
+    const strands = reshaped.filter((w) => current.has(w)).map((w) => w.keyStrand);
+    sampleAhead(strands);
+    samplePickingAhead(strands);
   });
 }
 

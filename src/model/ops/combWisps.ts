@@ -110,7 +110,9 @@ export function combKeyStrand(head: HeadMesh, wisp: Wisp, direction: Vec3, targe
   // the control points span is fitted so that the spline through them is as long as the strand was.
   const tracer = new StrandTracer(head.distance, root, anchorNormal(head, wisp.triangles[0]!), { lift: COMB_LIFT, comb: () => direction, leaveAtSinks: true });
   const limit = target * 1.5 + 0.01;
-  tracer.extend(Math.min(limit, target * 1.15 + 0.01));
+  // The strand's own length first: the fit reaches on (MeasuredPath.reach) only as far as it needs,
+  // which is seldom much more; tracing 15 % further up front was a sixth of the comb's tracing for nothing.
+  tracer.extend(Math.min(limit, target + 0.002));
   const path = new MeasuredPath(tracer, limit);
   const along = (span: number): Vec3[] => {
     const points = evenlyAlongPrefix(path, span, count);

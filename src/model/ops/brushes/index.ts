@@ -10,4 +10,4 @@ export { BRUSH_LIFT, MIN_KEY_STRAND_LENGTH } from './settleKeyStrand';
 export { nearestHeadTriangle, SLIDE_CLEARANCE, slideRoots } from './slideRoots';
 export { smoothStrands } from './smoothStrands';
 export { snakeHookStrands } from './snakeHookStrands';
-export { DEPTH_MARGIN, rootFalloff, SAMPLE_SPACING, strandsUnderBrush, type StrandUnderBrush } from './strandsUnderBrush';
+export { DEPTH_MARGIN, rootFalloff, SAMPLE_SPACING, sampleAhead, strandsUnderBrush, type StrandUnderBrush } from './strandsUnderBrush';

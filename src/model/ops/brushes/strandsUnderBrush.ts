@@ -116,6 +116,16 @@ export function sampleStrand(points: readonly Vec3[]): StrandSamples {
 }
 
 /**
+ * Samples the key strands `strands` ahead of the dab that will test them
+ * (kept as sampleStrand keeps them): a stroke's next dab nearly always
+ * lands on the strands its last one reshaped, which are new arrays, and a
+ * tool that samples them while the page is idle spares that dab the work.
+ */
+export function sampleAhead(strands: Iterable<readonly Vec3[]>): void {
+  for (const points of strands) sampleStrand(points);
+}
+
+/**
  * 0..1: the radial weight of a point of a wisp's key strand whose members
  * spread `spread` m around it: the brush reaches the wisp's hair as soon as
  * its ring reaches that tube, and weighs it fully once the ring's centre is
