@@ -7,6 +7,9 @@ const SLACK = 1e-9;
 
 let cubics = new Float64Array(12 * 16);
 
+/** Per spline (kept while its key strand lives), the ball around each segment's Bézier points: x, y, z and radius per segment. */
+const segmentBalls = new WeakMap<CatmullRomCurve, Float64Array>();
+
 /**
  * Whether any point of the spline can lie under the brush: a cheap test
  * before sampling it. Each segment is a cubic, so it lies inside the convex
@@ -18,11 +21,24 @@ let cubics = new Float64Array(12 * 16);
  * radius + the longest span) let some 70 of a full head's 160 wisps
  * through a 25 mm dab that touched ten, each then sampled every millimetre.
  * `widen`: the brush taken as that much wider and deeper (a wisp's spread).
+ * The spheres are worked out once per spline: most strands are the same
+ * dab after dab.
  */
 export function splineMayReach(c: BrushCylinder, curve: CatmullRomCurve, widen = 0): boolean {
+  const balls = segmentBallsOf(curve);
+  for (let o = 0; o < balls.length; o += 4) {
+    if (ballMayReach(c, balls[o]!, balls[o + 1]!, balls[o + 2]!, balls[o + 3]! + SLACK + widen)) return true;
+  }
+  return false;
+}
+
+function segmentBallsOf(curve: CatmullRomCurve): Float64Array {
+  let balls = segmentBalls.get(curve);
+  if (balls) return balls;
   const segments = curve.count - 1;
   if (cubics.length < segments * 12) cubics = new Float64Array(segments * 12);
   writeSegmentCubics(curve, cubics);
+  balls = new Float64Array(segments * 4);
   for (let s = 0; s < segments; s++) {
     const o = s * 12;
     // Power form a + b·u + c·u² + d·u³ as Bézier points: a, a + b/3, a + 2b/3 + c/3, a + b + c + d.
@@ -40,9 +56,10 @@ export function splineMayReach(c: BrushCylinder, curve: CatmullRomCurve, widen =
       bezier(o, i);
       r2 = Math.max(r2, (_b[0]! - mx) ** 2 + (_b[1]! - my) ** 2 + (_b[2]! - mz) ** 2);
     }
-    if (ballMayReach(c, mx, my, mz, Math.sqrt(r2) + SLACK + widen)) return true;
+    balls.set([mx, my, mz, Math.sqrt(r2)], s * 4);
   }
-  return false;
+  segmentBalls.set(curve, balls);
+  return balls;
 }
 
 const _b = new Float64Array(3);

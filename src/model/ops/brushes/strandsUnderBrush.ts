@@ -189,9 +189,7 @@ export function strandsUnderBrush(style: HairStyle, dab: BrushDab): StrandUnderB
  * be under the brush. What passes is tested again, tighter, by splineMayReach.
  */
 function mayReach(c: BrushCylinder, points: readonly Vec3[], widen: number): boolean {
-  let span = 0;
-  for (let i = 1; i < points.length; i++) span = Math.max(span, distance(points[i - 1]!, points[i]!));
-  const reach = (c.radius + widen + span) ** 2;
+  const reach = (c.radius + widen + longestSpan(points)) ** 2;
   return points.some(([x, y, z]) => {
     const dx = x - c.cx;
     const dy = y - c.cy;
@@ -199,6 +197,19 @@ function mayReach(c: BrushCylinder, points: readonly Vec3[], widen: number): boo
     const along = dx * c.ax + dy * c.ay + dz * c.az;
     return dx * dx + dy * dy + dz * dz - along * along < reach;
   });
+}
+
+/** Per key strand, its longest control-polygon span, m (kept by identity, as its spline is). */
+const spans = new WeakMap<readonly Vec3[], number>();
+
+function longestSpan(points: readonly Vec3[]): number {
+  let span = spans.get(points);
+  if (span === undefined) {
+    span = 0;
+    for (let i = 1; i < points.length; i++) span = Math.max(span, distance(points[i - 1]!, points[i]!));
+    spans.set(points, span);
+  }
+  return span;
 }
 
 /** Arc fraction (0 root … 1 tip) of each control point along the sampled spline. */
