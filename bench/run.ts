@@ -57,7 +57,8 @@ const notes: Record<string, string> = {
   'edit.full_frame_ms': 'a full redraw of the same view (hair, head, handles; shadow maps cached), request to frame done on the GPU, median of 5',
   'edit.brush_dab_wisps': 'wisps one Comb dab changes (count)',
   'edit.brush_dab_radius_mm': 'the brush radius that touches them (the smallest of a few reaching ten wisps), mm',
-  'edit.brush_dab_ms': 'one Comb dab by pointer events on the same style, inside a stroke under way: the pointer-move to every wisp it changed uploaded (their preview quarter, what a stroke draws), drawing excluded, median of 20; goal <= 3 x update',
+  'edit.brush_dab_ms': 'one Comb dab by pointer events on the same style, inside a stroke under way: the pointer-move to every wisp it changed uploaded (their preview quarter, what a stroke draws), drawing excluded, median of 20 in 4 rounds; goal <= 3 x update',
+  'edit.brush_dab_update_ms': 'edit.update_ms\'s benchmark again, in 4 rounds of 5 moves taking turns with the dabs\' (the baseline of their goal, timed alike as the machine\'s speed drifts)',
   'edit.brush_release_ms': 'that stroke let go: pointer-up to all the strands of the wisps it changed grown in full and uploaded, drawing excluded, median of 20',
   'build.bundle_bytes': 'all JavaScript of a production build (app chunks and workers), bytes',
   'build.bundle_gzip_bytes': 'the same, gzipped at level 9, bytes',
@@ -118,7 +119,8 @@ if (results['io.usda_export_100k_ms'] !== undefined) {
 }
 if (results['edit.density_dab_ms'] !== undefined) console.log(`  density_dab / full_regen   ${ratio('edit.density_dab_ms', 'edit.full_regen_ms')}  [<= 0.1]`);
 if (results['edit.select_frame_ms'] !== undefined) console.log(`  select_frame / full_frame  ${ratio('edit.select_frame_ms', 'edit.full_frame_ms')}  [<= 0.2]`);
-if (results['edit.brush_dab_ms'] !== undefined && results['edit.update_ms'] !== undefined) console.log(`  brush_dab / update         ${ratio('edit.brush_dab_ms', 'edit.update_ms')}  [<= 3]`);
+if (results['edit.brush_dab_ms'] !== undefined) console.log(`  brush_dab / update         ${ratio('edit.brush_dab_ms', 'edit.brush_dab_update_ms')}  [<= 3]  (the update timed in turns with the dabs)`);
+if (results['edit.brush_dab_ms'] !== undefined && results['edit.update_ms'] !== undefined) console.log(`  brush_dab / update (drag)  ${ratio('edit.brush_dab_ms', 'edit.update_ms')}  (edit.update_ms, timed minutes apart)`);
 // A partial run keeps the other keys of the last whole one.
 const kept: BenchResults = withNode && withBrowser && !groups ? {} : existsSync('bench-results.json') ? (JSON.parse(readFileSync('bench-results.json', 'utf8')) as BenchResults) : {};
 writeFileSync('bench-results.json', `${JSON.stringify({ ...kept, ...results }, null, 2)}\n`);

@@ -122,22 +122,44 @@ async function benchDensity(browser: Browser): Promise<BenchResults> {
   };
 }
 
+/** Rounds the Comb dabs and their baseline, the control-point update, take turns in (each round a quarter of the 20 of each). */
+const DAB_ROUNDS = 4;
+
 async function benchFullHeadEdits(browser: Browser): Promise<BenchResults> {
   // The smooth medium style at full density: Scalp-tool clicks to their frames against full redraws
   // of the same view, then Comb dabs to their strands uploaded.
   const full = await openFullStyle(browser);
   const selectRun = await full.evaluate(() => window.__hair!.bench.selectFrame(7, 5));
-  const brushRun = await full.evaluate(() => window.__hair!.bench.brushDab(20));
+  // The dab's goal is a multiple of edit.update_ms: the same update benchmark on a bald page of its
+  // own, timed in rounds between the dabs', so that the machine's speed drifting over the minutes a
+  // run takes (a shared machine's often does, by half or more) falls on both alike.
+  const bald = await openStudio(browser, '?style=empty');
+  const dabs: number[] = [];
+  const releases: number[] = [];
+  const updates: number[] = [];
+  let wisps = 0;
+  let radius = 0;
+  const perRound = 20 / DAB_ROUNDS;
+  for (let round = 0; round < DAB_ROUNDS; round++) {
+    updates.push(...(await bald.evaluate((moves) => window.__hair!.bench.editUpdate(moves), perRound)).times);
+    const brushRun = await full.evaluate((n) => window.__hair!.bench.brushDab(n), perRound);
+    dabs.push(...brushRun.times);
+    releases.push(...brushRun.releases);
+    wisps = brushRun.wisps;
+    radius = brushRun.radius;
+  }
+  await bald.close();
   await full.close();
   return {
     'edit.select_triangles': selectRun.triangles,
     'edit.select_hair_draws': selectRun.hairDrawsInClicks,
     'edit.select_frame_ms': median(selectRun.select),
     'edit.full_frame_ms': median(selectRun.full),
-    'edit.brush_dab_wisps': brushRun.wisps,
-    'edit.brush_dab_radius_mm': brushRun.radius * 1000,
-    'edit.brush_dab_ms': median(brushRun.times),
-    'edit.brush_release_ms': median(brushRun.releases),
+    'edit.brush_dab_wisps': wisps,
+    'edit.brush_dab_radius_mm': radius * 1000,
+    'edit.brush_dab_ms': median(dabs),
+    'edit.brush_dab_update_ms': median(updates),
+    'edit.brush_release_ms': median(releases),
   };
 }
 
