@@ -1,5 +1,5 @@
 import type { HeadMesh } from '../geometry/head/HeadMesh';
-import type { HairStyle, WispId } from '../model/HairStyle';
+import type { HairStyle, Wisp, WispId } from '../model/HairStyle';
 import { onSymmetryPlane, OpError, reflectOntoTwin } from '../model/ops';
 import { snapChangedWisps } from '../model/precision';
 import type { EditorState } from './EditorState';
@@ -137,7 +137,7 @@ export class EditSession {
     try {
       let next = edit(from);
       if (this.state.symmetry) {
-        for (const wispId of wisps === 'changed' ? changedWisps(from, next) : wisps) {
+        for (const wispId of wisps === 'changed' ? replacedWisps(from, next).map((w) => w.id) : wisps) {
           // A wisp on the parting is its own mirror: it has no twin to follow it.
           if (next.wisps.some((w) => w.id === wispId) && !onSymmetryPlane(next, this.head, wispId)) next = reflectOntoTwin(next, { head: this.head, wispId });
         }
@@ -164,8 +164,8 @@ export class EditSession {
 }
 
 /** Wisps of `next` that are new or replaced since `from` (ops share every wisp they leave alone). */
-function changedWisps(from: HairStyle, next: HairStyle): WispId[] {
+export function replacedWisps(from: HairStyle, next: HairStyle): Wisp[] {
   if (from === next) return [];
   const before = new Set(from.wisps);
-  return next.wisps.filter((w) => !before.has(w)).map((w) => w.id);
+  return next.wisps.filter((w) => !before.has(w));
 }

@@ -1,18 +1,14 @@
-import { PerspectiveCamera } from 'three';
 import { beforeAll, describe, expect, it } from 'vitest';
 import type { BrushName } from '../../src/editor/EditorState';
-import { ScalpPicker } from '../../src/editor/ScalpPicker';
-import { ScreenSpace } from '../../src/editor/ScreenSpace';
+import type { ScalpPicker } from '../../src/editor/ScalpPicker';
+import type { ScreenSpace } from '../../src/editor/ScreenSpace';
 import { groomBrushes, stepOnSurface } from '../../src/editor/tools/groomBrushes';
 import type { HeadMesh } from '../../src/geometry/head/HeadMesh';
-import { buildMannequinHead } from '../../src/geometry/head/mannequin';
-import { deepFreeze } from '../../src/model/deepFreeze';
 import { emptyStyle, type HairStyle, type Vec3, type Wisp, type WispId } from '../../src/model/HairStyle';
 import { keyStrandLength } from '../../src/model/ops/combWisps';
 import { fillScalp, mirrorTwin } from '../../src/model/ops';
 import { reflectKeyStrand } from '../../src/model/ops/mirrorWisp';
-import { PRESETS } from '../../src/model/presets/presetStyles';
-import { drag, line, pointerAt, toolHarness, type ToolHarness } from './toolHarness';
+import { drag, line, pointerAt, smoothMediumFromTheLeft, toolHarness, type ToolHarness } from './toolHarness';
 
 /**
  * The groom brushes driven by pointer events in Node, over the smooth
@@ -25,14 +21,7 @@ let picker: ScalpPicker;
 let screen: ScreenSpace;
 let preset: HairStyle;
 beforeAll(() => {
-  head = buildMannequinHead();
-  picker = new ScalpPicker(head);
-  const camera = new PerspectiveCamera(30, 1, 0.01, 10);
-  camera.position.set(0.75, 0.05, 0);
-  camera.lookAt(0, 0.05, 0);
-  camera.updateMatrixWorld();
-  screen = new ScreenSpace(camera, { clientWidth: 400, clientHeight: 400 } as HTMLElement);
-  preset = deepFreeze(PRESETS['smooth-medium'].build(head));
+  ({ head, picker, screen, preset } = smoothMediumFromTheLeft());
 });
 
 function harness(style: HairStyle = preset): ToolHarness {

@@ -1,14 +1,10 @@
-import { PerspectiveCamera } from 'three';
 import { beforeAll, describe, expect, it, vi } from 'vitest';
-import { ScalpPicker } from '../../src/editor/ScalpPicker';
-import { ScreenSpace } from '../../src/editor/ScreenSpace';
+import type { ScalpPicker } from '../../src/editor/ScalpPicker';
+import type { ScreenSpace } from '../../src/editor/ScreenSpace';
 import { groomBrushes } from '../../src/editor/tools/groomBrushes';
 import type { HeadMesh } from '../../src/geometry/head/HeadMesh';
-import { buildMannequinHead } from '../../src/geometry/head/mannequin';
-import { deepFreeze } from '../../src/model/deepFreeze';
 import type { HairStyle } from '../../src/model/HairStyle';
-import { PRESETS } from '../../src/model/presets/presetStyles';
-import { line, toolHarness } from './toolHarness';
+import { line, smoothMediumFromTheLeft, toolHarness } from './toolHarness';
 
 // Counts the key strands sampled, while sampling them as ever.
 const sampled = vi.hoisted(() => ({ count: 0 }));
@@ -33,14 +29,7 @@ let picker: ScalpPicker;
 let screen: ScreenSpace;
 let preset: HairStyle;
 beforeAll(() => {
-  head = buildMannequinHead();
-  picker = new ScalpPicker(head);
-  const camera = new PerspectiveCamera(30, 1, 0.01, 10);
-  camera.position.set(0.75, 0.05, 0);
-  camera.lookAt(0, 0.05, 0);
-  camera.updateMatrixWorld();
-  screen = new ScreenSpace(camera, { clientWidth: 400, clientHeight: 400 } as HTMLElement);
-  preset = deepFreeze(PRESETS['smooth-medium'].build(head));
+  ({ head, picker, screen, preset } = smoothMediumFromTheLeft());
 });
 
 /** Over the side of the head, above the ear, from the back toward the face. */

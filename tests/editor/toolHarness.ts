@@ -1,10 +1,14 @@
+import { PerspectiveCamera } from 'three';
 import { StyleStore } from '../../src/app/StyleStore';
 import { EditorState } from '../../src/editor/EditorState';
 import { EditSession } from '../../src/editor/EditSession';
-import type { ScalpPicker } from '../../src/editor/ScalpPicker';
-import type { PointerInfo, ScreenSpace } from '../../src/editor/ScreenSpace';
+import { ScalpPicker } from '../../src/editor/ScalpPicker';
+import { ScreenSpace, type PointerInfo } from '../../src/editor/ScreenSpace';
 import type { Tool, ToolContext } from '../../src/editor/tools/Tool';
 import type { HeadMesh } from '../../src/geometry/head/HeadMesh';
+import { buildMannequinHead } from '../../src/geometry/head/mannequin';
+import { deepFreeze } from '../../src/model/deepFreeze';
+import { PRESETS } from '../../src/model/presets/presetStyles';
 import type { HairStyle, Vec3 } from '../../src/model/HairStyle';
 
 /** A tool's whole world in Node: a store holding `style`, an edit session over it, and what the tool showed. */
@@ -60,4 +64,19 @@ export function drag(tool: Tool, points: readonly PointerInfo[]): boolean {
 /** `steps` + 1 pointers evenly from (x0, y0) to (x1, y1). */
 export function line(x0: number, y0: number, x1: number, y1: number, steps: number, keys: Partial<PointerInfo> = {}): PointerInfo[] {
   return Array.from({ length: steps + 1 }, (_, i) => pointerAt(x0 + ((x1 - x0) * i) / steps, y0 + ((y1 - y0) * i) / steps, keys));
+}
+
+/** The mannequin with the smooth medium preset, seen from the head's left side (+x) at 400 × 400 CSS pixels: where the brush tests stroke. */
+export function smoothMediumFromTheLeft(): { head: HeadMesh; picker: ScalpPicker; screen: ScreenSpace; preset: HairStyle } {
+  const head = buildMannequinHead();
+  const camera = new PerspectiveCamera(30, 1, 0.01, 10);
+  camera.position.set(0.75, 0.05, 0);
+  camera.lookAt(0, 0.05, 0);
+  camera.updateMatrixWorld();
+  return {
+    head,
+    picker: new ScalpPicker(head),
+    screen: new ScreenSpace(camera, { clientWidth: 400, clientHeight: 400 } as HTMLElement),
+    preset: deepFreeze(PRESETS['smooth-medium'].build(head)),
+  };
 }

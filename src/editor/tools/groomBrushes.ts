@@ -20,6 +20,7 @@ import {
   strandsUnderBrush,
 } from '../../model/ops';
 import { DAB_SPACING, type StrokeDab } from '../../model/ops/brushes/BrushDab';
+import { replacedWisps } from '../EditSession';
 import type { BrushName } from '../EditorState';
 import { samplePickingAhead } from '../hairUnderPointer';
 import { BrushTool, withMirrorTwins, type BrushHit } from './BrushTool';
@@ -138,10 +139,7 @@ const whenIdle: (task: () => void) => void =
  * ones still in the document by then are ready for it.
  */
 function sampleReshapedWhenIdle(c: ToolContext, before: HairStyle): void {
-  const after = c.session.current;
-  if (after === before) return;
-  const old = new Set(before.wisps);
-  const reshaped = after.wisps.filter((w) => !old.has(w));
+  const reshaped = replacedWisps(before, c.session.current);
   if (reshaped.length === 0) return;
   whenIdle(() => {
     const current = new Set(c.session.current.wisps);

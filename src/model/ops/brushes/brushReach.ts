@@ -56,7 +56,10 @@ function segmentBallsOf(curve: CatmullRomCurve): Float64Array {
       bezier(o, i);
       r2 = Math.max(r2, (_b[0]! - mx) ** 2 + (_b[1]! - my) ** 2 + (_b[2]! - mz) ** 2);
     }
-    balls.set([mx, my, mz, Math.sqrt(r2)], s * 4);
+    balls[s * 4] = mx;
+    balls[s * 4 + 1] = my;
+    balls[s * 4 + 2] = mz;
+    balls[s * 4 + 3] = Math.sqrt(r2);
   }
   segmentBalls.set(curve, balls);
   return balls;
